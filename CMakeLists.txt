@@ -1,0 +1,80 @@
+cmake_minimum_required(VERSION 3.10)
+project(adaptive_locomanip CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+find_package(catkin REQUIRED COMPONENTS roscpp std_msgs geometry_msgs sensor_msgs nav_msgs
+  visualization_msgs rosgraph_msgs tf2_ros message_generation)
+find_package(Eigen3 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(mujoco REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IPOPT REQUIRED ipopt)
+
+add_message_files(DIRECTORY msg)
+generate_messages(DEPENDENCIES std_msgs geometry_msgs)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES adaptive_locomanip_core
+  CATKIN_DEPENDS roscpp std_msgs geometry_msgs sensor_msgs nav_msgs visualization_msgs message_runtime)
+
+# ---- ROS-free core library: all the math, used by the nodes and by the in-process scenario runner ----
+file(GLOB_RECURSE CORE_SOURCES CONFIGURE_DEPENDS
+  src/common/*.cpp src/model/*.cpp src/gait/*.cpp src/estimation/*.cpp src/adaptive/*.cpp
+  src/mpc/*.cpp src/qp/*.cpp src/control/*.cpp src/sim/*.cpp src/scenario/*.cpp)
+add_library(adaptive_locomanip_core ${CORE_SOURCES})
+target_include_directories(adaptive_locomanip_core PUBLIC include ${EIGEN3_INCLUDE_DIR} ${IPOPT_INCLUDE_DIRS})
+target_compile_definitions(adaptive_locomanip_core PUBLIC HAVE_CSTDDEF
+  ADAPTIVE_LOCOMANIP_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(adaptive_locomanip_core PUBLIC yaml-cpp mujoco::mujoco ${IPOPT_LINK_LIBRARIES} ${IPOPT_LIBRARIES})
+target_link_directories(adaptive_locomanip_core PUBLIC ${IPOPT_LIBRARY_DIRS})
+
+# ---- Command-line tools (ROS-free) ----
+file(GLOB TOOL_SOURCES CONFIGURE_DEPENDS src/tools/*_main.cpp)
+foreach(src ${TOOL_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  string(REGEX REPLACE "_main$" "" name ${name})
+  add_executable(${name} ${src})
+  target_link_libraries(${name} adaptive_locomanip_core)
+endforeach()
+
+# ---- ROS nodes: thin wrappers over the core ----
+file(GLOB NODE_SOURCES CONFIGURE_DEPENDS src/nodes/*_node.cpp)
+file(GLOB NODE_LIB_SOURCES CONFIGURE_DEPENDS src/nodes/ros/*.cpp)
+if(NODE_LIB_SOURCES)
+  add_library(adaptive_locomanip_ros ${NODE_LIB_SOURCES})
+  target_include_directories(adaptive_locomanip_ros PUBLIC ${catkin_INCLUDE_DIRS})
+  target_link_libraries(adaptive_locomanip_ros adaptive_locomanip_core ${catkin_LIBRARIES})
+  add_dependencies(adaptive_locomanip_ros ${PROJECT_NAME}_generate_messages_cpp)
+endif()
+foreach(src ${NODE_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_include_directories(${name} PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(${name} adaptive_locomanip_core ${catkin_LIBRARIES})
+  if(NODE_LIB_SOURCES)
+    target_link_libraries(${name} adaptive_locomanip_ros)
+  endif()
+  add_dependencies(${name} ${PROJECT_NAME}_generate_messages_cpp)
+endforeach()
+
+# ---- Tests: every test/<area>/test_*.cpp is one gtest binary; test/*.test are rostests ----
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  file(GLOB_RECURSE TEST_SOURCES CONFIGURE_DEPENDS test/*/test_*.cpp)
+  foreach(src ${TEST_SOURCES})
+    get_filename_component(name ${src} NAME_WE)
+    catkin_add_gtest(${name} ${src} WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+    target_link_libraries(${name} adaptive_locomanip_core)
+  endforeach()
+  file(GLOB ROSTESTS CONFIGURE_DEPENDS test/rostest/*.test)
+  foreach(t ${ROSTESTS})
+    add_rostest(${t})
+  endforeach()
+endif()

@@ -1,0 +1,64 @@
+# Controller gains and settings (the robot's physical values live in config/a1.yaml).
+# A scenario's `controller:` section overrides any key here with the same nesting.
+control:
+  dt: 0.001                 # s, leg-control tick (1 kHz, lockstep with the sim)
+  mpc_period: 0.03          # s of sim time between MPC solves
+  body_height: 0.3          # m, desired trunk height (paper Sec. II)
+  startup_time: 0.5         # s standing in place (four-leg stance) before the gait starts
+
+gaits:
+  trot:  {period: 0.4, duty: 0.5, offset: [0.0, 0.5, 0.5, 0.0]}
+  stand: {period: 0.4, duty: 1.0, offset: [0.0, 0.0, 0.0, 0.0]}
+
+swing:
+  height: 0.08              # m, apex clearance (DRCL)
+  raibert_gain: 0.5         # foothold = hip + v T_stance / 2 + k (v - v_des)   (Raibert + velocity feedback)
+  velocity_feedback: 0.03   # s, k above
+  max_step: 0.2             # m, clamp of the foothold offset from the hip
+  kp: [40.0, 40.0, 40.0]    # N m/rad, joint PD for swing legs (hip, thigh, calf)
+  kd: [1.5, 1.5, 1.5]       # N m s/rad
+stance:
+  kd: [0.5, 0.5, 0.5]       # N m s/rad, small joint damping under the feed-forward torques
+
+mpc:
+  horizon: 10
+  dt: 0.04                  # s per horizon step (10 x 0.04 s, DRCL)
+  # Q in the paper's state order: p (x y z), Theta (roll pitch yaw), p_dot, omega, |g|
+  Q: [20.0, 20.0, 50.0,  30.0, 30.0, 10.0,  2.0, 2.0, 2.0,  1.0, 1.0, 1.0,  0.0]
+  R: 1.0e-5
+  mu: 0.4                   # friction coefficient assumed by the MPC (Cheetah)
+  fz_min: 5.0               # N
+  fz_max: 250.0             # N
+
+qp:                         # Ipopt options of the production QP path
+  tol: 1.0e-6
+  max_iter: 100
+  mehrotra: true
+  print_level: 0
+
+estimator:
+  process_noise_pos: 0.02
+  process_noise_vel: 0.02
+  process_noise_foot: 0.002
+  sensor_noise_foot_pos: 0.001
+  sensor_noise_foot_vel: 0.1
+  sensor_noise_foot_height: 0.001
+  swing_noise_scale: 100.0
+
+adaptive:                   # paper Sec. IV: lambda = 2, K_D = 200, Gamma_m = Gamma_f = 10, estimates from 0
+  enabled: true             # false = the conventional MPC baseline (F_b = 0, 13 states)
+  lambda: 2.0
+  K_D: 200.0
+  Gamma_m: 10.0
+  Gamma_f: 10.0
+  active_axes: [1.0, 0.0, 0.0]   # heading-frame axes that adapt (the paper's 1-D pushing along x)
+  mass_hat_max: 50.0        # kg, projection bound on m_hat
+  theta_hat_max: 300.0      # N, projection bound on each theta_hat
+  force_max: 150.0          # N, bound on each component of F_b handed to the MPC
+
+safety:
+  max_abs_vx: 1.5           # m/s, commands outside are refused
+  max_abs_vy: 1.0
+  max_abs_yaw_rate: 2.0     # rad/s
+  max_tilt: 0.8             # rad; beyond it the robot is considered fallen and goes to damping mode
+  damping_kd: 3.0           # N m s/rad, joint damping in the safe mode

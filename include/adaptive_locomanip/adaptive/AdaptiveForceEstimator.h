@@ -1,0 +1,56 @@
+#pragma once
+// The paper's adaptive manipulation controller (Sec. III-A), per axis of the heading frame:
+//   e = x - x_d,  s = e_dot + lambda e,  Y_m = x_dd_d - lambda e_dot,
+//   F_b = Y_m m_hat + Y_f theta_hat - K_D s,
+//   m_hat_dot = -Gamma_m Y_m' s,  theta_hat_dot = -Gamma_f Y_f' s,
+// with the robot's own state standing in for the object's (they move together while pushing).
+// Y_f = I on the active axes: theta is a constant force per axis that absorbs friction and m g sin(alpha).
+#include <string>
+
+#include <yaml-cpp/yaml.h>
+
+#include "adaptive_locomanip/common/Types.h"
+
+namespace adaptive_locomanip {
+
+struct AdaptiveSettings {
+  double lambda = 2.0;
+  double K_D = 200.0;
+  double Gamma_m = 10.0;
+  double Gamma_f = 10.0;
+  Eigen::Vector3d active_axes = Vec3(1.0, 0.0, 0.0);  // 1 = adapt along that heading-frame axis
+  double mass_hat_max = 50.0;       // kg, safety bound on m_hat (projection)
+  double theta_hat_max = 300.0;     // N, safety bound on each theta_hat
+  double force_max = 150.0;         // N, bound on |F_b| per axis handed to the MPC
+  static AdaptiveSettings load(const YAML::Node& node, const std::string& prefix);
+};
+
+struct AdaptiveState {
+  double m_hat = 0.0;
+  Vec3 theta_hat = Vec3::Zero();
+  Vec3 s = Vec3::Zero();
+  Vec3 e = Vec3::Zero();
+  Vec3 e_dot = Vec3::Zero();
+  Vec3 Y_m = Vec3::Zero();
+  Vec3 F_b = Vec3::Zero();  // heading frame
+};
+
+class AdaptiveForceEstimator {
+ public:
+  explicit AdaptiveForceEstimator(const AdaptiveSettings& settings);
+  void reset();
+  // Position/velocity/acceleration of the robot (actual) and the desired trajectory, all in the same
+  // frame (the heading frame). Returns F_b, the force to apply on the object, in that frame.
+  Vec3 update(const Vec3& x, const Vec3& x_dot, const Vec3& x_d, const Vec3& x_dot_d, const Vec3& x_ddot_d,
+              double dt);
+  const AdaptiveState& state() const { return state_; }
+  // V = 1/2 (m s's + Gamma_m^-1 m_tilde^2 + Gamma_f^-1 theta_tilde' theta_tilde) for known true values.
+  double lyapunov(double m_true, const Vec3& theta_true) const;
+  const AdaptiveSettings& settings() const { return settings_; }
+
+ private:
+  AdaptiveSettings settings_;
+  AdaptiveState state_;
+};
+
+}  // namespace adaptive_locomanip

@@ -1,0 +1,45 @@
+#pragma once
+// Floating-base state estimation from the A1's own sensors, never from simulator ground truth:
+// orientation from the IMU quaternion, body position and linear velocity from the linear Kalman filter
+// of Bledt et al. 2018 (Cheetah-Software PositionVelocityEstimator), which fuses IMU acceleration with
+// the leg kinematics of the stance feet.
+#include <string>
+
+#include <yaml-cpp/yaml.h>
+
+#include "adaptive_locomanip/common/Types.h"
+#include "adaptive_locomanip/model/LegKinematics.h"
+#include "adaptive_locomanip/model/RobotParams.h"
+
+namespace adaptive_locomanip {
+
+struct EstimatorSettings {
+  double process_noise_pos = 0.02;     // state covariance growth, per second scaled as in Cheetah
+  double process_noise_vel = 0.02;
+  double process_noise_foot = 0.002;
+  double sensor_noise_foot_pos = 0.001;     // m, stance foot relative position
+  double sensor_noise_foot_vel = 0.1;       // m/s, stance foot relative velocity
+  double sensor_noise_foot_height = 0.001;  // m
+  double swing_noise_scale = 100.0;         // trust divisor for swing legs
+  static EstimatorSettings load(const YAML::Node& node, const std::string& prefix);
+};
+
+class StateEstimator {
+ public:
+  StateEstimator(const EstimatorSettings& settings, const RobotParams& params);
+  // Initial state: trunk at (0, 0, height) at rest, orientation from the first IMU reading.
+  void reset(const LowState& state, double initial_height);
+  // contact_trust[leg] in [0, 1]: 1 = a stance foot fixed on the ground, 0 = swing.
+  const BodyState& update(const LowState& state, const PerLeg<double>& contact_trust, double dt);
+  const BodyState& state() const { return state_; }
+
+ private:
+  EstimatorSettings settings_;
+  RobotParams params_;
+  LegKinematics kinematics_;
+  BodyState state_;
+  Eigen::Matrix<double, 18, 1> x_;   // [p, v, p_foot(4 x 3)] world
+  Eigen::Matrix<double, 18, 18> P_;
+};
+
+}  // namespace adaptive_locomanip

@@ -1,0 +1,27 @@
+#pragma once
+// Continuous single-rigid-body model of Di Carlo et al. 2018 in the paper's state order
+//   X = [p (3), Theta = roll,pitch,yaw (3), p_dot (3), omega_world (3), |g| (1)]            (13)
+// and the paper's augmented model eta = [X; F_b/m] (16), with the robot feeling -F_b:
+//   p_dot_dot = sum(F_i)/m - F_b/m + g.
+// Zero-order hold discretisation by the matrix exponential of [[A, B], [0, 0]] dt.
+#include "adaptive_locomanip/common/Types.h"
+
+namespace adaptive_locomanip {
+
+constexpr int kSrbStates = 13;
+constexpr int kUnifiedStates = 16;
+
+struct SrbModelParams {
+  double mass = 12.45;
+  Mat3 inertia_body = Mat3::Identity();
+};
+
+// A (nx x nx), B (nx x 12) of the continuous model linearised at yaw `yaw`, with foot positions
+// r_i = p_i - p_c in the world frame. nx is 13 (baseline) or 16 (unified).
+void srbContinuousDynamics(const SrbModelParams& model, double yaw, const PerLeg<Vec3>& foot_rel_world,
+                           int nx, MatX* A, MatX* B);
+
+// Zero-order hold: Ad = e^{A dt}, Bd = int_0^dt e^{A s} ds B.
+void zohDiscretize(const MatX& A, const MatX& B, double dt, MatX* Ad, MatX* Bd);
+
+}  // namespace adaptive_locomanip

@@ -1,0 +1,25 @@
+<?xml version="1.0"?>
+<package format="2">
+  <name>adaptive_locomanip</name>
+  <version>0.1.0</version>
+  <description>Hierarchical adaptive loco-manipulation control for the Unitree A1 (Sombolestan and Nguyen):
+    adaptive manipulation force, 16-state unified MPC on Ipopt, MuJoCo sim, ROS 1 nodes.</description>
+  <maintainer email="dev@adaptive-locomanip.invalid">adaptive_locomanip developers</maintainer>
+  <license>BSD-3-Clause</license>
+
+  <buildtool_depend>catkin</buildtool_depend>
+  <depend>roscpp</depend>
+  <depend>std_msgs</depend>
+  <depend>geometry_msgs</depend>
+  <depend>sensor_msgs</depend>
+  <depend>nav_msgs</depend>
+  <depend>visualization_msgs</depend>
+  <depend>rosgraph_msgs</depend>
+  <depend>tf2_ros</depend>
+  <depend>eigen</depend>
+  <depend>yaml-cpp</depend>
+  <build_depend>message_generation</build_depend>
+  <exec_depend>message_runtime</exec_depend>
+  <test_depend>rostest</test_depend>
+  <test_depend>gtest</test_depend>
+</package>
