@@ -13,6 +13,7 @@ find_package(catkin REQUIRED COMPONENTS roscpp std_msgs geometry_msgs sensor_msg
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(mujoco REQUIRED)
+find_package(urdfdom REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED ipopt)
 
@@ -32,7 +33,8 @@ add_library(adaptive_locomanip_core ${CORE_SOURCES})
 target_include_directories(adaptive_locomanip_core PUBLIC include ${EIGEN3_INCLUDE_DIR} ${IPOPT_INCLUDE_DIRS})
 target_compile_definitions(adaptive_locomanip_core PUBLIC HAVE_CSTDDEF
   ADAPTIVE_LOCOMANIP_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(adaptive_locomanip_core PUBLIC yaml-cpp mujoco::mujoco ${IPOPT_LINK_LIBRARIES} ${IPOPT_LIBRARIES})
+target_include_directories(adaptive_locomanip_core PUBLIC ${urdfdom_INCLUDE_DIRS})
+target_link_libraries(adaptive_locomanip_core PUBLIC yaml-cpp mujoco::mujoco ${urdfdom_LIBRARIES} ${IPOPT_LINK_LIBRARIES} ${IPOPT_LIBRARIES})
 target_link_directories(adaptive_locomanip_core PUBLIC ${IPOPT_LIBRARY_DIRS})
 
 # ---- Command-line tools (ROS-free) ----
@@ -71,7 +73,7 @@ if(CATKIN_ENABLE_TESTING)
   foreach(src ${TEST_SOURCES})
     get_filename_component(name ${src} NAME_WE)
     catkin_add_gtest(${name} ${src} WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
-    target_link_libraries(${name} adaptive_locomanip_core)
+    target_link_libraries(${name} adaptive_locomanip_core gtest_main)
   endforeach()
   file(GLOB ROSTESTS CONFIGURE_DEPENDS test/rostest/*.test)
   foreach(t ${ROSTESTS})

@@ -47,7 +47,7 @@ a1:
     frictionloss: 0.2               # N m (Menagerie)
     stand_pose: [0.0, 0.9, -1.8]    # rad per leg, Menagerie keyframe `home`
 
-  # Lumped single-rigid-body values for the MPC (the controller's model, not the simulator's).
-  srb:
-    mass: 12.45                     # kg, sum of the parts above (4.713 + 4 (0.696 + 1.013 + 0.226))
-    inertia: [0.0168, 0.0565, 0.064]  # kg m^2, body frame, DRCL loco-manipulation code for the A1
+  # The MPC's single-rigid-body mass and inertia are derived from the parts above (RobotParams:
+  # total mass, and the composite inertia of trunk and legs in the standing pose about their common
+  # centre of mass). The legs make up 60 % of the A1's mass: the trunk-only inertia some codes use
+  # (e.g. 0.0168, 0.0565, 0.064) is 5-8x too small and left the MPC unable to hold pitch while trotting.

@@ -5,6 +5,8 @@ control:
   mpc_period: 0.03          # s of sim time between MPC solves
   body_height: 0.3          # m, desired trunk height (paper Sec. II)
   startup_time: 0.5         # s standing in place (four-leg stance) before the gait starts
+  max_accel: 1.0            # m/s^2, the desired velocity approaches the command at most this fast
+  max_yaw_accel: 2.0        # rad/s^2
 
 gaits:
   trot:  {period: 0.4, duty: 0.5, offset: [0.0, 0.5, 0.5, 0.0]}
@@ -19,6 +21,8 @@ swing:
   kd: [1.5, 1.5, 1.5]       # N m s/rad
 stance:
   kd: [0.5, 0.5, 0.5]       # N m s/rad, small joint damping under the feed-forward torques
+  damping_compensation: 0.8 # fraction of the joints' own viscous damping (a1.yaml) cancelled in stance:
+                            # uncompensated, it resists walking like a ~20 N drag at 0.3 m/s
 
 mpc:
   horizon: 10

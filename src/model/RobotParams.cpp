@@ -1,5 +1,7 @@
 #include "adaptive_locomanip/model/RobotParams.h"
 
+#include <vector>
+
 #include "adaptive_locomanip/common/YamlLoad.h"
 
 namespace adaptive_locomanip {
@@ -57,10 +59,56 @@ RobotParams RobotParams::load(const std::string& path) {
   r.frictionloss = yaml::getDouble(j, jp, "frictionloss", 0.0, 100.0);
   r.stand_pose = yaml::getVec3(j, jp, "stand_pose", -7.0, 7.0);
 
-  const YAML::Node srb = yaml::child(a1, p, "srb");
-  r.srb_mass = yaml::getDouble(srb, "a1.srb", "mass", 1e-3, 1e3);
-  r.srb_inertia = yaml::getVec3(srb, "a1.srb", "inertia", 1e-6, 100.0);
+  r.srb_mass = r.totalMass();
+  Mat3 inertia;
+  Vec3 com;
+  r.compositeInertia(r.stand_pose, &inertia, &com);
+  r.srb_inertia = inertia.diagonal();
   return r;
+}
+
+void RobotParams::compositeInertia(const Vec3& q, Mat3* inertia, Vec3* com) const {
+  struct Part {
+    double m;
+    Vec3 c;
+    Mat3 I;
+  };
+  std::vector<Part> parts;
+  parts.push_back({trunk.mass, trunk.com, Mat3(trunk.inertia.asDiagonal())});
+  const auto rotX = [](double a) { return Eigen::AngleAxisd(a, Vec3::UnitX()).toRotationMatrix(); };
+  const auto rotY = [](double a) { return Eigen::AngleAxisd(a, Vec3::UnitY()).toRotationMatrix(); };
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const double side = legSideY(leg);
+    const Vec3 mirror(1.0, -side, 1.0);  // link coms are given with the right-leg sign of y
+    const Mat3 R_hip = rotX(q[0]);
+    const Vec3 p_hip = hipPosition(leg);
+    const Mat3 R_thigh = R_hip * rotY(q[1]);
+    const Vec3 p_thigh = p_hip + R_hip * Vec3(0.0, side * thigh_offset_y, 0.0);
+    const Mat3 R_calf = R_thigh * rotY(q[2]);
+    const Vec3 p_calf = p_thigh + R_thigh * Vec3(0.0, 0.0, -thigh_length);
+    const LinkParams* links[3] = {&hip, &thigh, &calf};
+    const Mat3 Rs[3] = {R_hip, R_thigh, R_calf};
+    const Vec3 ps[3] = {p_hip, p_thigh, p_calf};
+    for (int i = 0; i < 3; ++i) {
+      const Vec3 c_local = links[i]->com.cwiseProduct(mirror);
+      parts.push_back({links[i]->mass, ps[i] + Rs[i] * c_local,
+                       Rs[i] * Mat3(links[i]->inertia.asDiagonal()) * Rs[i].transpose()});
+    }
+  }
+  double m = 0.0;
+  Vec3 c = Vec3::Zero();
+  for (const Part& part : parts) {
+    m += part.m;
+    c += part.m * part.c;
+  }
+  c /= m;
+  Mat3 I = Mat3::Zero();
+  for (const Part& part : parts) {
+    const Vec3 r = part.c - c;
+    I += part.I + part.m * (r.squaredNorm() * Mat3::Identity() - r * r.transpose());
+  }
+  *inertia = I;
+  *com = c;
 }
 
 }  // namespace adaptive_locomanip

@@ -3,6 +3,7 @@
 // orientation from the IMU quaternion, body position and linear velocity from the linear Kalman filter
 // of Bledt et al. 2018 (Cheetah-Software PositionVelocityEstimator), which fuses IMU acceleration with
 // the leg kinematics of the stance feet.
+// Assumes flat ground at world z = 0: a stance foot's sphere centre is measured at z = foot_radius.
 #include <string>
 
 #include <yaml-cpp/yaml.h>
@@ -34,12 +35,22 @@ class StateEstimator {
   const BodyState& state() const { return state_; }
 
  private:
+  // Orientation, angular velocity and the per-leg kinematic fields of state_ from one sensor reading.
+  void fillSensorState(const LowState& state);
+  // Angular velocity of the calf relative to the trunk, trunk frame.
+  static Vec3 calfAngularVelocity(const LowState& state, int leg);
+
+  static constexpr int kNumStates = 18;
+  // Per leg: p_foot - p (3), body velocity (3), foot height (1).
+  static constexpr int kNumMeasurements = 7 * kNumLegs;
+
   EstimatorSettings settings_;
   RobotParams params_;
   LegKinematics kinematics_;
   BodyState state_;
   Eigen::Matrix<double, 18, 1> x_;   // [p, v, p_foot(4 x 3)] world
   Eigen::Matrix<double, 18, 18> P_;
+  Eigen::Matrix<double, kNumMeasurements, kNumStates> C_;  // constant measurement matrix
 };
 
 }  // namespace adaptive_locomanip

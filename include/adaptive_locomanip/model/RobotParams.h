@@ -36,8 +36,10 @@ struct RobotParams {
   double frictionloss = 0.0;
   Vec3 stand_pose = Vec3::Zero();
 
+  // Derived at load time from the parts: total mass, and the diagonal of the composite inertia of
+  // trunk and legs in the standing pose about their common centre of mass (body frame).
   double srb_mass = 0.0;
-  Vec3 srb_inertia = Vec3::Zero();  // body-frame diagonal
+  Vec3 srb_inertia = Vec3::Zero();
 
   // Abduction joint position of `leg` in the trunk frame.
   Vec3 hipPosition(int leg) const {
@@ -47,6 +49,9 @@ struct RobotParams {
 
   // Loads the `a1` section of a YAML file; throws ConfigError naming the key on a bad value.
   static RobotParams load(const std::string& path);
+  // Composite inertia (about the centre of mass, body frame) and centre of mass of the whole robot
+  // with every leg at joint angles `q_leg`.
+  void compositeInertia(const Vec3& q_leg, Mat3* inertia, Vec3* com) const;
 };
 
 }  // namespace adaptive_locomanip

@@ -54,6 +54,15 @@ class UnifiedMpc {
   int numStates() const { return settings_.manipulation_states ? kUnifiedStates : kSrbStates; }
   // The QP of the last solve() (for the benchmark's recorded problems).
   const QpProblem& lastProblem() const { return problem_; }
+  // The condensed prediction of the last solve(): X = [x_1; ...; x_h] = Aqp [x0; F_b/m] + Bqp U, where U
+  // stacks only the stance forces, step-major, legs in order, (fx, fy, fz) each (the QP's variables).
+  const MatX& condensedA() const { return Aqp_; }
+  const MatX& condensedB() const { return Bqp_; }
+  // The ZOH model (Ad, Bd) of the last solve(), Bd with all 12 force columns.
+  const MatX& discreteA() const { return Ad_; }
+  const MatX& discreteB() const { return Bd_; }
+  // Column of the fx variable of `leg` at `step` in the last QP, or -1 when that leg is in swing.
+  int variableIndex(int step, int leg) const;
 
  private:
   MpcSettings settings_;
@@ -63,6 +72,15 @@ class UnifiedMpc {
   VecX warm_start_;
   // Preallocated work matrices.
   MatX A_, B_, Ad_, Bd_, Aqp_, Bqp_;
+  MatX ad_pow_bd_;              // [Bd, Ad Bd, ..., Ad^{h-1} Bd]
+  MatX weighted_bqp_;           // sqrt(L) Bqp
+  VecX sqrt_l_;                 // sqrt of the diagonal of L over the horizon
+  VecX x0_aug_, x_des_stack_, residual_;
+  std::vector<PerLeg<int>> var_index_;  // per step and leg: fx column, -1 in swing
+  // Last successful solution per step, for the shifted warm start.
+  std::vector<PerLeg<Vec3>> prev_forces_;
+  std::vector<PerLeg<bool>> prev_contact_;
+  bool have_prev_ = false;
 };
 
 }  // namespace adaptive_locomanip

@@ -4,8 +4,14 @@
 // calf body), adds the scenario's ground (friction, friction patches, slope) and box object, applies
 // LowCmd with the motor PD law at every physics step, and reports LowState. Ground truth is for
 // metrics and visualisation only.
+//
+// Contact model: terrain geoms (ground, patches, slope) have priority 1 and the object priority 2, so a
+// foot sees the terrain's friction and the object (on the ground or against the robot) its own. Friction
+// patches are boxes whose top face is 0.5 mm above z = 0. LowState::accel is the finite difference of the
+// trunk-origin velocity over the last physics step minus gravity, in the body frame (+g up at rest).
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "adaptive_locomanip/common/Types.h"
 #include "adaptive_locomanip/model/RobotParams.h"
@@ -42,6 +48,17 @@ class MujocoSim : public RobotIo {
   GroundTruth groundTruth() const;
   double totalRobotMass() const;  // from the loaded model (for reports, never for control)
   const TerrainSpec& terrain() const;
+
+  // Mass of the scenario object now (after AddMass events), kg; 0 when the scenario has no object.
+  double objectMass() const;
+  // Sliding friction coefficient of every active contact of `leg`'s foot, as MuJoCo mixed it.
+  std::vector<double> footContactFrictions(int leg) const;
+  // Physics steps taken since the last reset.
+  long stepCount() const;
+
+  // TEST / EXPERIMENT HOOK, never used by controllers: an external force (world frame, N) applied at the
+  // object's centre of mass at every step until changed; Vec3::Zero() removes it. Ignored without object.
+  void applyObjectForce(const Vec3& force);
 
  private:
   struct Impl;

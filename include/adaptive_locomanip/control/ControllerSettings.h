@@ -1,0 +1,57 @@
+#pragma once
+// Settings of the locomotion tick, loaded from config/controller.yaml (merged with a scenario's
+// `controller:` overrides). Every key is required; a bad one throws ConfigError naming it.
+#include <string>
+
+#include <yaml-cpp/yaml.h>
+
+#include "adaptive_locomanip/adaptive/AdaptiveForceEstimator.h"
+#include "adaptive_locomanip/control/DesiredTrajectory.h"
+#include "adaptive_locomanip/estimation/StateEstimator.h"
+#include "adaptive_locomanip/gait/GaitScheduler.h"
+#include "adaptive_locomanip/mpc/UnifiedMpc.h"
+#include "adaptive_locomanip/qp/IpoptQpSolver.h"
+
+namespace adaptive_locomanip {
+
+struct SwingSettings {
+  double height = 0.08;
+  double raibert_gain = 0.5;
+  double velocity_feedback = 0.03;
+  double max_step = 0.2;
+  Vec3 kp = Vec3::Constant(40.0);
+  Vec3 kd = Vec3::Constant(1.5);
+};
+
+struct SafetySettings {
+  double max_abs_vx = 1.5;
+  double max_abs_vy = 1.0;
+  double max_abs_yaw_rate = 2.0;
+  double max_tilt = 0.8;
+  double damping_kd = 3.0;
+};
+
+struct ControllerSettings {
+  double dt = 0.001;
+  double mpc_period = 0.03;
+  double startup_time = 0.5;
+  TrajectorySettings trajectory;
+  GaitSettings gait;
+  SwingSettings swing;
+  Vec3 stance_kd = Vec3::Constant(0.5);
+  double stance_damping_compensation = 0.8;  // fraction of the joints' viscous damping cancelled
+  MpcSettings mpc;
+  IpoptQpSettings qp;
+  EstimatorSettings estimator;
+  bool adaptive_enabled = true;
+  AdaptiveSettings adaptive;
+  SafetySettings safety;
+
+  // `gait_name` selects one entry of `gaits:`.
+  static ControllerSettings load(const YAML::Node& root, const std::string& gait_name);
+};
+
+// Recursively overlays `overrides` on `base`; a key absent from `base` is an error naming its path.
+YAML::Node mergeConfig(const YAML::Node& base, const YAML::Node& overrides, const std::string& prefix);
+
+}  // namespace adaptive_locomanip

@@ -1,0 +1,72 @@
+#pragma once
+// Accumulates one run's ground truth, estimate and desired trajectory, and computes metrics.json
+// (CONTRACT.md): tracking along the commanded direction (along the slope on a slope) with a 0.5 s
+// moving mean of the forward velocity, position error, estimator error, fall detection.
+#include <deque>
+#include <string>
+#include <vector>
+
+#include "adaptive_locomanip/common/Types.h"
+#include "adaptive_locomanip/scenario/ScenarioTypes.h"
+
+namespace adaptive_locomanip {
+
+struct Metrics {
+  std::string scenario, controller;
+  bool completed = false;
+  bool fell = false;
+  double fell_time = -1.0;
+  double sim_time_s = 0.0, wall_time_s = 0.0, realtime_factor = 0.0;
+  double vx_des = 0.0, vx_rmse = 0.0, vx_mean = 0.0, pos_err_rmse = 0.0, est_vx_rmse = 0.0;
+  double window_start = 0.0, window_end = 0.0;
+  double object_displacement_m = 0.0;
+  bool has_object = false;
+  double mass_hat_final = 0.0;
+  std::vector<double> theta_hat_final;
+  int mpc_solves = 0, mpc_failures = 0;
+  double mpc_solve_ms_p50 = 0.0, mpc_solve_ms_p99 = 0.0, mpc_solve_ms_max = 0.0, mpc_iters_mean = 0.0;
+  double robot_mass_sim_kg = 0.0;
+  std::string error;  // why the run did not complete, if it did not
+
+  std::string toJson() const;
+};
+
+struct MetricsSample {
+  double t = 0.0;
+  GroundTruth truth;
+  BodyState estimate;
+  Vec3 desired_pos = Vec3::Zero();  // world, z = trunk height target above flat ground (unused)
+  double desired_yaw = 0.0;
+  double commanded_vx = 0.0;        // the user's command, heading frame
+};
+
+class MetricsRecorder {
+ public:
+  MetricsRecorder(const TerrainSpec& terrain, double window_start, double window_end, double dt);
+  void record(const MetricsSample& s);
+  // Fills the tracking / estimation / fall fields of `m`.
+  void finish(Metrics* m) const;
+  double forwardVelocityMean() const { return fwd_mean_; }
+
+  // Along-ground unit vector of the heading `yaw` at (x, y).
+  Vec3 forwardDirection(double yaw, double x, double y) const;
+  // True when the trunk is below 0.15 m above the ground under it or tilted over 0.8 rad relative to it.
+  bool isFallen(const GroundTruth& truth) const;
+
+ private:
+  TerrainSpec terrain_;
+  double window_start_, window_end_, dt_;
+  std::deque<double> fwd_window_;
+  double fwd_sum_ = 0.0;
+  double fwd_mean_ = 0.0;
+  std::size_t window_len_;
+  // Accumulators over the metrics window.
+  double n_ = 0, sum_v_err2_ = 0, sum_v_ = 0, sum_v_des_ = 0, sum_pos_err2_ = 0, sum_est_err2_ = 0;
+  bool fell_ = false;
+  double fell_time_ = -1.0;
+  bool have_prev_object_ = false;
+  Vec3 prev_object_ = Vec3::Zero();
+  double object_path_ = 0.0;
+};
+
+}  // namespace adaptive_locomanip

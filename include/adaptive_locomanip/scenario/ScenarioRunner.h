@@ -1,0 +1,43 @@
+#pragma once
+// Runs one scenario in-process and in lockstep: MuJoCo sim + the same controller classes the ROS nodes
+// use, one controller tick per physics step. Writes metrics.json and log.csv when an output folder is given.
+#include <functional>
+#include <string>
+
+#include "adaptive_locomanip/control/LocomotionController.h"
+#include "adaptive_locomanip/scenario/MetricsRecorder.h"
+#include "adaptive_locomanip/scenario/Scenario.h"
+
+namespace adaptive_locomanip {
+
+struct RunOptions {
+  std::string controller = "adaptive";  // adaptive | baseline
+  std::string out_dir;                  // empty: write nothing
+  std::string config_path;              // config/controller.yaml
+  std::string robot_params_path;        // config/a1.yaml
+  int log_every = 10;                   // ticks between log.csv rows
+  bool quiet = false;
+  // "estimator" (always, for reported results) or "ground_truth": the controller is fed the simulator's
+  // true body state, an experiment that separates estimator error from control error.
+  std::string state_source = "estimator";
+  // Called once per MPC solve with the QP just solved (benchmark recording); may be empty.
+  std::function<void(const QpProblem&)> on_mpc_problem;
+};
+
+class ScenarioRunner {
+ public:
+  // Paths of the package's own files.
+  static std::string defaultConfigPath();
+  static std::string defaultRobotParamsPath();
+  static std::string defaultRobotModelPath();
+
+  // Builds the controller settings for a scenario: config file, the scenario's overrides, the
+  // controller choice. Throws ConfigError naming a bad field.
+  static ControllerSettings controllerSettings(const Scenario& scenario, const RunOptions& options);
+
+  // Throws ConfigError for a bad scenario/option before anything runs; a simulator divergence during
+  // the run gives Metrics with completed = false and the reason in `error`.
+  static Metrics run(const Scenario& scenario, const RunOptions& options);
+};
+
+}  // namespace adaptive_locomanip

@@ -1,0 +1,65 @@
+#include "adaptive_locomanip/control/ControllerSettings.h"
+
+#include "adaptive_locomanip/common/YamlLoad.h"
+
+namespace adaptive_locomanip {
+
+ControllerSettings ControllerSettings::load(const YAML::Node& root, const std::string& gait_name) {
+  ControllerSettings s;
+  const YAML::Node control = yaml::child(root, "", "control");
+  s.dt = yaml::getDouble(control, "control", "dt", 1e-4, 0.01);
+  s.mpc_period = yaml::getDouble(control, "control", "mpc_period", s.dt, 1.0);
+  s.startup_time = yaml::getDouble(control, "control", "startup_time", 0.0, 10.0);
+  s.trajectory.body_height = yaml::getDouble(control, "control", "body_height", 0.1, 0.5);
+  s.trajectory.max_accel = yaml::getDouble(control, "control", "max_accel", 1e-3, 20.0);
+  s.trajectory.max_yaw_accel = yaml::getDouble(control, "control", "max_yaw_accel", 1e-3, 50.0);
+
+  s.gait = GaitSettings::load(yaml::child(root, "", "gaits"), "gaits", gait_name);
+
+  const YAML::Node swing = yaml::child(root, "", "swing");
+  s.swing.height = yaml::getDouble(swing, "swing", "height", 0.0, 0.3);
+  s.swing.raibert_gain = yaml::getDouble(swing, "swing", "raibert_gain", 0.0, 2.0);
+  s.swing.velocity_feedback = yaml::getDouble(swing, "swing", "velocity_feedback", 0.0, 1.0);
+  s.swing.max_step = yaml::getDouble(swing, "swing", "max_step", 0.0, 0.5);
+  s.swing.kp = yaml::getVec3(swing, "swing", "kp", 0.0, 500.0);
+  s.swing.kd = yaml::getVec3(swing, "swing", "kd", 0.0, 50.0);
+  const YAML::Node stance = yaml::child(root, "", "stance");
+  s.stance_kd = yaml::getVec3(stance, "stance", "kd", 0.0, 50.0);
+  s.stance_damping_compensation = yaml::getDouble(stance, "stance", "damping_compensation", 0.0, 1.0);
+
+  s.mpc = MpcSettings::load(yaml::child(root, "", "mpc"), "mpc");
+  s.qp = IpoptQpSettings::load(yaml::child(root, "", "qp"), "qp");
+  s.estimator = EstimatorSettings::load(yaml::child(root, "", "estimator"), "estimator");
+
+  const YAML::Node adaptive = yaml::child(root, "", "adaptive");
+  s.adaptive_enabled = yaml::getBool(adaptive, "adaptive", "enabled");
+  s.adaptive = AdaptiveSettings::load(adaptive, "adaptive");
+  s.mpc.manipulation_states = s.adaptive_enabled;
+
+  const YAML::Node safety = yaml::child(root, "", "safety");
+  s.safety.max_abs_vx = yaml::getDouble(safety, "safety", "max_abs_vx", 0.0, 10.0);
+  s.safety.max_abs_vy = yaml::getDouble(safety, "safety", "max_abs_vy", 0.0, 10.0);
+  s.safety.max_abs_yaw_rate = yaml::getDouble(safety, "safety", "max_abs_yaw_rate", 0.0, 20.0);
+  s.safety.max_tilt = yaml::getDouble(safety, "safety", "max_tilt", 0.1, 3.2);
+  s.safety.damping_kd = yaml::getDouble(safety, "safety", "damping_kd", 0.0, 50.0);
+  return s;
+}
+
+YAML::Node mergeConfig(const YAML::Node& base, const YAML::Node& overrides, const std::string& prefix) {
+  YAML::Node out = YAML::Clone(base);
+  if (!overrides || overrides.IsNull()) return out;
+  if (!overrides.IsMap()) throw ConfigError(prefix, "expected a mapping");
+  for (const auto& kv : overrides) {
+    const std::string key = kv.first.as<std::string>();
+    const std::string name = yaml::join(prefix, key);
+    if (!out[key]) throw ConfigError(name, "unknown key (not in config/controller.yaml)");
+    if (kv.second.IsMap() && out[key].IsMap()) {
+      out[key] = mergeConfig(out[key], kv.second, name);
+    } else {
+      out[key] = YAML::Clone(kv.second);
+    }
+  }
+  return out;
+}
+
+}  // namespace adaptive_locomanip

@@ -1,0 +1,134 @@
+#include "adaptive_locomanip/scenario/MetricsRecorder.h"
+
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+namespace adaptive_locomanip {
+
+namespace {
+constexpr double kFallHeight = 0.15;      // m, CONTRACT.md
+constexpr double kFallTilt = 0.8;         // rad, CONTRACT.md
+constexpr double kMovingMeanWindow = 0.5; // s, CONTRACT.md
+constexpr double kTeleportStep = 0.05;    // m per tick: larger jumps are scenario events, not pushing
+
+std::string num(double v) {
+  if (!std::isfinite(v)) return "null";
+  std::ostringstream os;
+  os << std::setprecision(6) << v;
+  return os.str();
+}
+}  // namespace
+
+std::string Metrics::toJson() const {
+  std::ostringstream os;
+  os << "{\n";
+  os << "  \"scenario\": \"" << scenario << "\",\n";
+  os << "  \"controller\": \"" << controller << "\",\n";
+  os << "  \"completed\": " << (completed ? "true" : "false") << ",\n";
+  os << "  \"fell\": " << (fell ? "true" : "false") << ",\n";
+  os << "  \"fell_time_s\": " << (fell ? num(fell_time) : "null") << ",\n";
+  os << "  \"sim_time_s\": " << num(sim_time_s) << ",\n";
+  os << "  \"wall_time_s\": " << num(wall_time_s) << ",\n";
+  os << "  \"realtime_factor\": " << num(realtime_factor) << ",\n";
+  os << "  \"window\": [" << num(window_start) << ", " << num(window_end) << "],\n";
+  os << "  \"vx_des\": " << num(vx_des) << ",\n";
+  os << "  \"vx_rmse\": " << num(vx_rmse) << ",\n";
+  os << "  \"vx_mean\": " << num(vx_mean) << ",\n";
+  os << "  \"pos_err_rmse\": " << num(pos_err_rmse) << ",\n";
+  os << "  \"est_vx_rmse\": " << num(est_vx_rmse) << ",\n";
+  os << "  \"object_displacement_m\": " << (has_object ? num(object_displacement_m) : "0") << ",\n";
+  os << "  \"mass_hat_final\": " << num(mass_hat_final) << ",\n";
+  os << "  \"theta_hat_final\": [";
+  for (std::size_t i = 0; i < theta_hat_final.size(); ++i) os << (i ? ", " : "") << num(theta_hat_final[i]);
+  os << "],\n";
+  os << "  \"mpc_solves\": " << mpc_solves << ",\n";
+  os << "  \"mpc_solve_ms_p50\": " << num(mpc_solve_ms_p50) << ",\n";
+  os << "  \"mpc_solve_ms_p99\": " << num(mpc_solve_ms_p99) << ",\n";
+  os << "  \"mpc_solve_ms_max\": " << num(mpc_solve_ms_max) << ",\n";
+  os << "  \"mpc_iters_mean\": " << num(mpc_iters_mean) << ",\n";
+  os << "  \"mpc_failures\": " << mpc_failures << ",\n";
+  os << "  \"robot_mass_sim_kg\": " << num(robot_mass_sim_kg);
+  if (!error.empty()) os << ",\n  \"error\": \"" << error << "\"";
+  os << "\n}\n";
+  return os.str();
+}
+
+MetricsRecorder::MetricsRecorder(const TerrainSpec& terrain, double window_start, double window_end, double dt)
+    : terrain_(terrain),
+      window_start_(window_start),
+      window_end_(window_end),
+      dt_(dt),
+      window_len_(static_cast<std::size_t>(std::lround(kMovingMeanWindow / dt))) {}
+
+Vec3 MetricsRecorder::forwardDirection(double yaw, double x, double y) const {
+  const double rise = std::tan(terrain_.slopeAngleAt(x, y));  // the slope rises along +x
+  return Vec3(std::cos(yaw), std::sin(yaw), rise * std::cos(yaw)).normalized();
+}
+
+bool MetricsRecorder::isFallen(const GroundTruth& truth) const {
+  const double ground = terrain_.heightAt(truth.pos.x(), truth.pos.y());
+  if (truth.pos.z() - ground < kFallHeight) return true;
+  const double a = terrain_.slopeAngleAt(truth.pos.x(), truth.pos.y());
+  const Vec3 n_world(-std::sin(a), 0.0, std::cos(a));
+  const Vec3 n = truth.quat.toRotationMatrix().transpose() * n_world;
+  const double roll = std::atan2(n.y(), n.z());
+  const double pitch = std::atan2(-n.x(), std::hypot(n.y(), n.z()));
+  return std::abs(roll) > kFallTilt || std::abs(pitch) > kFallTilt;
+}
+
+void MetricsRecorder::record(const MetricsSample& s) {
+  const Vec3 d = forwardDirection(s.desired_yaw, s.truth.pos.x(), s.truth.pos.y());
+  const double v_fwd = s.truth.vel.dot(d);
+  fwd_window_.push_back(v_fwd);
+  fwd_sum_ += v_fwd;
+  if (fwd_window_.size() > window_len_) {
+    fwd_sum_ -= fwd_window_.front();
+    fwd_window_.pop_front();
+  }
+  fwd_mean_ = fwd_sum_ / fwd_window_.size();
+
+  if (!fell_ && isFallen(s.truth)) {
+    fell_ = true;
+    fell_time_ = s.t;
+  }
+  if (s.truth.has_object) {
+    if (have_prev_object_) {
+      const double step = (s.truth.object_pos - prev_object_).head<2>().norm();
+      if (step < kTeleportStep) object_path_ += step;
+    }
+    prev_object_ = s.truth.object_pos;
+    have_prev_object_ = true;
+  }
+
+  if (s.t + 1e-9 < window_start_ || s.t > window_end_ + 1e-9) return;
+  const double cos_a = std::cos(terrain_.slopeAngleAt(s.truth.pos.x(), s.truth.pos.y()));
+  const Vec3 heading(std::cos(s.desired_yaw), std::sin(s.desired_yaw), 0.0);
+  const double pos_err = (s.truth.pos - s.desired_pos).head<2>().dot(heading.head<2>()) / cos_a;
+  const double est_err = (s.estimate.vel - s.truth.vel).dot(d);
+  n_ += 1;
+  sum_v_err2_ += (fwd_mean_ - s.commanded_vx) * (fwd_mean_ - s.commanded_vx);
+  sum_v_ += fwd_mean_;
+  sum_v_des_ += s.commanded_vx;
+  sum_pos_err2_ += pos_err * pos_err;
+  sum_est_err2_ += est_err * est_err;
+}
+
+void MetricsRecorder::finish(Metrics* m) const {
+  m->window_start = window_start_;
+  m->window_end = window_end_;
+  m->fell = fell_;
+  m->fell_time = fell_time_;
+  m->object_displacement_m = object_path_;
+  if (n_ > 0) {
+    m->vx_rmse = std::sqrt(sum_v_err2_ / n_);
+    m->vx_mean = sum_v_ / n_;
+    m->vx_des = sum_v_des_ / n_;
+    m->pos_err_rmse = std::sqrt(sum_pos_err2_ / n_);
+    m->est_vx_rmse = std::sqrt(sum_est_err2_ / n_);
+  } else {
+    m->vx_rmse = m->vx_mean = m->pos_err_rmse = m->est_vx_rmse = std::nan("");
+  }
+}
+
+}  // namespace adaptive_locomanip

@@ -1,0 +1,232 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <string>
+
+#include "../common/TestPaths.h"
+#include "adaptive_locomanip/common/Rotation.h"
+#include "adaptive_locomanip/common/YamlLoad.h"
+#include "adaptive_locomanip/estimation/StateEstimator.h"
+
+// Counts heap allocations while g_count_mallocs is set (glibc: the executable's malloc interposes).
+extern "C" void* __libc_malloc(std::size_t size);
+namespace {
+bool g_count_mallocs = false;
+int g_malloc_count = 0;
+}  // namespace
+extern "C" void* malloc(std::size_t size) {
+  if (g_count_mallocs) ++g_malloc_count;
+  return __libc_malloc(size);
+}
+
+using namespace adaptive_locomanip;
+
+namespace {
+
+constexpr double kDt = 1e-3;  // 1 kHz, as the controller runs
+
+Quat quatFromRpy(double roll, double pitch, double yaw) {
+  return Quat(Eigen::AngleAxisd(yaw, Vec3::UnitZ()) * Eigen::AngleAxisd(pitch, Vec3::UnitY()) *
+              Eigen::AngleAxisd(roll, Vec3::UnitX()));
+}
+
+class StateEstimatorTest : public ::testing::Test {
+ protected:
+  // The synthetic motions below keep the foot centres fixed in the world, which is only physical for
+  // point feet (a sphere foot rolls, and the estimator accounts for that): use foot radius 0.
+  RobotParams params_ = pointFeet(RobotParams::load(test::sourcePath("config/a1.yaml")));
+  LegKinematics kin_{params_};
+  static RobotParams pointFeet(RobotParams p) {
+    p.foot_radius = 0.0;
+    return p;
+  }
+  EstimatorSettings settings_ = EstimatorSettings::load(
+      yaml::child(yaml::loadFile(test::sourcePath("config/controller.yaml")), "", "estimator"), "estimator");
+
+  // Foot under the thigh joint, on flat ground (sphere centre one radius up), for a trunk at the origin.
+  Vec3 nominalFootWorld(int leg, const Quat& quat) const {
+    Vec3 p = params_.hipPosition(leg) + Vec3(0.0, legSideY(leg) * params_.thigh_offset_y, 0.0);
+    p = quat * p;
+    p.z() = params_.foot_radius;
+    return p;
+  }
+
+  // Joint angles putting each foot at feet_world for a trunk pose (p, quat).
+  Vec12 jointsFor(const Vec3& p, const Quat& quat, const PerLeg<Vec3>& feet_world) const {
+    Vec12 q;
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      Vec3 ql;
+      EXPECT_TRUE(kin_.inverseKinematics(leg, quat.inverse() * (feet_world[leg] - p), &ql)) << "leg " << leg;
+      q.segment<3>(3 * leg) = ql;
+    }
+    return q;
+  }
+
+  // Sensor reading of a trunk translating at constant velocity `vel` from p0 (fixed orientation, at rest
+  // in the accelerometer: specific force = +g up, rotated into the body), feet fixed in the world.
+  LowState translatingState(double t, const Vec3& p0, const Vec3& vel, const Quat& quat,
+                            const PerLeg<Vec3>& feet_world) const {
+    LowState s;
+    s.time = t;
+    s.imu_quat = quat;
+    s.accel = quat.inverse() * Vec3(0.0, 0.0, params_.gravity);
+    s.q = jointsFor(p0 + t * vel, quat, feet_world);
+    s.dq = (jointsFor(p0 + (t + kDt) * vel, quat, feet_world) - jointsFor(p0 + (t - kDt) * vel, quat, feet_world)) /
+           (2.0 * kDt);
+    return s;
+  }
+};
+
+// FR swinging through an arbitrary joint motion.
+Vec3 swingJoints(const Vec3& stand, double t) {
+  return stand + Vec3(0.2 * std::sin(2.0 * M_PI * 3.0 * t), 0.4 * std::sin(2.0 * M_PI * 2.0 * t + 1.0),
+                      0.5 * std::sin(2.0 * M_PI * 2.5 * t));
+}
+
+}  // namespace
+
+TEST_F(StateEstimatorTest, StandingStillConvergesToRestAndTrueHeight) {
+  const double height = 0.3;
+  const Vec3 p(0.0, 0.0, height);
+  PerLeg<Vec3> feet;
+  for (int leg = 0; leg < kNumLegs; ++leg) feet[leg] = nominalFootWorld(leg, Quat::Identity());
+  const LowState s = translatingState(0.0, p, Vec3::Zero(), Quat::Identity(), feet);
+  const PerLeg<double> stance{{1.0, 1.0, 1.0, 1.0}};
+  for (const double h0 : {0.3, 0.27}) {
+    StateEstimator est(settings_, params_);
+    est.reset(s, h0);
+    EXPECT_NEAR(est.state().pos.z(), h0, 1e-12);
+    EXPECT_EQ(est.state().vel, Vec3::Zero());
+    for (int k = 0; k < 1000; ++k) est.update(s, stance, kDt);
+    const BodyState& b = est.state();
+    EXPECT_LT(b.vel.norm(), 1e-3) << "reset height " << h0;
+    EXPECT_NEAR(b.pos.z(), height, 5e-3) << "reset height " << h0;
+    EXPECT_LT(b.pos.head<2>().norm(), 1e-3);
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      EXPECT_NEAR(b.foot_pos_world[leg].z(), params_.foot_radius, 5e-3);
+      EXPECT_LT((b.foot_pos_world[leg] - b.pos - b.foot_pos_body[leg]).norm(), 1e-12);
+      EXPECT_LT(b.foot_vel_body[leg].norm(), 1e-9);
+    }
+    std::printf("reset %.2f: z = %.5f |v| = %.2e\n", h0, b.pos.z(), b.vel.norm());
+  }
+}
+
+TEST_F(StateEstimatorTest, TranslatingTrunkVelocityConverges) {
+  const Vec3 vel(0.3, 0.0, 0.0);
+  const PerLeg<double> stance{{1.0, 1.0, 1.0, 1.0}};
+  // Also yawed and pitched, where R versus R' mistakes would show.
+  for (const Quat& quat : {Quat::Identity(), quatFromRpy(0.05, 0.1, 0.6)}) {
+    const Vec3 p0(0.0, 0.0, 0.3);
+    PerLeg<Vec3> feet;
+    for (int leg = 0; leg < kNumLegs; ++leg) feet[leg] = p0 + nominalFootWorld(leg, quat) + Vec3(0.075, 0.0, -p0.z());
+    StateEstimator est(settings_, params_);
+    est.reset(translatingState(0.0, p0, vel, quat, feet), p0.z());
+    double t = 0.0;
+    for (int k = 1; k <= 500; ++k) {
+      t = k * kDt;
+      est.update(translatingState(t, p0, vel, quat, feet), stance, kDt);
+    }
+    const BodyState& b = est.state();
+    EXPECT_LT((b.vel - vel).norm(), 0.01);
+    EXPECT_LT((b.pos - (p0 + t * vel)).norm(), 0.01);
+    std::printf("translating: |v err| = %.2e m/s, |p err| = %.2e m\n", (b.vel - vel).norm(),
+                (b.pos - (p0 + t * vel)).norm());
+  }
+}
+
+TEST_F(StateEstimatorTest, OrientationReportedExactlyFromImu) {
+  const Quat quat = quatFromRpy(-0.1, 0.25, 0.8);
+  PerLeg<Vec3> feet;
+  const Vec3 p(0.0, 0.0, 0.3);
+  for (int leg = 0; leg < kNumLegs; ++leg) feet[leg] = p + nominalFootWorld(leg, Quat::Identity()) - Vec3(0, 0, 0.3);
+  LowState s = translatingState(0.0, p, Vec3::Zero(), quat, feet);
+  s.gyro = Vec3(0.3, -0.2, 0.5);
+  s.dq.setConstant(0.1);
+  StateEstimator est(settings_, params_);
+  est.reset(s, 0.3);
+  const BodyState& b = est.update(s, PerLeg<double>{{1.0, 1.0, 1.0, 1.0}}, kDt);
+  EXPECT_LT((b.R - quat.toRotationMatrix()).cwiseAbs().maxCoeff(), 1e-15);
+  EXPECT_LT(std::fabs(std::fabs(b.quat.dot(quat)) - 1.0), 1e-15);
+  EXPECT_NEAR(b.rpy.x(), -0.1, 1e-12);
+  EXPECT_NEAR(b.rpy.y(), 0.25, 1e-12);
+  EXPECT_NEAR(b.rpy.z(), 0.8, 1e-12);
+  EXPECT_LT((b.omega_body - s.gyro).norm(), 1e-15);
+  EXPECT_LT((b.omega_world - quat.toRotationMatrix() * s.gyro).norm(), 1e-15);
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const Vec3 q = LegKinematics::legJoints(s.q, leg);
+    EXPECT_LT((b.foot_pos_body[leg] - kin_.footPosition(leg, q)).norm(), 1e-15);
+    EXPECT_LT((b.foot_vel_body[leg] - kin_.footJacobian(leg, q) * LegKinematics::legJoints(s.dq, leg)).norm(), 1e-15);
+    EXPECT_LT((b.foot_pos_world[leg] - (b.pos + b.R * b.foot_pos_body[leg])).norm(), 1e-15);
+  }
+  // A non-unit quaternion is normalised.
+  LowState scaled = s;
+  scaled.imu_quat.coeffs() *= 2.0;
+  EXPECT_LT((est.update(scaled, PerLeg<double>{{1.0, 1.0, 1.0, 1.0}}, kDt).R - quat.toRotationMatrix()).norm(), 1e-14);
+}
+
+TEST_F(StateEstimatorTest, UntrustedSwingLegDoesNotDisturbVelocity) {
+  const Vec3 vel(0.3, 0.0, 0.0);
+  const Vec3 p0(0.0, 0.0, 0.3);
+  PerLeg<Vec3> feet;
+  for (int leg = 0; leg < kNumLegs; ++leg) feet[leg] = nominalFootWorld(leg, Quat::Identity()) + Vec3(0.075, 0.0, 0.0);
+  const auto sensed = [&](double t) {
+    LowState s = translatingState(t, p0, vel, Quat::Identity(), feet);
+    s.q.segment<3>(3 * FR) = swingJoints(params_.stand_pose, t);
+    s.dq.segment<3>(3 * FR) =
+        (swingJoints(params_.stand_pose, t + kDt) - swingJoints(params_.stand_pose, t - kDt)) / (2.0 * kDt);
+    return s;
+  };
+  const auto maxVelocityError = [&](double fr_trust) {
+    StateEstimator est(settings_, params_);
+    est.reset(sensed(0.0), p0.z());
+    double worst = 0.0;
+    for (int k = 1; k <= 500; ++k) {
+      est.update(sensed(k * kDt), PerLeg<double>{{fr_trust, 1.0, 1.0, 1.0}}, kDt);
+      if (k >= 400) worst = std::max(worst, (est.state().vel - vel).norm());
+    }
+    return worst;
+  };
+  const double untrusted = maxVelocityError(0.0);
+  const double trusted = maxVelocityError(1.0);
+  std::printf("swing FR: max |v err| over 0.4-0.5 s = %.2e (trust 0), %.2e (trust 1)\n", untrusted, trusted);
+  EXPECT_LT(untrusted, 0.02);
+  // The test would notice if the swing leg were believed.
+  EXPECT_GT(trusted, 0.02);
+}
+
+TEST_F(StateEstimatorTest, UpdateDoesNotAllocate) {
+  PerLeg<Vec3> feet;
+  for (int leg = 0; leg < kNumLegs; ++leg) feet[leg] = nominalFootWorld(leg, Quat::Identity());
+  const LowState s = translatingState(0.0, Vec3(0, 0, 0.3), Vec3::Zero(), Quat::Identity(), feet);
+  StateEstimator est(settings_, params_);
+  est.reset(s, 0.3);
+  const PerLeg<double> trust{{1.0, 0.0, 0.5, 1.0}};
+  g_malloc_count = 0;
+  g_count_mallocs = true;
+  for (int k = 0; k < 10; ++k) est.update(s, trust, kDt);
+  g_count_mallocs = false;
+  EXPECT_EQ(g_malloc_count, 0);
+}
+
+TEST_F(StateEstimatorTest, SettingsLoadRejectsBadValues) {
+  EXPECT_DOUBLE_EQ(settings_.sensor_noise_foot_vel, 0.1);
+  EXPECT_DOUBLE_EQ(settings_.swing_noise_scale, 100.0);
+  const YAML::Node node = yaml::child(yaml::loadFile(test::sourcePath("config/controller.yaml")), "", "estimator");
+  for (const std::string key : {"process_noise_pos", "sensor_noise_foot_height", "swing_noise_scale"}) {
+    for (const bool remove : {true, false}) {
+      YAML::Node n = YAML::Clone(node);
+      if (remove) {
+        n.remove(key);
+      } else {
+        n[key] = -1.0;
+      }
+      try {
+        EstimatorSettings::load(n, "estimator");
+        ADD_FAILURE() << "no ConfigError for " << key;
+      } catch (const ConfigError& e) {
+        EXPECT_NE(std::string(e.what()).find("estimator." + key), std::string::npos) << e.what();
+      }
+    }
+  }
+}

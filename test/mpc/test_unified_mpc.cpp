@@ -1,0 +1,340 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "adaptive_locomanip/common/YamlLoad.h"
+#include "adaptive_locomanip/mpc/UnifiedMpc.h"
+#include "adaptive_locomanip/qp/IpoptQpSolver.h"
+
+using namespace adaptive_locomanip;
+
+namespace {
+
+constexpr double kG = 9.81;
+constexpr double kHeight = 0.3;
+
+SrbModelParams a1Model() {
+  SrbModelParams m;
+  m.mass = 12.45;
+  m.inertia_body = Eigen::Vector3d(0.0168, 0.0565, 0.064).asDiagonal();
+  return m;
+}
+
+YAML::Node controllerYaml() { return yaml::loadFile("config/controller.yaml"); }
+
+MpcSettings mpcSettings(bool manipulation_states = true) {
+  MpcSettings s = MpcSettings::load(yaml::child(controllerYaml(), "", "mpc"), "mpc");
+  s.manipulation_states = manipulation_states;
+  return s;
+}
+
+IpoptQpSettings qpSettings() { return IpoptQpSettings::load(yaml::child(controllerYaml(), "", "qp"), "qp"); }
+
+// The solver is owned by the MPC; `raw` lets a test look at the full QP solution.
+UnifiedMpc makeMpc(const MpcSettings& s, IpoptQpSolver** raw = nullptr, const IpoptQpSettings& qp = qpSettings()) {
+  auto solver = std::make_unique<IpoptQpSolver>(qp);
+  if (raw) *raw = solver.get();
+  return UnifiedMpc(s, a1Model(), std::move(solver));
+}
+
+PerLeg<Vec3> symmetricFeet() {
+  return {Vec3(0.183, -0.13, -kHeight), Vec3(0.183, 0.13, -kHeight), Vec3(-0.183, -0.13, -kHeight),
+          Vec3(-0.183, 0.13, -kHeight)};
+}
+
+SrbState standingState() {
+  SrbState x = SrbState::Zero();
+  x[2] = kHeight;
+  x[12] = kG;
+  return x;
+}
+
+// x0 on a constant-velocity trajectory along x; x_des continues it.
+MpcInput constantVelocityInput(const MpcSettings& s, double vx, const PerLeg<bool>& stance) {
+  MpcInput in;
+  in.x0 = standingState();
+  in.x0[6] = vx;
+  for (int k = 0; k < s.horizon; ++k) {
+    SrbState x = in.x0;
+    x[0] += vx * (k + 1) * s.dt;
+    in.x_des.push_back(x);
+    in.contact.push_back(stance);
+  }
+  in.foot_rel_world = symmetricFeet();
+  return in;
+}
+
+// Trot with period = horizon: FR+RL stance in the first half, FL+RR in the second.
+std::vector<PerLeg<bool>> trotTable(int horizon) {
+  std::vector<PerLeg<bool>> table;
+  for (int k = 0; k < horizon; ++k) {
+    const bool first = k < horizon / 2;
+    table.push_back({first, !first, !first, first});
+  }
+  return table;
+}
+
+Vec3 sumForces(const MpcOutput& out) {
+  Vec3 s = Vec3::Zero();
+  for (const Vec3& f : out.force_world) s += f;
+  return s;
+}
+
+const PerLeg<bool> kAllStance = {true, true, true, true};
+
+}  // namespace
+
+TEST(MpcSettingsTest, LoadsAndRejects) {
+  const MpcSettings s = mpcSettings();
+  EXPECT_EQ(s.horizon, 10);
+  EXPECT_DOUBLE_EQ(s.dt, 0.04);
+  EXPECT_DOUBLE_EQ(s.Q[2], 50.0);
+  EXPECT_DOUBLE_EQ(s.Q[12], 0.0);
+  EXPECT_DOUBLE_EQ(s.R, 1e-5);
+  EXPECT_DOUBLE_EQ(s.mu, 0.4);
+  EXPECT_TRUE(s.manipulation_states);
+  const YAML::Node good = yaml::child(controllerYaml(), "", "mpc");
+  auto withValue = [&](const std::string& key, const std::string& value) {
+    YAML::Node n = YAML::Clone(good);
+    n[key] = YAML::Load(value);
+    return n;
+  };
+  EXPECT_THROW(MpcSettings::load(withValue("horizon", "0"), "mpc"), ConfigError);
+  EXPECT_THROW(MpcSettings::load(withValue("horizon", "51"), "mpc"), ConfigError);
+  EXPECT_THROW(MpcSettings::load(withValue("dt", "0.0"), "mpc"), ConfigError);
+  EXPECT_THROW(MpcSettings::load(withValue("R", "0.0"), "mpc"), ConfigError);
+  EXPECT_THROW(MpcSettings::load(withValue("mu", "0.0"), "mpc"), ConfigError);
+  EXPECT_THROW(MpcSettings::load(withValue("mu", "2.5"), "mpc"), ConfigError);
+  EXPECT_THROW(MpcSettings::load(withValue("fz_min", "-1.0"), "mpc"), ConfigError);
+  EXPECT_THROW(MpcSettings::load(withValue("fz_max", "5.0"), "mpc"), ConfigError);
+  EXPECT_THROW(MpcSettings::load(withValue("Q", "[1.0, 2.0]"), "mpc"), ConfigError);
+  EXPECT_THROW(MpcSettings::load(withValue("Q", "[1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, -1]"), "mpc"), ConfigError);
+  EXPECT_FALSE(MpcSettings::load(withValue("manipulation_states", "false"), "mpc").manipulation_states);
+}
+
+TEST(UnifiedMpcTest, StandingSupportsWeightEvenly) {
+  const MpcSettings s = mpcSettings();
+  UnifiedMpc mpc = makeMpc(s);
+  const MpcInput in = constantVelocityInput(s, 0.0, kAllStance);
+  const MpcOutput out = mpc.solve(in);
+  ASSERT_EQ(out.status, QpStatus::Success) << qpStatusName(out.status);
+  EXPECT_EQ(out.num_variables, 3 * kNumLegs * s.horizon);
+  const Vec3 total = sumForces(out);
+  const double mg = a1Model().mass * kG;
+  EXPECT_NEAR(total.z(), mg, 0.02 * mg);
+  EXPECT_NEAR(total.x(), 0.0, 0.5);
+  EXPECT_NEAR(total.y(), 0.0, 0.5);
+  for (int leg = 0; leg < kNumLegs; ++leg) EXPECT_NEAR(out.force_world[leg].z(), mg / 4, 0.05 * mg / 4) << leg;
+}
+
+TEST(UnifiedMpcTest, TrotRespectsContactBoundsAndFriction) {
+  const MpcSettings s = mpcSettings();
+  IpoptQpSolver* solver = nullptr;
+  UnifiedMpc mpc = makeMpc(s, &solver);
+  MpcInput in = constantVelocityInput(s, 0.4, kAllStance);
+  in.contact = trotTable(s.horizon);
+  in.x0[6] = 0.2;  // behind the desired velocity: the MPC must push forward
+  in.x0[3] = 0.05;
+  const MpcOutput out = mpc.solve(in);
+  ASSERT_EQ(out.status, QpStatus::Success) << qpStatusName(out.status);
+  EXPECT_EQ(out.num_variables, 3 * 2 * s.horizon);
+  EXPECT_TRUE(out.force_world[FL].isZero(0.0));
+  EXPECT_TRUE(out.force_world[RR].isZero(0.0));
+  EXPECT_GT(sumForces(out).x(), 0.0);
+  const double tol = 1e-6;
+  const VecX& u = solver->solution();
+  ASSERT_EQ(u.size(), out.num_variables);
+  for (int k = 0; k < s.horizon; ++k) {
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      const int col = mpc.variableIndex(k, leg);
+      ASSERT_EQ(col >= 0, in.contact[k][leg]);
+      if (col < 0) continue;
+      const Vec3 f = u.segment<3>(col);
+      EXPECT_GE(f.z(), s.fz_min - tol);
+      EXPECT_LE(f.z(), s.fz_max + tol);
+      EXPECT_LE(std::abs(f.x()), s.mu * f.z() + tol);
+      EXPECT_LE(std::abs(f.y()), s.mu * f.z() + tol);
+    }
+  }
+  for (int leg : {FR, RL}) EXPECT_EQ(out.force_world[leg], Vec3(u.segment<3>(mpc.variableIndex(0, leg))));
+}
+
+TEST(UnifiedMpcTest, UnifiedWithZeroForceEqualsBaseline) {
+  const MpcSettings s16 = mpcSettings(true);
+  const MpcSettings s13 = mpcSettings(false);
+  UnifiedMpc mpc16 = makeMpc(s16);
+  UnifiedMpc mpc13 = makeMpc(s13);
+  EXPECT_EQ(mpc16.numStates(), 16);
+  EXPECT_EQ(mpc13.numStates(), 13);
+  MpcInput in = constantVelocityInput(s16, 0.3, kAllStance);
+  in.contact = trotTable(s16.horizon);
+  in.x0[0] = -0.02;
+  in.x0[4] = 0.03;
+  in.x0[11] = 0.1;
+  const MpcOutput a = mpc16.solve(in);
+  const MpcOutput b = mpc13.solve(in);
+  ASSERT_EQ(a.status, QpStatus::Success);
+  ASSERT_EQ(b.status, QpStatus::Success);
+  double scale = 0.0;
+  for (int leg = 0; leg < kNumLegs; ++leg) scale = std::max(scale, b.force_world[leg].norm());
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    EXPECT_LE((a.force_world[leg] - b.force_world[leg]).norm(), 1e-6 * scale) << leg;
+  }
+}
+
+TEST(UnifiedMpcTest, SteadyPushingCompensatesManipulationForce) {
+  // Four-leg stance: the pitch moment of the feet's fx is balanced by shifting fz to the rear legs,
+  // so holding the trajectory needs exactly sum(fx) = F_b.
+  const MpcSettings s = mpcSettings();
+  const double mg = a1Model().mass * kG;
+  UnifiedMpc mpc = makeMpc(s);
+  MpcInput in = constantVelocityInput(s, 0.3, kAllStance);
+  in.F_b = Vec3(30, 0, 0);
+  const MpcOutput push = mpc.solve(in);
+  ASSERT_EQ(push.status, QpStatus::Success);
+  EXPECT_NEAR(sumForces(push).x(), 30.0, 3.0);
+  EXPECT_NEAR(sumForces(push).z(), mg, 0.02 * mg);
+  EXPECT_GT(push.force_world[RR].z() + push.force_world[RL].z(), push.force_world[FR].z() + push.force_world[FL].z());
+  in.F_b.setZero();
+  const MpcOutput free = mpc.solve(in);
+  ASSERT_EQ(free.status, QpStatus::Success);
+  EXPECT_NEAR(sumForces(free).x(), 0.0, 0.5);
+
+  // Trot: one diagonal pair cannot balance that pitch moment without a roll moment, so the
+  // compensation is partial, but the MPC still pushes clearly harder than without F_b.
+  UnifiedMpc trot = makeMpc(s);
+  in.contact = trotTable(s.horizon);
+  in.F_b = Vec3(30, 0, 0);
+  const MpcOutput trot_push = trot.solve(in);
+  in.F_b.setZero();
+  const MpcOutput trot_free = trot.solve(in);
+  ASSERT_EQ(trot_push.status, QpStatus::Success);
+  ASSERT_EQ(trot_free.status, QpStatus::Success);
+  EXPECT_NEAR(sumForces(trot_free).x(), 0.0, 1.0);
+  EXPECT_GT(sumForces(trot_push).x() - sumForces(trot_free).x(), 0.5 * 30.0);
+}
+
+TEST(UnifiedMpcTest, FailuresReturnZeroForces) {
+  const MpcSettings s = mpcSettings();
+  {
+    UnifiedMpc mpc = makeMpc(s);
+    MpcInput in = constantVelocityInput(s, 0.0, kAllStance);
+    in.x0[7] = std::numeric_limits<double>::quiet_NaN();
+    const MpcOutput out = mpc.solve(in);
+    EXPECT_NE(out.status, QpStatus::Success);
+    for (const Vec3& f : out.force_world) EXPECT_TRUE(f.isZero(0.0));
+  }
+  {
+    // Bounds that cannot be met (fz_min above fz_max; load() would refuse these settings).
+    MpcSettings bad = s;
+    bad.fz_min = 300.0;
+    UnifiedMpc mpc = makeMpc(bad);
+    const MpcOutput out = mpc.solve(constantVelocityInput(s, 0.0, kAllStance));
+    EXPECT_NE(out.status, QpStatus::Success);
+    for (const Vec3& f : out.force_world) EXPECT_TRUE(f.isZero(0.0));
+  }
+  {
+    // The solver gives up: the failing status is passed on, forces are zero.
+    IpoptQpSettings qp = qpSettings();
+    qp.max_iter = 1;
+    UnifiedMpc mpc = makeMpc(s, nullptr, qp);
+    const MpcOutput out = mpc.solve(constantVelocityInput(s, 0.3, kAllStance));
+    EXPECT_EQ(out.status, QpStatus::MaxIterations);
+    for (const Vec3& f : out.force_world) EXPECT_TRUE(f.isZero(0.0));
+  }
+  {
+    // A contact table of the wrong length.
+    UnifiedMpc mpc = makeMpc(s);
+    MpcInput in = constantVelocityInput(s, 0.0, kAllStance);
+    in.contact.pop_back();
+    EXPECT_EQ(mpc.solve(in).status, QpStatus::InvalidInput);
+  }
+}
+
+TEST(UnifiedMpcTest, NoStanceLegs) {
+  const MpcSettings s = mpcSettings();
+  UnifiedMpc mpc = makeMpc(s);
+  const PerLeg<bool> none = {false, false, false, false};
+  MpcInput in = constantVelocityInput(s, 0.0, none);
+  MpcOutput out = mpc.solve(in);
+  EXPECT_EQ(out.status, QpStatus::Success);
+  EXPECT_EQ(out.num_variables, 0);
+  for (const Vec3& f : out.force_world) EXPECT_TRUE(f.isZero(0.0));
+  // Flight at step 0 only: the later stance steps are still optimised, step 0 forces stay zero.
+  in.contact.assign(s.horizon, kAllStance);
+  in.contact[0] = none;
+  out = mpc.solve(in);
+  EXPECT_EQ(out.status, QpStatus::Success);
+  EXPECT_EQ(out.num_variables, 3 * kNumLegs * (s.horizon - 1));
+  for (const Vec3& f : out.force_world) EXPECT_TRUE(f.isZero(0.0));
+}
+
+TEST(UnifiedMpcTest, CondensedPredictionMatchesStepwiseRollout) {
+  for (bool manipulation : {true, false}) {
+    const MpcSettings s = mpcSettings(manipulation);
+    UnifiedMpc mpc = makeMpc(s);
+    MpcInput in = constantVelocityInput(s, 0.3, kAllStance);
+    in.contact = trotTable(s.horizon);
+    in.contact[3] = kAllStance;
+    in.x0[5] = 0.6;  // yaw
+    in.x0[9] = 0.2;
+    in.F_b = Vec3(20, -5, 3);
+    ASSERT_EQ(mpc.solve(in).status, QpStatus::Success);
+    const int nx = mpc.numStates();
+    const int nvar = static_cast<int>(mpc.lastProblem().g.size());
+    ASSERT_EQ(mpc.condensedA().rows(), nx * s.horizon);
+    ASSERT_EQ(mpc.condensedB().cols(), nvar);
+
+    // Independent (Ad, Bd) and a step-by-step rollout with arbitrary stance forces.
+    MatX A, B, Ad, Bd;
+    srbContinuousDynamics(a1Model(), in.x0[5], in.foot_rel_world, nx, &A, &B);
+    zohDiscretize(A, B, s.dt, &Ad, &Bd);
+    VecX x = VecX::Zero(nx);
+    x.head(kSrbStates) = in.x0;
+    if (manipulation) x.tail(3) = in.F_b / a1Model().mass;
+    const VecX x0 = x;
+    VecX U(nvar);
+    for (int i = 0; i < nvar; ++i) U[i] = std::sin(1.0 + 0.7 * i) * 20.0;
+    VecX rollout(nx * s.horizon);
+    for (int k = 0; k < s.horizon; ++k) {
+      VecX u = VecX::Zero(12);
+      for (int leg = 0; leg < kNumLegs; ++leg) {
+        const int col = mpc.variableIndex(k, leg);
+        if (col >= 0) u.segment<3>(3 * leg) = U.segment<3>(col);
+      }
+      x = Ad * x + Bd * u;
+      rollout.segment(k * nx, nx) = x;
+    }
+    const VecX condensed = mpc.condensedA() * x0 + mpc.condensedB() * U;
+    EXPECT_LT((condensed - rollout).norm(), 1e-9 * (1.0 + rollout.norm())) << "nx " << nx;
+
+    // H and g of the QP from their definitions.
+    VecX L = VecX::Zero(nx * s.horizon);
+    VecX x_des = VecX::Zero(nx * s.horizon);
+    for (int k = 0; k < s.horizon; ++k) {
+      L.segment(k * nx, kSrbStates) = s.Q;
+      x_des.segment(k * nx, kSrbStates) = in.x_des[k];
+    }
+    const MatX& Bqp = mpc.condensedB();
+    const MatX H = 2.0 * (Bqp.transpose() * L.asDiagonal() * Bqp + s.R * MatX::Identity(nvar, nvar));
+    const VecX g = 2.0 * Bqp.transpose() * L.asDiagonal() * (mpc.condensedA() * x0 - x_des);
+    EXPECT_LT((mpc.lastProblem().H - H).norm(), 1e-9 * H.norm());
+    EXPECT_LT((mpc.lastProblem().g - g).norm(), 1e-9 * g.norm());
+  }
+}
+
+TEST(UnifiedMpcTest, RepeatedSolveWithWarmStartIsConsistent) {
+  const MpcSettings s = mpcSettings();
+  UnifiedMpc mpc = makeMpc(s);
+  MpcInput in = constantVelocityInput(s, 0.3, kAllStance);
+  in.contact = trotTable(s.horizon);
+  in.x0[6] = 0.25;
+  const MpcOutput first = mpc.solve(in);
+  const MpcOutput second = mpc.solve(in);  // warm-started from the (shifted) first solution
+  ASSERT_EQ(first.status, QpStatus::Success);
+  ASSERT_EQ(second.status, QpStatus::Success);
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    EXPECT_LT((first.force_world[leg] - second.force_world[leg]).norm(), 1e-3 * (1 + first.force_world[leg].norm()));
+  }
+}
