@@ -5,6 +5,7 @@ control:
   mpc_period: 0.03          # s of sim time between MPC solves
   body_height: 0.3          # m, desired trunk height (paper Sec. II)
   startup_time: 0.5         # s standing in place (four-leg stance) before the gait starts
+  max_position_error: 0.05  # m; the MPC reference starts at most this far from the robot (Cheetah-Software)
   max_accel: 1.0            # m/s^2, the desired velocity approaches the command at most this fast
   max_yaw_accel: 2.0        # rad/s^2
 
@@ -28,7 +29,7 @@ mpc:
   horizon: 10
   dt: 0.04                  # s per horizon step (10 x 0.04 s, DRCL)
   # Q in the paper's state order: p (x y z), Theta (roll pitch yaw), p_dot, omega, |g|
-  Q: [20.0, 20.0, 50.0,  30.0, 30.0, 10.0,  2.0, 2.0, 2.0,  1.0, 1.0, 1.0,  0.0]
+  Q: [20.0, 20.0, 50.0,  30.0, 30.0, 50.0,  2.0, 2.0, 2.0,  1.0, 1.0, 2.0,  0.0]
   R: 1.0e-5
   mu: 0.4                   # friction coefficient assumed by the MPC (Cheetah)
   fz_min: 5.0               # N
@@ -48,6 +49,7 @@ estimator:
   sensor_noise_foot_vel: 0.1
   sensor_noise_foot_height: 0.001
   swing_noise_scale: 100.0
+  contact_force_threshold: 20.0  # N; a scheduled stance foot is trusted in proportion to its force up to this
 
 adaptive:                   # paper Sec. IV: lambda = 2, K_D = 200, Gamma_m = Gamma_f = 10, estimates from 0
   enabled: true             # false = the conventional MPC baseline (F_b = 0, 13 states)
@@ -55,7 +57,7 @@ adaptive:                   # paper Sec. IV: lambda = 2, K_D = 200, Gamma_m = Ga
   K_D: 200.0
   Gamma_m: 10.0
   Gamma_f: 10.0
-  active_axes: [1.0, 0.0, 0.0]   # heading-frame axes that adapt (the paper's 1-D pushing along x)
+  active_axes: [1.0, 1.0, 0.0]   # heading-frame axes that adapt: x along the push (the paper), y lateral
   mass_hat_max: 50.0        # kg, projection bound on m_hat
   theta_hat_max: 300.0      # N, projection bound on each theta_hat
   force_max: 150.0          # N, bound on each component of F_b handed to the MPC

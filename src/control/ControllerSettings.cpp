@@ -10,6 +10,7 @@ ControllerSettings ControllerSettings::load(const YAML::Node& root, const std::s
   s.dt = yaml::getDouble(control, "control", "dt", 1e-4, 0.01);
   s.mpc_period = yaml::getDouble(control, "control", "mpc_period", s.dt, 1.0);
   s.startup_time = yaml::getDouble(control, "control", "startup_time", 0.0, 10.0);
+  s.max_position_error = yaml::getDouble(control, "control", "max_position_error", 0.0, 10.0);
   s.trajectory.body_height = yaml::getDouble(control, "control", "body_height", 0.1, 0.5);
   s.trajectory.max_accel = yaml::getDouble(control, "control", "max_accel", 1e-3, 20.0);
   s.trajectory.max_yaw_accel = yaml::getDouble(control, "control", "max_yaw_accel", 1e-3, 50.0);
@@ -30,6 +31,8 @@ ControllerSettings ControllerSettings::load(const YAML::Node& root, const std::s
   s.mpc = MpcSettings::load(yaml::child(root, "", "mpc"), "mpc");
   s.qp = IpoptQpSettings::load(yaml::child(root, "", "qp"), "qp");
   s.estimator = EstimatorSettings::load(yaml::child(root, "", "estimator"), "estimator");
+  s.contact_force_threshold =
+      yaml::getDouble(yaml::child(root, "", "estimator"), "estimator", "contact_force_threshold", 1e-3, 1e3);
 
   const YAML::Node adaptive = yaml::child(root, "", "adaptive");
   s.adaptive_enabled = yaml::getBool(adaptive, "adaptive", "enabled");

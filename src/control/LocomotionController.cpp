@@ -1,5 +1,6 @@
 #include "adaptive_locomanip/control/LocomotionController.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -72,7 +73,12 @@ bool LocomotionController::scheduledContact(int leg, double t) const {
   return gait_.contactAt(leg, t - settings_.startup_time);
 }
 
-double LocomotionController::contactTrust(int leg) const { return contact_[leg] ? 1.0 : 0.0; }
+// A scheduled stance foot is trusted by the estimator once its contact force says it is on the ground
+// (a late touchdown or an early lift-off would otherwise corrupt the leg odometry).
+double LocomotionController::contactTrust(int leg, const LowState& state) const {
+  if (!contact_[leg]) return 0.0;
+  return std::clamp(state.foot_force[leg] / settings_.contact_force_threshold, 0.0, 1.0);
+}
 
 LowCmd LocomotionController::update(const LowState& state, const BodyState* external_state) {
   t_ = tick_ * settings_.dt;
@@ -91,7 +97,7 @@ LowCmd LocomotionController::update(const LowState& state, const BodyState* exte
   }
 
   PerLeg<double> trust;
-  for (int leg = 0; leg < kNumLegs; ++leg) trust[leg] = contactTrust(leg);
+  for (int leg = 0; leg < kNumLegs; ++leg) trust[leg] = contactTrust(leg, state);
   estimator_.update(state, trust, settings_.dt);
   if (external_state) {
     external_body_ = *external_state;
@@ -148,9 +154,19 @@ void LocomotionController::solveMpc() {
   SrbState& x0 = mpc_input_.x0;
   const double yaw = desired_.yaw() + wrapAngle(body.rpy.z() - desired_.yaw());
   x0 << body.pos, body.rpy.x(), body.rpy.y(), yaw, body.vel, body.omega_world, params_.gravity;
-  const double pitch_ground = 0.0 * terrain_.bodyPitch(desired_.yaw());
+  const double pitch_ground = terrain_.bodyPitch(desired_.yaw());
+  // As in Cheetah-Software's convex MPC, the MPC's reference starts at most max_position_error from
+  // the robot (per horizontal axis): the locomotion MPC tracks velocity and recovers position gently.
+  // The adaptive layer (F_b) tracks the unclamped desired trajectory.
+  const Vec3 p_des = desired_.position();
+  Vec3 shift = Vec3::Zero();
+  for (int i = 0; i < 2; ++i) {
+    const double err = p_des[i] - body.pos[i];
+    shift[i] = std::clamp(err, -settings_.max_position_error, settings_.max_position_error) - err;
+  }
   for (int k = 0; k < ms.horizon; ++k) {
     SrbState xd = desired_.reference(k + 1, ms.dt, 0.0, pitch_ground, params_.gravity);
+    xd.head<3>() += shift;
     xd[2] = terrain_.heightAt(xd[0], xd[1]) + settings_.trajectory.body_height;
     mpc_input_.x_des[k] = xd;
     for (int leg = 0; leg < kNumLegs; ++leg) mpc_input_.contact[k][leg] = scheduledContact(leg, t_ + k * ms.dt);

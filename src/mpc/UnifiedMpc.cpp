@@ -73,7 +73,17 @@ int UnifiedMpc::variableIndex(int step, int leg) const {
   return var_index_[step][leg];
 }
 
+void UnifiedMpc::horizonForces(const VecX& u, std::vector<PerLeg<Vec3>>* forces) const {
+  for (std::size_t k = 0; k < var_index_.size(); ++k) {
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      const int col = var_index_[k][leg];
+      (*forces)[k][leg] = col >= 0 ? Vec3(u.segment<3>(col)) : Vec3::Zero();
+    }
+  }
+}
+
 MpcOutput UnifiedMpc::solve(const MpcInput& in) {
+  last_input_ = in;
   MpcOutput out;
   for (Vec3& f : out.force_world) f.setZero();
   const int h = settings_.horizon;

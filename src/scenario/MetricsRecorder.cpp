@@ -37,6 +37,8 @@ std::string Metrics::toJson() const {
   os << "  \"vx_mean\": " << num(vx_mean) << ",\n";
   os << "  \"pos_err_rmse\": " << num(pos_err_rmse) << ",\n";
   os << "  \"est_vx_rmse\": " << num(est_vx_rmse) << ",\n";
+  os << "  \"lateral_vel_rmse\": " << num(lateral_vel_rmse) << ",\n";
+  os << "  \"yaw_rate_rmse\": " << num(yaw_rate_rmse) << ",\n";
   os << "  \"object_displacement_m\": " << (has_object ? num(object_displacement_m) : "0") << ",\n";
   os << "  \"mass_hat_final\": " << num(mass_hat_final) << ",\n";
   os << "  \"theta_hat_final\": [";
@@ -61,9 +63,32 @@ MetricsRecorder::MetricsRecorder(const TerrainSpec& terrain, double window_start
       dt_(dt),
       window_len_(static_cast<std::size_t>(std::lround(kMovingMeanWindow / dt))) {}
 
-Vec3 MetricsRecorder::forwardDirection(double yaw, double x, double y) const {
-  const double rise = std::tan(terrain_.slopeAngleAt(x, y));  // the slope rises along +x
-  return Vec3(std::cos(yaw), std::sin(yaw), rise * std::cos(yaw)).normalized();
+Vec3 MetricsRecorder::forwardDirection(double yaw, const VelocityCommand& cmd, double x, double y,
+                                       double* speed) const {
+  Vec3 d_heading;
+  if (cmd.vy == 0.0) {
+    d_heading = Vec3::UnitX();
+    *speed = cmd.vx;
+  } else if (cmd.vx == 0.0) {
+    d_heading = Vec3::UnitY();
+    *speed = cmd.vy;
+  } else {
+    d_heading = Vec3(cmd.vx, cmd.vy, 0.0).normalized();
+    *speed = std::hypot(cmd.vx, cmd.vy);
+  }
+  Vec3 d = Eigen::AngleAxisd(yaw, Vec3::UnitZ()) * d_heading;
+  d.z() = std::tan(terrain_.slopeAngleAt(x, y)) * d.x();  // the slope rises along +x
+  return d.normalized();
+}
+
+double MetricsRecorder::MovingMean::add(double v, std::size_t len) {
+  values.push_back(v);
+  sum += v;
+  if (values.size() > len) {
+    sum -= values.front();
+    values.pop_front();
+  }
+  return sum / values.size();
 }
 
 bool MetricsRecorder::isFallen(const GroundTruth& truth) const {
@@ -78,15 +103,13 @@ bool MetricsRecorder::isFallen(const GroundTruth& truth) const {
 }
 
 void MetricsRecorder::record(const MetricsSample& s) {
-  const Vec3 d = forwardDirection(s.desired_yaw, s.truth.pos.x(), s.truth.pos.y());
-  const double v_fwd = s.truth.vel.dot(d);
-  fwd_window_.push_back(v_fwd);
-  fwd_sum_ += v_fwd;
-  if (fwd_window_.size() > window_len_) {
-    fwd_sum_ -= fwd_window_.front();
-    fwd_window_.pop_front();
-  }
-  fwd_mean_ = fwd_sum_ / fwd_window_.size();
+  double v_cmd = 0.0;
+  const Vec3 d = forwardDirection(s.desired_yaw, s.command, s.truth.pos.x(), s.truth.pos.y(), &v_cmd);
+  const Vec3 across = Vec3::UnitZ().cross(d).normalized();
+  fwd_mean_ = fwd_.add(s.truth.vel.dot(d), window_len_);
+  const double lat_mean = lat_.add(s.truth.vel.dot(across), window_len_);
+  const double yaw_rate = (s.truth.quat.toRotationMatrix() * s.truth.omega_body).z();
+  const double yaw_rate_mean = yaw_rate_.add(yaw_rate, window_len_);
 
   if (!fell_ && isFallen(s.truth)) {
     fell_ = true;
@@ -103,13 +126,14 @@ void MetricsRecorder::record(const MetricsSample& s) {
 
   if (s.t + 1e-9 < window_start_ || s.t > window_end_ + 1e-9) return;
   const double cos_a = std::cos(terrain_.slopeAngleAt(s.truth.pos.x(), s.truth.pos.y()));
-  const Vec3 heading(std::cos(s.desired_yaw), std::sin(s.desired_yaw), 0.0);
-  const double pos_err = (s.truth.pos - s.desired_pos).head<2>().dot(heading.head<2>()) / cos_a;
+  const double pos_err = (s.truth.pos - s.desired_pos).head<2>().dot(d.head<2>().normalized()) / cos_a;
   const double est_err = (s.estimate.vel - s.truth.vel).dot(d);
   n_ += 1;
-  sum_v_err2_ += (fwd_mean_ - s.commanded_vx) * (fwd_mean_ - s.commanded_vx);
+  sum_v_err2_ += (fwd_mean_ - v_cmd) * (fwd_mean_ - v_cmd);
   sum_v_ += fwd_mean_;
-  sum_v_des_ += s.commanded_vx;
+  sum_v_des_ += v_cmd;
+  sum_lat2_ += lat_mean * lat_mean;
+  sum_yaw_rate_err2_ += (yaw_rate_mean - s.command.yaw_rate) * (yaw_rate_mean - s.command.yaw_rate);
   sum_pos_err2_ += pos_err * pos_err;
   sum_est_err2_ += est_err * est_err;
 }
@@ -126,6 +150,8 @@ void MetricsRecorder::finish(Metrics* m) const {
     m->vx_des = sum_v_des_ / n_;
     m->pos_err_rmse = std::sqrt(sum_pos_err2_ / n_);
     m->est_vx_rmse = std::sqrt(sum_est_err2_ / n_);
+    m->lateral_vel_rmse = std::sqrt(sum_lat2_ / n_);
+    m->yaw_rate_rmse = std::sqrt(sum_yaw_rate_err2_ / n_);
   } else {
     m->vx_rmse = m->vx_mean = m->pos_err_rmse = m->est_vx_rmse = std::nan("");
   }

@@ -138,7 +138,7 @@ Metrics ScenarioRunner::run(const Scenario& scenario, const RunOptions& options)
       if (use_truth) truth_state = bodyStateFromTruth(sim.groundTruth(), low, kinematics);
       const LowCmd cmd = controller.update(low, use_truth ? &truth_state : nullptr);
       if (options.on_mpc_problem && controller.mpcStats().solves != solves_before) {
-        options.on_mpc_problem(controller.mpc().lastProblem());
+        options.on_mpc_problem(controller.mpc());
       }
       sim.write(cmd);
       sim.step();
@@ -149,7 +149,7 @@ Metrics ScenarioRunner::run(const Scenario& scenario, const RunOptions& options)
       sample.estimate = controller.estimate();
       sample.desired_pos = controller.desired().position();
       sample.desired_yaw = controller.desired().yaw();
-      sample.commanded_vx = current.vx;
+      sample.command = current;
       recorder.record(sample);
 
       if (log.is_open() && tick % options.log_every == 0) {

@@ -269,6 +269,8 @@ struct MujocoSim::Impl {
     d = mj_makeData(m);
     if (!d) throw std::runtime_error("MujocoSim: mj_makeData failed for " + mjcfPath);
     m->opt.timestep = settings.timestep;  // settings win over any <option timestep> in the robot file
+    if (settings.elliptic_cones) m->opt.cone = mjCONE_ELLIPTIC;
+    m->opt.impratio = settings.impratio;
   }
 
   void findParts(const std::string& mjcfPath) {

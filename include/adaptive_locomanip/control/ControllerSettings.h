@@ -35,6 +35,7 @@ struct ControllerSettings {
   double dt = 0.001;
   double mpc_period = 0.03;
   double startup_time = 0.5;
+  double max_position_error = 0.05;  // m, clamp of the MPC reference's start around the robot
   TrajectorySettings trajectory;
   GaitSettings gait;
   SwingSettings swing;
@@ -43,6 +44,7 @@ struct ControllerSettings {
   MpcSettings mpc;
   IpoptQpSettings qp;
   EstimatorSettings estimator;
+  double contact_force_threshold = 20.0;  // N of foot force for full estimator trust in a stance foot
   bool adaptive_enabled = true;
   AdaptiveSettings adaptive;
   SafetySettings safety;

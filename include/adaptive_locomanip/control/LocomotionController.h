@@ -60,7 +60,7 @@ class LocomotionController {
 
  private:
   bool scheduledContact(int leg, double t) const;
-  double contactTrust(int leg) const;
+  double contactTrust(int leg, const LowState& state) const;
   void updateAdaptive();
   void solveMpc();
   Vec3 foothold(int leg) const;

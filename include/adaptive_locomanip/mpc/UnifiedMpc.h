@@ -52,8 +52,12 @@ class UnifiedMpc {
   MpcOutput solve(const MpcInput& input);
   const MpcSettings& settings() const { return settings_; }
   int numStates() const { return settings_.manipulation_states ? kUnifiedStates : kSrbStates; }
-  // The QP of the last solve() (for the benchmark's recorded problems).
+  // The input and the QP of the last solve() (for the benchmark's recorded problems).
+  const MpcInput& lastInput() const { return last_input_; }
   const QpProblem& lastProblem() const { return problem_; }
+  // The ground reaction forces per horizon step (world frame, 0 in swing) that a solution u of
+  // lastProblem() stands for; forces must have horizon entries.
+  void horizonForces(const VecX& u, std::vector<PerLeg<Vec3>>* forces) const;
   // The condensed prediction of the last solve(): X = [x_1; ...; x_h] = Aqp [x0; F_b/m] + Bqp U, where U
   // stacks only the stance forces, step-major, legs in order, (fx, fy, fz) each (the QP's variables).
   const MatX& condensedA() const { return Aqp_; }
@@ -69,6 +73,7 @@ class UnifiedMpc {
   SrbModelParams model_;
   std::unique_ptr<QpSolver> solver_;
   QpProblem problem_;
+  MpcInput last_input_;
   VecX warm_start_;
   // Preallocated work matrices.
   MatX A_, B_, Ad_, Bd_, Aqp_, Bqp_;

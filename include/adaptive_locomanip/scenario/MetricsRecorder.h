@@ -18,6 +18,8 @@ struct Metrics {
   double fell_time = -1.0;
   double sim_time_s = 0.0, wall_time_s = 0.0, realtime_factor = 0.0;
   double vx_des = 0.0, vx_rmse = 0.0, vx_mean = 0.0, pos_err_rmse = 0.0, est_vx_rmse = 0.0;
+  double lateral_vel_rmse = 0.0;  // velocity across the commanded direction (moving mean), m/s
+  double yaw_rate_rmse = 0.0;     // yaw rate (0.5 s moving mean) against the command, rad/s
   double window_start = 0.0, window_end = 0.0;
   double object_displacement_m = 0.0;
   bool has_object = false;
@@ -37,7 +39,7 @@ struct MetricsSample {
   BodyState estimate;
   Vec3 desired_pos = Vec3::Zero();  // world, z = trunk height target above flat ground (unused)
   double desired_yaw = 0.0;
-  double commanded_vx = 0.0;        // the user's command, heading frame
+  VelocityCommand command;          // the user's command, heading frame
 };
 
 class MetricsRecorder {
@@ -48,19 +50,26 @@ class MetricsRecorder {
   void finish(Metrics* m) const;
   double forwardVelocityMean() const { return fwd_mean_; }
 
-  // Along-ground unit vector of the heading `yaw` at (x, y).
-  Vec3 forwardDirection(double yaw, double x, double y) const;
+  // Along-ground unit vector of the commanded direction at (x, y): the heading-frame x axis when the
+  // command has no vy (so backwards walking keeps a negative speed), the y axis when it has no vx,
+  // else the direction of (vx, vy). *speed gets the commanded speed along it.
+  Vec3 forwardDirection(double yaw, const VelocityCommand& cmd, double x, double y, double* speed) const;
   // True when the trunk is below 0.15 m above the ground under it or tilted over 0.8 rad relative to it.
   bool isFallen(const GroundTruth& truth) const;
 
  private:
   TerrainSpec terrain_;
   double window_start_, window_end_, dt_;
-  std::deque<double> fwd_window_;
-  double fwd_sum_ = 0.0;
+  struct MovingMean {
+    std::deque<double> values;
+    double sum = 0.0;
+    double add(double v, std::size_t len);
+  };
+  MovingMean fwd_, lat_, yaw_rate_;
   double fwd_mean_ = 0.0;
   std::size_t window_len_;
   // Accumulators over the metrics window.
+  double sum_lat2_ = 0, sum_yaw_rate_err2_ = 0;
   double n_ = 0, sum_v_err2_ = 0, sum_v_ = 0, sum_v_des_ = 0, sum_pos_err2_ = 0, sum_est_err2_ = 0;
   bool fell_ = false;
   double fell_time_ = -1.0;

@@ -20,8 +20,9 @@ struct RunOptions {
   // "estimator" (always, for reported results) or "ground_truth": the controller is fed the simulator's
   // true body state, an experiment that separates estimator error from control error.
   std::string state_source = "estimator";
-  // Called once per MPC solve with the QP just solved (benchmark recording); may be empty.
-  std::function<void(const QpProblem&)> on_mpc_problem;
+  // Called once per MPC solve with the MPC just solved (its lastInput(), lastProblem(): benchmark
+  // recording); may be empty.
+  std::function<void(const UnifiedMpc&)> on_mpc_problem;
 };
 
 class ScenarioRunner {

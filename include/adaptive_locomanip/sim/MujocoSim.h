@@ -24,6 +24,10 @@ struct SimSettings {
   double timestep = 0.001;        // s, physics step (1 kHz)
   double torque_limit = 33.5;     // N m, applied to the motor PD law output
   double initial_height = 0.0;    // m above ground of the trunk at reset; 0 = from the standing pose
+  // Contact model (as MuJoCo Menagerie's A1): elliptic friction cones with a high impedance ratio, so
+  // that a foot or box below its friction limit stays put instead of creeping (soft-contact slip).
+  bool elliptic_cones = true;
+  double impratio = 100.0;
 };
 
 class MujocoSim : public RobotIo {
