@@ -22,7 +22,7 @@ swing:
   kd: [1.5, 1.5, 1.5]       # N m s/rad
 stance:
   kd: [0.5, 0.5, 0.5]       # N m s/rad, small joint damping under the feed-forward torques
-  damping_compensation: 0.8 # fraction of the joints' own viscous damping (a1.yaml) cancelled in stance:
+  damping_compensation: 0.9 # fraction of the joints' own viscous damping (a1.yaml) cancelled in stance:
                             # uncompensated, it resists walking like a ~20 N drag at 0.3 m/s
 
 mpc:
@@ -31,7 +31,7 @@ mpc:
   # Q in the paper's state order: p (x y z), Theta (roll pitch yaw), p_dot, omega, |g|
   Q: [20.0, 20.0, 50.0,  30.0, 30.0, 50.0,  2.0, 2.0, 2.0,  1.0, 1.0, 2.0,  0.0]
   R: 1.0e-5
-  mu: 0.4                   # friction coefficient assumed by the MPC (Cheetah)
+  mu: 0.5                   # friction coefficient assumed by the MPC (Cheetah 0.4, DRCL 0.2; 0.4 cannot push 7 kg)
   fz_min: 5.0               # N
   fz_max: 250.0             # N
 
@@ -43,10 +43,10 @@ qp:                         # Ipopt options of the production QP path
 
 estimator:
   process_noise_pos: 0.02
-  process_noise_vel: 0.02
+  process_noise_vel: 0.0002
   process_noise_foot: 0.002
   sensor_noise_foot_pos: 0.001
-  sensor_noise_foot_vel: 0.1
+  sensor_noise_foot_vel: 50.0      # m/s: leg odometry creeps while pushing (foot slip); lean on the IMU
   sensor_noise_foot_height: 0.001
   swing_noise_scale: 100.0
   contact_force_threshold: 20.0  # N; a scheduled stance foot is trusted in proportion to its force up to this
@@ -57,6 +57,7 @@ adaptive:                   # paper Sec. IV: lambda = 2, K_D = 200, Gamma_m = Ga
   K_D: 200.0
   Gamma_m: 10.0
   Gamma_f: 10.0
+  Y_f: 9.81                 # scalar regressor f_k = Y_f theta: g, so theta = mu_k m_b (+ m_b sin alpha), in kg
   active_axes: [1.0, 1.0, 0.0]   # heading-frame axes that adapt: x along the push (the paper), y lateral
   mass_hat_max: 50.0        # kg, projection bound on m_hat
   theta_hat_max: 300.0      # N, projection bound on each theta_hat

@@ -14,6 +14,7 @@ AdaptiveSettings AdaptiveSettings::load(const YAML::Node& node, const std::strin
   s.K_D = yaml::getDouble(node, prefix, "K_D", 0.0, yaml::kInf);
   s.Gamma_m = yaml::getDouble(node, prefix, "Gamma_m", 0.0, yaml::kInf);
   s.Gamma_f = yaml::getDouble(node, prefix, "Gamma_f", 0.0, yaml::kInf);
+  s.Y_f = yaml::getDouble(node, prefix, "Y_f", 1e-6, 1e3, 1.0);
   const auto axes = yaml::getVector(node, prefix, "active_axes", 3, 0.0, 1.0);
   for (int i = 0; i < 3; ++i) {
     if (axes[i] != 0.0 && axes[i] != 1.0) {
@@ -45,14 +46,14 @@ Vec3 AdaptiveForceEstimator::update(const Vec3& x, const Vec3& x_dot, const Vec3
   st.s = st.e_dot + settings_.lambda * st.e;
   st.Y_m = active.cwiseProduct(x_ddot_d - settings_.lambda * st.e_dot);
   // The law uses the current estimates; they are then advanced by one explicit-Euler step.
-  const Vec3 F = st.Y_m * st.m_hat + active.cwiseProduct(st.theta_hat) - settings_.K_D * st.s;
+  const Vec3 F = st.Y_m * st.m_hat + settings_.Y_f * active.cwiseProduct(st.theta_hat) - settings_.K_D * st.s;
   st.F_b = F.cwiseMax(-settings_.force_max).cwiseMin(settings_.force_max);
 
   // Projection onto a convex set containing the true parameters (a physical mass is non-negative and
   // below the bound, the constant force below its bound) never increases the distance to the true
   // value, so it keeps V non-increasing while bounding the estimates.
   st.m_hat = std::clamp(st.m_hat - dt * settings_.Gamma_m * st.Y_m.dot(st.s), 0.0, settings_.mass_hat_max);
-  st.theta_hat = (st.theta_hat - dt * settings_.Gamma_f * st.s)
+  st.theta_hat = (st.theta_hat - dt * settings_.Gamma_f * settings_.Y_f * st.s)
                      .cwiseMax(-settings_.theta_hat_max)
                      .cwiseMin(settings_.theta_hat_max);
   st.theta_hat = active.cwiseProduct(st.theta_hat);

@@ -37,6 +37,10 @@ Vec3 StateEstimator::calfAngularVelocity(const LowState& state, int leg) {
   return dq[0] * Vec3::UnitX() + (dq[1] + dq[2]) * y_axis;
 }
 
+Vec3 StateEstimator::footRollingVelocity(const LowState& state, int leg) const {
+  return (state_.R * (state.gyro + calfAngularVelocity(state, leg))).cross(Vec3(0.0, 0.0, params_.foot_radius));
+}
+
 EstimatorSettings EstimatorSettings::load(const YAML::Node& node, const std::string& prefix) {
   EstimatorSettings s;
   s.process_noise_pos = positive(node, prefix, "process_noise_pos");
@@ -109,6 +113,10 @@ const BodyState& StateEstimator::update(const LowState& state, const PerLeg<doub
   A.block<3, 3>(0, 3) = dt * Mat3::Identity();
   x_.head<3>() += dt * x_.segment<3>(3);
   x_.segment<3>(3) += dt * a_world;
+  // A stance foot's sphere rolls: its centre (the foot state) moves with omega_calf x (0, 0, radius).
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    x_.segment<3>(6 + 3 * leg) += dt * footRollingVelocity(state, leg);
+  }
   StateMat Q = StateMat::Zero();
   Q.diagonal().segment<3>(0).setConstant(dt * kCheetahProcessScale * settings_.process_noise_pos);
   Q.diagonal().segment<3>(3).setConstant(dt * params_.gravity * kCheetahProcessScale * settings_.process_noise_vel);
@@ -127,9 +135,7 @@ const BodyState& StateEstimator::update(const LowState& state, const PerLeg<doub
     // A stance foot is a sphere rolling without slip: its contact point is still, so its centre moves
     // with omega_calf x (0, 0, radius). Hence v = -R (omega x r + J dq) + omega_calf x (0, 0, radius).
     // Ignoring the rolling under-estimates walking speed by ~10 % (radius x calf rotation rate).
-    const Vec3 v_from_foot = -R * (state.gyro.cross(r_body) + v_rel_body) +
-                             (R * (state.gyro + calfAngularVelocity(state, leg))).cross(
-                                 Vec3(0.0, 0.0, params_.foot_radius));
+    const Vec3 v_from_foot = -R * (state.gyro.cross(r_body) + v_rel_body) + footRollingVelocity(state, leg);
     y.segment<3>(3 * leg) = -p_rel;
     y.segment<3>(3 * kNumLegs + 3 * leg) = trust * v_from_foot + (1.0 - trust) * x_.segment<3>(3);
     // Flat ground at z = 0: a stance foot's sphere centre sits one foot radius above it.

@@ -41,7 +41,7 @@ PlantResult runPlant(const AdaptiveSettings& settings, double m, double f_k, dou
   AdaptiveForceEstimator est(settings);
   PlantResult r;
   double x = 0.0, v = 0.0, V_prev = -1.0;
-  const Vec3 theta_true(f_k, 0.0, 0.0);  // valid while the plant moves forward
+  const Vec3 theta_true(f_k / settings.Y_f, 0.0, 0.0);  // f_k = Y_f theta, valid while the plant moves forward
   const int n = static_cast<int>(std::lround(duration / dt));
   for (int k = 0; k < n; ++k) {
     const double t = k * dt;
@@ -99,6 +99,20 @@ TEST(AdaptiveForceEstimator, TwoStepsMatchHandComputedLaw) {
   expectVecNear(est.state().theta_hat, Vec3(0.0, 0.08, -0.02), 1e-12);
 }
 
+TEST(AdaptiveForceEstimator, ScalarRegressorEntersForceAndUpdate) {
+  AdaptiveSettings settings = allAxes();
+  settings.Y_f = 2.0;
+  AdaptiveForceEstimator est(settings);
+  const Vec3 x(0.1, -0.2, 0.0), xd(0.5, 0.0, 0.1);
+  const Vec3 x_d(0.2, -0.1, 0.0), xd_d(0.3, 0.2, 0.0), xdd_d(1.0, 0.0, -0.5);
+  // Same inputs as above, s = (0, -0.4, 0.1): theta_hat = -dt Gamma_f Y_f s = (0, 0.08, -0.02).
+  est.update(x, xd, x_d, xd_d, xdd_d, 0.01);
+  expectVecNear(est.state().theta_hat, Vec3(0.0, 0.08, -0.02), 1e-12);
+  // Second step: F_b = 0.023 Y_m + Y_f theta_hat - 200 s = (0.0138, 80.1692, -20.0561).
+  const Vec3 F = est.update(x, xd, x_d, xd_d, xdd_d, 0.01);
+  expectVecNear(F, Vec3(0.0138, 80.1692, -20.0561), 1e-9);
+}
+
 TEST(AdaptiveForceEstimator, ZeroErrorAndZeroAccelerationDoNotUpdate) {
   AdaptiveForceEstimator est(allAxes());
   const Vec3 x(1.0, 2.0, 0.3), v(0.3, -0.1, 0.0);
@@ -152,8 +166,8 @@ TEST(AdaptiveForceEstimator, PaperGainsKeepLyapunovNonIncreasing) {
   EXPECT_GT(r.v_min_after_start, 0.0);
   EXPECT_LT(r.max_rel_increase, 1e-6);
   EXPECT_GE(r.m_hat_min, 0.0);
-  EXPECT_GT(r.theta_final, 0.0);
-  EXPECT_LT(r.theta_final, f_k);
+  // With the shipped regressor Y_f = g, theta = mu m: the friction force Y_f theta is learnt within 20 s.
+  EXPECT_NEAR(s.Y_f * r.theta_final, f_k, 0.01 * f_k);
   EXPECT_LT(r.V_last, r.V_first);
   std::printf("paper gains: s=%.3g e=%.3g theta=%.4f m_hat in [%.4f, %.4f] max dV/V=%.3g V %.4g -> %.4g\n",
               r.s_final, r.e_final, r.theta_final, r.m_hat_min, r.m_hat_max, r.max_rel_increase, r.V_first,
@@ -217,7 +231,8 @@ TEST(AdaptiveSettings, LoadsPaperValuesAndRejectsBadOnes) {
   EXPECT_DOUBLE_EQ(s.K_D, 200.0);
   EXPECT_DOUBLE_EQ(s.Gamma_m, 10.0);
   EXPECT_DOUBLE_EQ(s.Gamma_f, 10.0);
-  expectVecNear(s.active_axes, Vec3(1.0, 0.0, 0.0), 0.0);
+  expectVecNear(s.active_axes, Vec3(1.0, 1.0, 0.0), 0.0);
+  EXPECT_DOUBLE_EQ(s.Y_f, 9.81);
   EXPECT_DOUBLE_EQ(s.force_max, 150.0);
 
   const auto expectThrowsNaming = [](const std::string& key, const std::string& value, const std::string& field) {

@@ -210,9 +210,9 @@ TEST_F(StateEstimatorTest, UpdateDoesNotAllocate) {
 }
 
 TEST_F(StateEstimatorTest, SettingsLoadRejectsBadValues) {
-  EXPECT_DOUBLE_EQ(settings_.sensor_noise_foot_vel, 0.1);
-  EXPECT_DOUBLE_EQ(settings_.swing_noise_scale, 100.0);
   const YAML::Node node = yaml::child(yaml::loadFile(test::sourcePath("config/controller.yaml")), "", "estimator");
+  EXPECT_DOUBLE_EQ(settings_.sensor_noise_foot_vel, node["sensor_noise_foot_vel"].as<double>());
+  EXPECT_DOUBLE_EQ(settings_.swing_noise_scale, node["swing_noise_scale"].as<double>());
   for (const std::string key : {"process_noise_pos", "sensor_noise_foot_height", "swing_noise_scale"}) {
     for (const bool remove : {true, false}) {
       YAML::Node n = YAML::Clone(node);

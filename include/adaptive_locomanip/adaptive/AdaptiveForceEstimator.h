@@ -4,7 +4,9 @@
 //   F_b = Y_m m_hat + Y_f theta_hat - K_D s,
 //   m_hat_dot = -Gamma_m Y_m' s,  theta_hat_dot = -Gamma_f Y_f' s,
 // with the robot's own state standing in for the object's (they move together while pushing).
-// Y_f = I on the active axes: theta is a constant force per axis that absorbs friction and m g sin(alpha).
+// Y_f = y_f I on the active axes: f_k = y_f theta, a constant force per axis that absorbs friction and
+// m g sin(alpha). With y_f = g (the default in config/controller.yaml), theta = mu_k m_b + m_b sin(alpha)
+// is the load's "friction-equivalent mass" in kg (Coulomb friction and the slope term both scale with g).
 #include <string>
 
 #include <yaml-cpp/yaml.h>
@@ -18,6 +20,7 @@ struct AdaptiveSettings {
   double K_D = 200.0;
   double Gamma_m = 10.0;
   double Gamma_f = 10.0;
+  double Y_f = 1.0;                 // scalar regressor, Y_f = y_f I (optional key, default 1)
   Eigen::Vector3d active_axes = Vec3(1.0, 0.0, 0.0);  // 1 = adapt along that heading-frame axis
   double mass_hat_max = 50.0;       // kg, safety bound on m_hat (projection)
   double theta_hat_max = 300.0;     // N, safety bound on each theta_hat

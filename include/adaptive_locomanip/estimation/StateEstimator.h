@@ -39,6 +39,8 @@ class StateEstimator {
   void fillSensorState(const LowState& state);
   // Angular velocity of the calf relative to the trunk, trunk frame.
   static Vec3 calfAngularVelocity(const LowState& state, int leg);
+  // World velocity of a rolling stance foot's sphere centre (uses state_.R of this reading).
+  Vec3 footRollingVelocity(const LowState& state, int leg) const;
 
   static constexpr int kNumStates = 18;
   // Per leg: p_foot - p (3), body velocity (3), foot height (1).
