@@ -1,0 +1,176 @@
+// Scenario files: every bad field is refused with one line naming it; the CLI exits 2 on them.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "../common/TestPaths.h"
+#include "adaptive_locomanip/common/ConfigError.h"
+#include "adaptive_locomanip/scenario/ScenarioRunner.h"
+
+using namespace adaptive_locomanip;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string writeScenario(const std::string& text) {
+  static int n = 0;
+  const fs::path dir = fs::temp_directory_path() / ("al_scenario_test_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  const fs::path p = dir / ("s" + std::to_string(n++) + ".yaml");
+  std::ofstream(p) << text;
+  return p.string();
+}
+
+// The ConfigError message for a scenario text, or "" if it loads.
+std::string loadError(const std::string& text) {
+  try {
+    Scenario::load(writeScenario(text), ScenarioRunner::defaultRobotModelPath());
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+void expectRefused(const std::string& text, const std::string& field) {
+  const std::string err = loadError(text);
+  ASSERT_FALSE(err.empty()) << "accepted:\n" << text;
+  EXPECT_EQ(err.rfind(field, 0), 0u) << "message '" << err << "' does not start with " << field;
+  EXPECT_EQ(err.find('\n'), std::string::npos) << "message is not one line: " << err;
+}
+
+}  // namespace
+
+TEST(Scenario, LoadsTheContractExample) {
+  const std::string path = writeScenario(R"(
+name: push_example
+duration: 20.0
+command:
+  - {t: 0.0, vx: 0.0, vy: 0.0, yaw_rate: 0.0}
+  - {t: 1.0, vx: 0.3}
+terrain:
+  friction: 0.6
+  patches:
+    - {x_min: 3.0, x_max: 30.0, y_min: -5.0, y_max: 5.0, friction: 0.8}
+  slope: {start_x: 1.5, angle_deg: 10.0}
+object:
+  mass: 5.0
+  size: [0.3, 0.4, 0.4]
+  friction: 0.6
+  x: 0.6
+  events:
+    - {t: 8.0, add_mass: 1.0}
+    - {t: 6.0, remove: true}
+    - {t: 10.0, place_ahead: 0.05}
+controller:
+  adaptive: {lambda: 2.0, K_D: 200.0, Gamma_m: 10.0, Gamma_f: 10.0}
+metrics:
+  window: [4.0, 20.0]
+)");
+  const Scenario s = Scenario::load(path, ScenarioRunner::defaultRobotModelPath());
+  EXPECT_EQ(s.name, "push_example");
+  EXPECT_DOUBLE_EQ(s.duration, 20.0);
+  ASSERT_EQ(s.command.size(), 2u);
+  EXPECT_DOUBLE_EQ(s.commandAt(0.5).vx, 0.0);
+  EXPECT_DOUBLE_EQ(s.commandAt(1.0).vx, 0.3);
+  EXPECT_DOUBLE_EQ(s.commandAt(5.0).vy, 0.0);  // carried over from the first segment
+  EXPECT_NEAR(s.terrain.slope.angle, 10.0 * M_PI / 180.0, 1e-12);
+  EXPECT_NEAR(s.terrain.heightAt(2.5, 0.0), std::tan(s.terrain.slope.angle), 1e-12);
+  EXPECT_DOUBLE_EQ(s.terrain.frictionAt(4.0, 0.0), 0.8);
+  EXPECT_DOUBLE_EQ(s.terrain.frictionAt(1.0, 0.0), 0.6);
+  ASSERT_EQ(s.object.events.size(), 3u);
+  EXPECT_EQ(s.object.events[0].type, ObjectEvent::Type::Remove);  // sorted by time
+  EXPECT_EQ(s.object.events[1].type, ObjectEvent::Type::AddMass);
+  EXPECT_DOUBLE_EQ(s.window_start, 4.0);
+  EXPECT_EQ(s.robot_model, ScenarioRunner::defaultRobotModelPath());
+  // The overrides merge onto config/controller.yaml.
+  RunOptions o;
+  EXPECT_DOUBLE_EQ(ScenarioRunner::controllerSettings(s, o).adaptive.K_D, 200.0);
+}
+
+TEST(Scenario, DefaultsAreTheContractDefaults) {
+  const Scenario s = Scenario::load(writeScenario("duration: 8.0\n"), ScenarioRunner::defaultRobotModelPath());
+  EXPECT_DOUBLE_EQ(s.window_start, 4.0);  // the run's second half
+  EXPECT_DOUBLE_EQ(s.window_end, 8.0);
+  EXPECT_FALSE(s.object.enabled);
+  EXPECT_DOUBLE_EQ(s.commandAt(3.0).vx, 0.0);
+}
+
+TEST(Scenario, RelativeRobotModelResolvesAgainstTheScenarioFolder) {
+  const fs::path dir = fs::temp_directory_path() / ("al_model_dir_" + std::to_string(getpid()));
+  fs::create_directories(dir / "models");
+  fs::copy_file(ScenarioRunner::defaultRobotModelPath(), dir / "models" / "robot.xml",
+                fs::copy_options::overwrite_existing);
+  std::ofstream(dir / "s.yaml") << "duration: 1.0\nrobot_model: models/robot.xml\n";
+  const Scenario s = Scenario::load((dir / "s.yaml").string(), "unused");
+  EXPECT_EQ(fs::path(s.robot_model), fs::weakly_canonical(dir / "models" / "robot.xml"));
+}
+
+TEST(Scenario, BadFieldsAreRefusedNamingTheField) {
+  expectRefused("name: x\n", "duration");
+  expectRefused("duration: -1\n", "duration");
+  expectRefused("duration: .nan\n", "duration");
+  expectRefused("duration: abc\n", "duration");
+  expectRefused("duration: 5\nobject: {mass: -5}\n", "object.mass");
+  expectRefused("duration: 5\nobject: {mass: 0}\n", "object.mass");
+  expectRefused("duration: 5\nobject: {size: [0.3, -0.4, 0.4]}\n", "object.size[1]");
+  expectRefused("duration: 5\nobject: {size: [0.3, 0.4]}\n", "object.size");
+  expectRefused("duration: 5\nobject: {friction: .nan}\n", "object.friction");
+  expectRefused("duration: 5\nobject: {events: [{t: 1.0}]}\n", "object.events[0]");
+  expectRefused("duration: 5\ncommand: [{t: 0.0, vx: .nan}]\n", "command[0].vx");
+  expectRefused("duration: 5\ncommand: [{t: 2.0}, {t: 1.0}]\n", "command[1].t");
+  expectRefused("duration: 5\ncommand: [{t: 0.0, speed: 1}]\n", "command[0].speed");
+  expectRefused("duration: 5\nterrain: {friction: -0.1}\n", "terrain.friction");
+  expectRefused("duration: 5\nterrain: {slope: {angle_deg: 60}}\n", "terrain.slope.angle_deg");
+  expectRefused("duration: 5\nterrain: {patches: [{x_min: 2, x_max: 1, y_min: 0, y_max: 1, friction: 1}]}\n",
+                "terrain.patches[0].x_max");
+  expectRefused("duration: 5\nrobot_model: /nonexistent/robot.xml\n", "robot_model");
+  expectRefused("duration: 5\nmetrics: {window: [3.0, 2.0]}\n", "metrics.window");
+  expectRefused("duration: 5\nwibble: 1\n", "wibble");
+  expectRefused("duration: 5\ncommand: [{t: 0, vx: 0.3}\n", "");  // malformed YAML names the file
+}
+
+TEST(Scenario, BadControllerOverridesAndCommandsAreRefusedBeforeRunning) {
+  const std::string over = writeScenario("duration: 1\ncontroller: {adaptive: {lamda: 2.0}}\n");
+  const Scenario s1 = Scenario::load(over, ScenarioRunner::defaultRobotModelPath());
+  RunOptions o;
+  try {
+    ScenarioRunner::controllerSettings(s1, o);
+    ADD_FAILURE() << "misspelt override accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("controller.adaptive.lamda", 0), 0u) << e.what();
+  }
+  const Scenario s2 =
+      Scenario::load(writeScenario("duration: 1\ncommand: [{t: 0, vx: 9.0}]\n"), ScenarioRunner::defaultRobotModelPath());
+  try {
+    ScenarioRunner::run(s2, o);
+    ADD_FAILURE() << "out-of-range command accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("command[0].vx", 0), 0u) << e.what();
+  }
+  o.controller = "fancy";
+  EXPECT_THROW(ScenarioRunner::controllerSettings(s2, o), ConfigError);
+}
+
+TEST(ScenarioCli, ExitsTwoWithOneLineOnABadScenario) {
+  const fs::path exe = fs::read_symlink("/proc/self/exe").parent_path() / "run_scenario";
+  if (!fs::exists(exe)) GTEST_SKIP() << "run_scenario not built next to the test";
+  const std::string bad = writeScenario("duration: 5\nobject: {mass: -5}\n");
+  const std::string cmd = exe.string() + " " + bad + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  ASSERT_NE(p, nullptr);
+  std::string out;
+  char buf[512];
+  while (fgets(buf, sizeof buf, p)) out += buf;
+  const int status = pclose(p);
+  EXPECT_EQ(WEXITSTATUS(status), 2);
+  EXPECT_NE(out.find("object.mass"), std::string::npos) << out;
+  EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 1) << out;
+  const std::string opt = exe.string() + " " + bad + " --controller fancy > /dev/null 2>&1";
+  EXPECT_EQ(WEXITSTATUS(std::system(opt.c_str())), 2);
+}
