@@ -3,21 +3,34 @@ SHELL := /bin/bash
 ROOT := $(abspath $(dir $(lastword $(MAKEFILE_LIST))))
 WS := $(ROOT)/.ws
 JOBS ?= 2
+# Debian's python3 first: a pyenv python3 lacks catkin_pkg and the ament templates pluginlib runs.
+export PATH := /usr/bin:$(PATH)
 
 DEBS := catkin ros-core-dev ros-message-generation ros-message-runtime libroscpp-dev librostest-dev \
   python3-rostest python3-catkin-pkg rosbash libstd-msgs-dev libgeometry-msgs-dev libsensor-msgs-dev \
   libnav-msgs-dev libvisualization-msgs-dev libros-rosgraph-msgs-dev libtf2-ros-dev liburdfdom-dev \
-  libnodeletlib-dev python3-geometry-msgs python3-sensor-msgs python3-nav-msgs python3-rosgraph-msgs \
+  libnodeletlib-dev libnodeletlib-tools libnodelet-dev pluginlib-dev ros-robot-state-publisher \
+  python3-rospy python3-std-msgs python3-geometry-msgs python3-sensor-msgs python3-nav-msgs python3-rosgraph-msgs \
   libmujoco-dev libqhull-dev coinor-libipopt-dev libeigen3-dev libyaml-cpp-dev libgtest-dev \
   python3-yaml python3-numpy python3-matplotlib g++ cmake make
+# Only for looking at the robot: `make deps-viz` (rviz under Xvfb and screenshots).
+VIZ_DEBS := rviz xvfb xauth imagemagick
 
-CATKIN := /usr/bin/python3 /usr/bin/catkin_make -C $(WS) -DPYTHON_EXECUTABLE=/usr/bin/python3 \
+CATKIN := /usr/bin/python3 /usr/bin/catkin_make -C $(WS) -DPYTHON_EXECUTABLE=/usr/bin/python3 -DPython3_EXECUTABLE=/usr/bin/python3 \
   -DCMAKE_BUILD_TYPE=Release -DCATKIN_ENABLE_TESTING=ON
 
-.PHONY: deps build test demo clean
+.PHONY: deps deps-viz build test demo clean
 
 deps:
 	@missing=$$(for p in $(DEBS); do dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | grep -q '^install ok installed' || echo $$p; done); \
+	if [ -n "$$missing" ]; then \
+	  echo "installing:" $$missing; \
+	  SUDO=$$( [ $$(id -u) -eq 0 ] || echo sudo ); \
+	  $$SUDO apt-get update -qq && DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -qq $$missing >/dev/null; \
+	fi
+
+deps-viz: deps
+	@missing=$$(for p in $(VIZ_DEBS); do dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | grep -q '^install ok installed' || echo $$p; done); \
 	if [ -n "$$missing" ]; then \
 	  echo "installing:" $$missing; \
 	  SUDO=$$( [ $$(id -u) -eq 0 ] || echo sudo ); \

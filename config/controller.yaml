@@ -43,10 +43,10 @@ qp:                         # Ipopt options of the production QP path
 
 estimator:
   process_noise_pos: 0.02
-  process_noise_vel: 0.0002
+  process_noise_vel: 0.0005
   process_noise_foot: 0.002
   sensor_noise_foot_pos: 0.001
-  sensor_noise_foot_vel: 50.0      # m/s: leg odometry creeps while pushing (foot slip); lean on the IMU
+  sensor_noise_foot_vel: 20.0      # m/s: leg odometry creeps while pushing (foot slip); lean on the IMU
   sensor_noise_foot_height: 0.001
   swing_noise_scale: 100.0
   contact_force_threshold: 20.0  # N; a scheduled stance foot is trusted in proportion to its force up to this
