@@ -35,11 +35,27 @@ mpc:
   fz_min: 5.0               # N
   fz_max: 250.0             # N
 
-qp:                         # Ipopt options of the production QP path
+qp:                         # Ipopt options of the production QP path (docs/PERFORMANCE.md: what each bought)
   tol: 1.0e-6
   max_iter: 100
-  mehrotra: true
+  mehrotra: true            # Mehrotra predictor-corrector
   print_level: 0
+  linear_solver: mumps
+  constant_derivatives: true        # hessian_constant / jac_c_constant / jac_d_constant
+  warm_start: true                  # shifted previous primal-dual solution (warm_start_init_point)
+  warm_start_bound_push: 1.0e-5       # x off its bounds by this (1e-3: a poor start ends 1e-5 off the optimum)
+  warm_start_bound_frac: 1.0e-5
+  warm_start_slack_bound_push: 1.0e-5
+  warm_start_slack_bound_frac: 1.0e-5
+  warm_start_mult_bound_push: 1.0e-3  # multipliers at least this (1e-6: 8.4 instead of 7.2 iterations)
+  mu_init: 1.0e-4
+  solution_check_tol: 1.0e-4
+  fallback_without_mehrotra: true   # a failed Mehrotra solve is retried cold without it
+  mumps_pivot_order: 0              # AMD (Ipopt's automatic choice picks AMF here: 1.5x the factorization work)
+  mumps_scaling: 0                  # none (the automatic scaling costs more than it saves on these KKT systems)
+  mumps_permuting_scaling: 7        # automatic (without it the fz rows' zero pivots are delayed: slower)
+  min_refinement_steps: 0           # refine only when the residual asks for it
+  reoptimize: true                  # ReOptimizeTNLP: reuse Ipopt's algorithm objects between QPs
 
 estimator:
   process_noise_pos: 0.02

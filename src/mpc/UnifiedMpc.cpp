@@ -10,12 +10,15 @@ namespace adaptive_locomanip {
 
 namespace {
 constexpr int kForceInputs = 3 * kNumLegs;
-constexpr int kFrictionRows = 4;      // |fx| <= mu fz, |fy| <= mu fz
 constexpr double kNoBound = 1e20;     // QpProblem's "no bound"
 constexpr int kMaxHorizon = 50;
 constexpr double kMaxMu = 2.0;
 constexpr int kGravityState = 12;
 constexpr int kYawState = 5;
+// Bound multiplier guess for a force that has no previous solution (Ipopt lifts it to at least
+// warm_start_mult_bound_push).
+constexpr double kNewForceMultiplier = 1e-3;
+constexpr int kTaylorTerms = 16;
 
 bool finite(const PerLeg<Vec3>& v) {
   for (const Vec3& x : v) {
@@ -48,14 +51,24 @@ UnifiedMpc::UnifiedMpc(const MpcSettings& settings, const SrbModelParams& model,
   if (!solver_) throw std::invalid_argument("UnifiedMpc: solver is null");
   const int nx = numStates();
   const int h = settings_.horizon;
+  const int max_forces = kNumLegs * h;
+  const double mu = settings_.mu;
+  rays_ << mu, mu, -mu, -mu,  //
+      mu, -mu, -mu, mu,        //
+      1.0, 1.0, 1.0, 1.0;
+  rays_gram_ = rays_.transpose() * rays_;
+  slots_.resize(max_forces + 1);
   A_.setZero(nx, nx);
   B_.setZero(nx, kForceInputs);
   Ad_.setZero(nx, nx);
   Bd_.setZero(nx, kForceInputs);
   Aqp_.setZero(nx * h, nx);
-  Bqp_.resize(nx * h, kForceInputs * h);
-  weighted_bqp_.resize(nx * h, kForceInputs * h);
+  Bqp_.setZero(nx * h, 3 * max_forces);
+  weighted_bqp_.setZero(nx * h, kRays * max_forces);
   ad_pow_bd_.setZero(nx, kForceInputs * h);
+  ray_block_.setZero(nx, kRays);
+  exp_m_.setZero(nx + kForceInputs, nx + kForceInputs);
+  exp_sum_ = exp_term_ = exp_tmp_ = exp_m_;
   sqrt_l_.setZero(nx * h);
   for (int k = 0; k < h; ++k) {
     sqrt_l_.segment(k * nx, kSrbStates) = settings_.Q.cwiseSqrt();  // F_b/m states carry no weight
@@ -64,8 +77,32 @@ UnifiedMpc::UnifiedMpc(const MpcSettings& settings, const SrbModelParams& model,
   x_des_stack_.setZero(nx * h);
   residual_.setZero(nx * h);
   var_index_.assign(h, PerLeg<int>{});
-  prev_forces_.assign(h, PerLeg<Vec3>{});
+  prev_weights_.assign(h, PerLeg<Eigen::Vector4d>{});
+  prev_z_.assign(h, PerLeg<Eigen::Vector4d>{});
+  prev_y_.assign(h, PerLeg<double>{});
   prev_contact_.assign(h, PerLeg<bool>{});
+  last_input_.x_des.resize(h);
+  last_input_.contact.resize(h);
+}
+
+UnifiedMpc::QpSlot& UnifiedMpc::slotFor(int num_forces) {
+  QpSlot& slot = slots_[num_forces];
+  QpProblem& p = slot.problem;
+  const int n = kRays * num_forces;
+  if (p.g.size() == n && p.lbA.size() == num_forces) return slot;
+  slot.x.setZero(n);
+  slot.duals.z_lower.setZero(n);
+  slot.duals.z_upper.setZero(n);
+  slot.duals.y.setZero(num_forces);
+  p.H.setZero(n, n);
+  p.g.setZero(n);
+  p.lb.setZero(n);
+  p.ub.setConstant(n, kNoBound);
+  p.A.setZero(num_forces, n);
+  for (int f = 0; f < num_forces; ++f) p.A.block<1, kRays>(f, kRays * f).setOnes();  // fz = sum(lambda)
+  p.lbA.setConstant(num_forces, settings_.fz_min);
+  p.ubA.setConstant(num_forces, settings_.fz_max);
+  return slot;
 }
 
 int UnifiedMpc::variableIndex(int step, int leg) const {
@@ -77,13 +114,79 @@ void UnifiedMpc::horizonForces(const VecX& u, std::vector<PerLeg<Vec3>>* forces)
   for (std::size_t k = 0; k < var_index_.size(); ++k) {
     for (int leg = 0; leg < kNumLegs; ++leg) {
       const int col = var_index_[k][leg];
-      (*forces)[k][leg] = col >= 0 ? Vec3(u.segment<3>(col)) : Vec3::Zero();
+      (*forces)[k][leg] = col >= 0 ? Vec3(rays_ * u.segment<kRays>(col)) : Vec3::Zero();
+    }
+  }
+}
+
+void UnifiedMpc::discretize() {
+  // Zero-order hold as zohDiscretize(), e^{[[A, B], [0, 0]] dt}, in the preallocated work matrices:
+  // scaling and squaring with a Taylor series (the scaled norm is below 1/2, so 16 terms leave < 1e-19).
+  const int nx = numStates();
+  const int n = nx + kForceInputs;
+  exp_m_.setZero();
+  exp_m_.topLeftCorner(nx, nx) = A_ * settings_.dt;
+  exp_m_.topRightCorner(nx, kForceInputs) = B_ * settings_.dt;
+  const double norm = exp_m_.cwiseAbs().rowwise().sum().maxCoeff();
+  int squarings = 0;
+  while (norm / std::ldexp(1.0, squarings) > 0.5) ++squarings;
+  exp_m_ /= std::ldexp(1.0, squarings);
+  exp_sum_.setIdentity(n, n);
+  exp_term_.setIdentity(n, n);
+  for (int k = 1; k <= kTaylorTerms; ++k) {
+    exp_tmp_.noalias() = exp_term_ * exp_m_;
+    exp_term_ = exp_tmp_ / k;
+    exp_sum_ += exp_term_;
+  }
+  for (int i = 0; i < squarings; ++i) {
+    exp_tmp_.noalias() = exp_sum_ * exp_sum_;
+    exp_sum_ = exp_tmp_;
+  }
+  Ad_ = exp_sum_.topLeftCorner(nx, nx);
+  Bd_ = exp_sum_.topRightCorner(nx, kForceInputs);
+}
+
+QpProblem UnifiedMpc::referenceProblem() const {
+  const int nf = num_forces_;
+  const int n = 3 * nf;
+  const MatX weighted = sqrt_l_.asDiagonal() * Bqp_.leftCols(n);
+  VecX residual = Aqp_ * x0_aug_ - x_des_stack_;
+  residual.array() *= sqrt_l_.array();
+  QpProblem p;
+  p.H = 2.0 * weighted.transpose() * weighted;
+  p.H = 0.5 * (p.H + p.H.transpose()).eval();
+  p.H.diagonal().array() += 2.0 * settings_.R;
+  p.g = 2.0 * weighted.transpose() * residual;
+  p.lb.resize(n);
+  p.ub.resize(n);
+  p.A.setZero(4 * nf, n);
+  p.lbA.setConstant(4 * nf, -kNoBound);
+  p.ubA.setZero(4 * nf);
+  const double mu = settings_.mu;
+  for (int f = 0; f < nf; ++f) {
+    const int c = 3 * f;
+    p.lb.segment<3>(c) << -kNoBound, -kNoBound, settings_.fz_min;
+    p.ub.segment<3>(c) << kNoBound, kNoBound, settings_.fz_max;
+    const int r = 4 * f;
+    p.A(r + 0, c + 0) = 1.0;   //  fx - mu fz <= 0
+    p.A(r + 1, c + 0) = -1.0;  // -fx - mu fz <= 0
+    p.A(r + 2, c + 1) = 1.0;
+    p.A(r + 3, c + 1) = -1.0;
+    p.A.block(r, c + 2, 4, 1).setConstant(-mu);
+  }
+  return p;
+}
+
+void UnifiedMpc::referenceForces(const VecX& f, std::vector<PerLeg<Vec3>>* forces) const {
+  for (std::size_t k = 0; k < var_index_.size(); ++k) {
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      const int col = var_index_[k][leg];
+      (*forces)[k][leg] = col >= 0 ? Vec3(f.segment<3>(3 * (col / kRays))) : Vec3::Zero();
     }
   }
 }
 
 MpcOutput UnifiedMpc::solve(const MpcInput& in) {
-  last_input_ = in;
   MpcOutput out;
   for (Vec3& f : out.force_world) f.setZero();
   const int h = settings_.horizon;
@@ -102,20 +205,29 @@ MpcOutput UnifiedMpc::solve(const MpcInput& in) {
       return out;
     }
   }
+  last_input_.x0 = in.x0;
+  last_input_.F_b = in.F_b;
+  last_input_.foot_rel_world = in.foot_rel_world;
+  for (int k = 0; k < h; ++k) {
+    last_input_.x_des[k] = in.x_des[k];
+    last_input_.contact[k] = in.contact[k];
+  }
 
-  // Decision variables: stance forces only.
-  int nvar = 0;
+  // Decision variables: the ray weights of the stance forces only.
+  int nforces = 0;
   for (int k = 0; k < h; ++k) {
     for (int leg = 0; leg < kNumLegs; ++leg) {
-      var_index_[k][leg] = in.contact[k][leg] ? nvar : -1;
-      if (in.contact[k][leg]) nvar += 3;
+      var_index_[k][leg] = in.contact[k][leg] ? kRays * nforces : -1;
+      if (in.contact[k][leg]) ++nforces;
     }
   }
+  const int nvar = kRays * nforces;
+  num_forces_ = nforces;
   out.num_variables = nvar;
 
   // One ZOH model for the whole horizon (current yaw, given feet).
   srbContinuousDynamics(model_, in.x0[kYawState], in.foot_rel_world, nx, &A_, &B_);
-  zohDiscretize(A_, B_, settings_.dt, &Ad_, &Bd_);
+  discretize();
 
   // Aqp block k = Ad^{k+1}; ad_pow_bd_ block i = Ad^i Bd.
   Aqp_.topRows(nx) = Ad_;
@@ -126,14 +238,18 @@ MpcOutput UnifiedMpc::solve(const MpcInput& in) {
         Ad_ * ad_pow_bd_.middleCols((k - 1) * kForceInputs, kForceInputs);
   }
   // Bqp: the column of the force of `leg` at step j affects x_{k+1} for k >= j through Ad^{k-j} Bd.
-  Bqp_.resize(nx * h, nvar);
-  Bqp_.setZero();
+  // weighted_bqp_ = sqrt(L) Bqp T, the same in ray weights.
   for (int j = 0; j < h; ++j) {
     for (int leg = 0; leg < kNumLegs; ++leg) {
       const int col = var_index_[j][leg];
       if (col < 0) continue;
+      const int fcol = 3 * (col / kRays);
+      Bqp_.block(0, fcol, nx * j, 3).setZero();
+      weighted_bqp_.block(0, col, nx * j, kRays).setZero();
       for (int k = j; k < h; ++k) {
-        Bqp_.block(k * nx, col, nx, 3) = ad_pow_bd_.block(0, (k - j) * kForceInputs + 3 * leg, nx, 3);
+        Bqp_.block(k * nx, fcol, nx, 3) = ad_pow_bd_.block(0, (k - j) * kForceInputs + 3 * leg, nx, 3);
+        ray_block_.noalias() = Bqp_.block(k * nx, fcol, nx, 3) * rays_;
+        weighted_bqp_.block(k * nx, col, nx, kRays) = sqrt_l_.segment(k * nx, nx).asDiagonal() * ray_block_;
       }
     }
   }
@@ -141,59 +257,31 @@ MpcOutput UnifiedMpc::solve(const MpcInput& in) {
   x0_aug_.head<kSrbStates>() = in.x0;
   if (nx == kUnifiedStates) x0_aug_.tail<3>() = in.F_b / model_.mass;
   for (int k = 0; k < h; ++k) x_des_stack_.segment(k * nx, kSrbStates) = in.x_des[k];
+  QpSlot& slot = slotFor(nforces);
+  QpProblem& p = slot.problem;
   if (nvar == 0) {
     // Nothing to decide (all legs in swing over the whole horizon).
-    problem_.H.resize(0, 0);
-    problem_.g.resize(0);
-    problem_.A.resize(0, 0);
-    problem_.lb.resize(0);
-    problem_.ub.resize(0);
-    problem_.lbA.resize(0);
-    problem_.ubA.resize(0);
     out.status = QpStatus::Success;
     have_prev_ = false;
     return out;
   }
 
-  // H = 2 (Bqp' L Bqp + R I), g = 2 Bqp' L (Aqp x0 - X_des); built from sqrt(L) Bqp so H is exactly symmetric.
+  // In forces F: H = 2 (Bqp' L Bqp + R I), g = 2 Bqp' L (Aqp x0 - X_des); in ray weights u (F = T u):
+  // T' H T and T' g, built from sqrt(L) Bqp T so that H is exactly symmetric.
   residual_.noalias() = Aqp_ * x0_aug_;
   residual_ -= x_des_stack_;
-  weighted_bqp_.resize(nx * h, nvar);
-  weighted_bqp_.noalias() = sqrt_l_.asDiagonal() * Bqp_;
-  QpProblem& p = problem_;
-  p.H.resize(nvar, nvar);
-  p.H.setZero();
-  p.H.selfadjointView<Eigen::Lower>().rankUpdate(weighted_bqp_.transpose(), 2.0);
-  p.H.triangularView<Eigen::StrictlyUpper>() = p.H.transpose();
-  p.H.diagonal().array() += 2.0 * settings_.R;
   residual_.array() *= sqrt_l_.array();
-  p.g.resize(nvar);
-  p.g.noalias() = 2.0 * weighted_bqp_.transpose() * residual_;
-
-  const int nforces = nvar / 3;
-  p.lb.resize(nvar);
-  p.ub.resize(nvar);
-  p.A.resize(kFrictionRows * nforces, nvar);
-  p.A.setZero();
-  p.lbA.resize(kFrictionRows * nforces);
-  p.ubA.resize(kFrictionRows * nforces);
-  p.lbA.setConstant(-kNoBound);
-  p.ubA.setZero();
-  const double mu = settings_.mu;
+  const auto W = weighted_bqp_.leftCols(nvar);
+  p.H.setZero();
+  p.H.selfadjointView<Eigen::Lower>().rankUpdate(W.transpose(), 2.0);
   for (int f = 0; f < nforces; ++f) {
-    const int c = 3 * f;
-    p.lb.segment<3>(c) << -kNoBound, -kNoBound, settings_.fz_min;
-    p.ub.segment<3>(c) << kNoBound, kNoBound, settings_.fz_max;
-    const int r = kFrictionRows * f;
-    p.A(r + 0, c + 0) = 1.0;
-    p.A(r + 1, c + 0) = -1.0;
-    p.A(r + 2, c + 1) = 1.0;
-    p.A(r + 3, c + 1) = -1.0;
-    p.A.block(r, c + 2, kFrictionRows, 1).setConstant(-mu);
+    p.H.block<kRays, kRays>(kRays * f, kRays * f).triangularView<Eigen::Lower>() += 2.0 * settings_.R * rays_gram_;
   }
+  p.H.triangularView<Eigen::StrictlyUpper>() = p.H.transpose();
+  p.g.noalias() = 2.0 * W.transpose() * residual_;
 
-  // Warm start: previous solution shifted by one step where the leg was and is in stance, else standing.
-  warm_start_.resize(nvar);
+  // Warm start: the previous solution and its multipliers shifted by one step where the leg was and is
+  // in stance; elsewhere the weight shared evenly, straight up, with small bound multipliers.
   for (int k = 0; k < h; ++k) {
     int n_stance = 0;
     for (int leg = 0; leg < kNumLegs; ++leg) n_stance += in.contact[k][leg] ? 1 : 0;
@@ -202,15 +290,27 @@ MpcOutput UnifiedMpc::solve(const MpcInput& in) {
     for (int leg = 0; leg < kNumLegs; ++leg) {
       const int col = var_index_[k][leg];
       if (col < 0) continue;
-      if (have_prev_ && k + 1 < h && prev_contact_[k + 1][leg]) {
-        warm_start_.segment<3>(col) = prev_forces_[k + 1][leg];
+      const int row = col / kRays;
+      const int j = k + 1;
+      if (have_prev_ && j < h && prev_contact_[j][leg]) {
+        slot.x.segment<kRays>(col) = prev_weights_[j][leg];
+        slot.duals.z_lower.segment<kRays>(col) = prev_z_[j][leg];
+        slot.duals.y[row] = prev_y_[j][leg];
       } else {
-        warm_start_.segment<3>(col) << 0.0, 0.0, fz_stand;
+        slot.x.segment<kRays>(col).setConstant(fz_stand / kRays);
+        slot.duals.z_lower.segment<kRays>(col).setConstant(kNewForceMultiplier);
+        slot.duals.y[row] = 0.0;
       }
     }
   }
 
-  out.status = have_prev_ ? solver_->hotstart(p, warm_start_) : solver_->init(p);
+  if (!have_prev_) {
+    out.status = solver_->init(p);
+  } else if (have_prev_duals_) {
+    out.status = solver_->hotstart(p, slot.x, slot.duals);
+  } else {
+    out.status = solver_->hotstart(p, slot.x);
+  }
   out.iterations = solver_->iterations();
   if (out.status != QpStatus::Success || solver_->solution().size() != nvar) {
     if (out.status == QpStatus::Success) out.status = QpStatus::NumericalError;
@@ -219,15 +319,26 @@ MpcOutput UnifiedMpc::solve(const MpcInput& in) {
   }
 
   const VecX& u = solver_->solution();
+  const QpDuals& duals = solver_->duals();
+  have_prev_duals_ = duals.z_lower.size() == nvar && duals.y.size() == nforces;
   for (int k = 0; k < h; ++k) {
     for (int leg = 0; leg < kNumLegs; ++leg) {
       const int col = var_index_[k][leg];
       prev_contact_[k][leg] = col >= 0;
-      prev_forces_[k][leg] = col >= 0 ? Vec3(u.segment<3>(col)) : Vec3::Zero();
+      if (col >= 0) {
+        prev_weights_[k][leg] = u.segment<kRays>(col);
+        if (have_prev_duals_) {
+          prev_z_[k][leg] = duals.z_lower.segment<kRays>(col);
+          prev_y_[k][leg] = duals.y[col / kRays];
+        }
+      }
     }
   }
   have_prev_ = true;
-  out.force_world = prev_forces_[0];
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const int col = var_index_[0][leg];
+    if (col >= 0) out.force_world[leg] = rays_ * u.segment<kRays>(col);
+  }
   return out;
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <mutex>
 #include <vector>
 
@@ -249,13 +250,18 @@ IpoptQpSettings IpoptQpSettings::productionDefaults() {
   IpoptQpSettings s;
   s.constant_derivatives = true;
   s.warm_start = true;
-  s.warm_start_bound_push = 1e-6;
-  s.warm_start_bound_frac = 1e-6;
-  s.warm_start_slack_bound_push = 1e-6;
-  s.warm_start_slack_bound_frac = 1e-6;
-  s.warm_start_mult_bound_push = 1e-6;
+  s.warm_start_bound_push = 1e-5;
+  s.warm_start_bound_frac = 1e-5;
+  s.warm_start_slack_bound_push = 1e-5;
+  s.warm_start_slack_bound_frac = 1e-5;
+  s.warm_start_mult_bound_push = 1e-3;
   s.mu_init = 1e-4;
   s.fallback_without_mehrotra = true;
+  s.mumps_pivot_order = 0;
+  s.mumps_scaling = 0;
+  s.mumps_permuting_scaling = 7;
+  s.min_refinement_steps = 0;
+  s.reoptimize = true;
   return s;
 }
 
@@ -284,6 +290,25 @@ IpoptQpSettings IpoptQpSettings::load(const YAML::Node& node, const std::string&
   s.solution_check_tol = positive("solution_check_tol", s.solution_check_tol);
   s.fallback_without_mehrotra =
       yaml::getBool(node, prefix, "fallback_without_mehrotra", s.fallback_without_mehrotra);
+  // Integer options: optional, and only values Ipopt 3.11 accepts.
+  auto oneOf = [&](const char* key, int fallback, std::initializer_list<int> allowed) {
+    if (!node[key]) return fallback;
+    const int v = yaml::getInt(node, prefix, key);
+    for (int a : allowed) {
+      if (v == a) return v;
+    }
+    std::string list;
+    for (int a : allowed) list += (list.empty() ? "" : ", ") + std::to_string(a);
+    throw ConfigError(yaml::join(prefix, key), "must be one of " + list + ", got " + std::to_string(v));
+  };
+  s.mumps_pivot_order = oneOf("mumps_pivot_order", s.mumps_pivot_order, {0, 1, 2, 3, 4, 5, 6, 7});
+  s.mumps_scaling = oneOf("mumps_scaling", s.mumps_scaling, {-2, -1, 0, 1, 2, 3, 4, 5, 6, 7, 8, 77});
+  s.mumps_permuting_scaling =
+      oneOf("mumps_permuting_scaling", s.mumps_permuting_scaling, {0, 1, 2, 3, 4, 5, 6, 7});
+  if (node["min_refinement_steps"]) {
+    s.min_refinement_steps = yaml::getInt(node, prefix, "min_refinement_steps", 0, 10);
+  }
+  s.reoptimize = yaml::getBool(node, prefix, "reoptimize", s.reoptimize);
   return s;
 }
 
@@ -304,6 +329,10 @@ Ipopt::SmartPtr<Ipopt::IpoptApplication> makeApplication(const IpoptQpSettings& 
   o->SetStringValue("jac_c_constant", constant);
   o->SetStringValue("jac_d_constant", constant);
   o->SetStringValue("warm_start_init_point", "no");
+  o->SetIntegerValue("mumps_pivot_order", s.mumps_pivot_order);
+  o->SetIntegerValue("mumps_scaling", s.mumps_scaling);
+  o->SetIntegerValue("mumps_permuting_scaling", s.mumps_permuting_scaling);
+  o->SetIntegerValue("min_refinement_steps", s.min_refinement_steps);
   if (s.warm_start) {
     o->SetNumericValue("warm_start_bound_push", s.warm_start_bound_push);
     o->SetNumericValue("warm_start_bound_frac", s.warm_start_bound_frac);
@@ -320,6 +349,9 @@ struct IpoptQpSolver::Impl {
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
   Ipopt::SmartPtr<Ipopt::IpoptApplication> fallback_app;  // without Mehrotra; null when unused
   QpTnlp* tnlp_raw = nullptr;
+  bool reoptimize = false;
+  // Whether app / fallback_app have optimized the TNLP before (ReOptimizeTNLP needs that).
+  bool app_used = false, fallback_used = false;
   Ipopt::SmartPtr<Ipopt::TNLP> tnlp;
 
   VecX solution;
@@ -331,18 +363,22 @@ struct IpoptQpSolver::Impl {
 
   // Multipliers of the last successful solve, for warm starts of same-sized problems.
   bool have_multipliers = false;
-  VecX z_l, z_u, lambda;
+  QpDuals duals;
 
   // One OptimizeTNLP; adds its iterations to `iterations`.
   Ipopt::ApplicationReturnStatus run(Ipopt::IpoptApplication& application, const QpProblem& problem,
-                                     const VecX* x0, bool use_multipliers) {
-    tnlp_raw->setProblem(&problem, x0, use_multipliers ? &z_l : nullptr, use_multipliers ? &z_u : nullptr,
-                         use_multipliers ? &lambda : nullptr);
+                                     const VecX* x0, const QpDuals* start_duals) {
+    tnlp_raw->setProblem(&problem, x0, start_duals ? &start_duals->z_lower : nullptr,
+                         start_duals ? &start_duals->z_upper : nullptr, start_duals ? &start_duals->y : nullptr);
     Ipopt::ApplicationReturnStatus rc;
     try {
-      rc = application.OptimizeTNLP(tnlp);
+      bool& used = &application == Ipopt::GetRawPtr(app) ? app_used : fallback_used;
+      rc = reoptimize && used ? application.ReOptimizeTNLP(tnlp) : application.OptimizeTNLP(tnlp);
+      // Only an application whose last run ended normally is reused as it is.
+      used = rc >= Ipopt::Solve_Succeeded || rc == Ipopt::Maximum_Iterations_Exceeded;
     } catch (...) {
       rc = Ipopt::NonIpopt_Exception_Thrown;
+      (&application == Ipopt::GetRawPtr(app) ? app_used : fallback_used) = false;
     }
     tnlp_raw->clearProblem();
     Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = application.Statistics();
@@ -356,6 +392,7 @@ IpoptQpSolver::IpoptQpSolver(const IpoptQpSettings& settings) : settings_(settin
   if (settings_.mehrotra && settings_.fallback_without_mehrotra) {
     impl_->fallback_app = makeApplication(settings_, false);
   }
+  impl_->reoptimize = settings_.reoptimize;
   impl_->tnlp_raw = new QpTnlp();
   impl_->tnlp = impl_->tnlp_raw;
 }
@@ -380,7 +417,7 @@ QpStatus IpoptQpSolver::validate(const QpProblem& p) {
 
 QpStatus IpoptQpSolver::init(const QpProblem& problem) {
   impl_->have_multipliers = false;
-  return solve(problem, nullptr);
+  return solve(problem, nullptr, nullptr);
 }
 
 QpStatus IpoptQpSolver::hotstart(const QpProblem& problem, const VecX& warm_start) {
@@ -390,10 +427,25 @@ QpStatus IpoptQpSolver::hotstart(const QpProblem& problem, const VecX& warm_star
     impl_->ipopt_status = 0;
     return impl_->status;
   }
-  return solve(problem, &warm_start);
+  return solve(problem, &warm_start, nullptr);
 }
 
-QpStatus IpoptQpSolver::solve(const QpProblem& problem, const VecX* warm_start) {
+QpStatus IpoptQpSolver::hotstart(const QpProblem& problem, const VecX& warm_start, const QpDuals& duals) {
+  const Eigen::Index n = problem.g.size();
+  const bool ok = warm_start.size() == n && warm_start.allFinite() && duals.z_lower.size() == n &&
+                  duals.z_upper.size() == n && duals.y.size() == problem.A.rows() && duals.z_lower.allFinite() &&
+                  duals.z_upper.allFinite() && duals.y.allFinite() && (n == 0 || duals.z_lower.minCoeff() >= 0.0) &&
+                  (n == 0 || duals.z_upper.minCoeff() >= 0.0);
+  if (!ok) {
+    impl_->status = QpStatus::InvalidInput;
+    impl_->iterations = 0;
+    impl_->ipopt_status = 0;
+    return impl_->status;
+  }
+  return solve(problem, &warm_start, settings_.warm_start ? &duals : nullptr);
+}
+
+QpStatus IpoptQpSolver::solve(const QpProblem& problem, const VecX* warm_start, const QpDuals* start_duals) {
   Impl& d = *impl_;
   d.iterations = 0;
   d.ipopt_status = 0;
@@ -417,8 +469,11 @@ QpStatus IpoptQpSolver::solve(const QpProblem& problem, const VecX* warm_start) 
     return d.status;
   }
 
-  const bool use_multipliers = warm_start != nullptr && settings_.warm_start && d.have_multipliers &&
-                               d.z_l.size() == n && d.lambda.size() == m;
+  if (!start_duals && warm_start != nullptr && settings_.warm_start && d.have_multipliers &&
+      d.duals.z_lower.size() == n && d.duals.y.size() == m) {
+    start_duals = &d.duals;
+  }
+  const bool use_multipliers = start_duals != nullptr;
   Ipopt::SmartPtr<Ipopt::OptionsList> o = d.app->Options();
   o->SetStringValue("warm_start_init_point", use_multipliers ? "yes" : "no");
   // A small initial barrier parameter only makes sense when starting next to the solution.
@@ -427,10 +482,10 @@ QpStatus IpoptQpSolver::solve(const QpProblem& problem, const VecX* warm_start) 
   Ipopt::ApplicationReturnStatus rc;
   {
     std::lock_guard<std::mutex> lock(ipoptMutex());
-    rc = d.run(*d.app, problem, warm_start, use_multipliers);
+    rc = d.run(*d.app, problem, warm_start, start_duals);
     const QpStatus first = mapStatus(rc);
     if (Ipopt::IsValid(d.fallback_app) && (first == QpStatus::MaxIterations || first == QpStatus::NumericalError)) {
-      rc = d.run(*d.fallback_app, problem, nullptr, false);
+      rc = d.run(*d.fallback_app, problem, nullptr, nullptr);
     }
   }
   d.ipopt_status = static_cast<int>(rc);
@@ -460,9 +515,9 @@ QpStatus IpoptQpSolver::solve(const QpProblem& problem, const VecX* warm_start) 
   if (d.status == QpStatus::Success) {
     d.solution = x;
     d.objective = 0.5 * x.dot(problem.H * x) + problem.g.dot(x);
-    d.z_l = d.tnlp_raw->zL();
-    d.z_u = d.tnlp_raw->zU();
-    d.lambda = d.tnlp_raw->lambda();
+    d.duals.z_lower = d.tnlp_raw->zL();
+    d.duals.z_upper = d.tnlp_raw->zU();
+    d.duals.y = d.tnlp_raw->lambda();
     d.have_multipliers = true;
   } else {
     d.have_multipliers = false;
@@ -473,6 +528,7 @@ QpStatus IpoptQpSolver::solve(const QpProblem& problem, const VecX* warm_start) 
 const VecX& IpoptQpSolver::solution() const { return impl_->solution; }
 int IpoptQpSolver::iterations() const { return impl_->iterations; }
 double IpoptQpSolver::objective() const { return impl_->objective; }
+const QpDuals& IpoptQpSolver::duals() const { return impl_->duals; }
 QpStatus IpoptQpSolver::status() const { return impl_->status; }
 const VecX& IpoptQpSolver::lastIterate() const { return impl_->last_iterate; }
 int IpoptQpSolver::ipoptStatus() const { return impl_->ipopt_status; }

@@ -1,7 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "adaptive_locomanip/common/YamlLoad.h"
 #include "adaptive_locomanip/mpc/UnifiedMpc.h"
@@ -92,7 +94,7 @@ TEST(MpcSettingsTest, LoadsAndRejects) {
   EXPECT_DOUBLE_EQ(s.Q[2], 50.0);
   EXPECT_DOUBLE_EQ(s.Q[12], 0.0);
   EXPECT_DOUBLE_EQ(s.R, 1e-5);
-  EXPECT_DOUBLE_EQ(s.mu, 0.4);
+  EXPECT_DOUBLE_EQ(s.mu, 0.5);
   EXPECT_TRUE(s.manipulation_states);
   const YAML::Node good = yaml::child(controllerYaml(), "", "mpc");
   auto withValue = [&](const std::string& key, const std::string& value) {
@@ -119,7 +121,7 @@ TEST(UnifiedMpcTest, StandingSupportsWeightEvenly) {
   const MpcInput in = constantVelocityInput(s, 0.0, kAllStance);
   const MpcOutput out = mpc.solve(in);
   ASSERT_EQ(out.status, QpStatus::Success) << qpStatusName(out.status);
-  EXPECT_EQ(out.num_variables, 3 * kNumLegs * s.horizon);
+  EXPECT_EQ(out.num_variables, UnifiedMpc::kRays * kNumLegs * s.horizon);
   const Vec3 total = sumForces(out);
   const double mg = a1Model().mass * kG;
   EXPECT_NEAR(total.z(), mg, 0.02 * mg);
@@ -138,26 +140,36 @@ TEST(UnifiedMpcTest, TrotRespectsContactBoundsAndFriction) {
   in.x0[3] = 0.05;
   const MpcOutput out = mpc.solve(in);
   ASSERT_EQ(out.status, QpStatus::Success) << qpStatusName(out.status);
-  EXPECT_EQ(out.num_variables, 3 * 2 * s.horizon);
+  EXPECT_EQ(out.num_variables, UnifiedMpc::kRays * 2 * s.horizon);
   EXPECT_TRUE(out.force_world[FL].isZero(0.0));
   EXPECT_TRUE(out.force_world[RR].isZero(0.0));
   EXPECT_GT(sumForces(out).x(), 0.0);
   const double tol = 1e-6;
   const VecX& u = solver->solution();
   ASSERT_EQ(u.size(), out.num_variables);
+  std::vector<PerLeg<Vec3>> forces(s.horizon);
+  mpc.horizonForces(u, &forces);
   for (int k = 0; k < s.horizon; ++k) {
     for (int leg = 0; leg < kNumLegs; ++leg) {
       const int col = mpc.variableIndex(k, leg);
       ASSERT_EQ(col >= 0, in.contact[k][leg]);
-      if (col < 0) continue;
-      const Vec3 f = u.segment<3>(col);
+      if (col < 0) {
+        EXPECT_TRUE(forces[k][leg].isZero(0.0));
+        continue;
+      }
+      for (int r = 0; r < UnifiedMpc::kRays; ++r) EXPECT_GE(u[col + r], -tol);
+      // The rays' weights stand for f = sum_r u_r (+-mu, +-mu, 1).
+      Vec3 f = Vec3::Zero();
+      const double sx[4] = {1, 1, -1, -1}, sy[4] = {1, -1, -1, 1};
+      for (int r = 0; r < UnifiedMpc::kRays; ++r) f += u[col + r] * Vec3(sx[r] * s.mu, sy[r] * s.mu, 1.0);
+      EXPECT_LT((f - forces[k][leg]).norm(), 1e-12 * (1.0 + f.norm()));
       EXPECT_GE(f.z(), s.fz_min - tol);
       EXPECT_LE(f.z(), s.fz_max + tol);
       EXPECT_LE(std::abs(f.x()), s.mu * f.z() + tol);
       EXPECT_LE(std::abs(f.y()), s.mu * f.z() + tol);
     }
   }
-  for (int leg : {FR, RL}) EXPECT_EQ(out.force_world[leg], Vec3(u.segment<3>(mpc.variableIndex(0, leg))));
+  for (int leg : {FR, RL}) EXPECT_EQ(out.force_world[leg], forces[0][leg]);
 }
 
 TEST(UnifiedMpcTest, UnifiedWithZeroForceEqualsBaseline) {
@@ -266,7 +278,7 @@ TEST(UnifiedMpcTest, NoStanceLegs) {
   in.contact[0] = none;
   out = mpc.solve(in);
   EXPECT_EQ(out.status, QpStatus::Success);
-  EXPECT_EQ(out.num_variables, 3 * kNumLegs * (s.horizon - 1));
+  EXPECT_EQ(out.num_variables, UnifiedMpc::kRays * kNumLegs * (s.horizon - 1));
   for (const Vec3& f : out.force_world) EXPECT_TRUE(f.isZero(0.0));
 }
 
@@ -283,8 +295,10 @@ TEST(UnifiedMpcTest, CondensedPredictionMatchesStepwiseRollout) {
     ASSERT_EQ(mpc.solve(in).status, QpStatus::Success);
     const int nx = mpc.numStates();
     const int nvar = static_cast<int>(mpc.lastProblem().g.size());
+    ASSERT_EQ(nvar % UnifiedMpc::kRays, 0);
+    const int nforce_vars = 3 * nvar / UnifiedMpc::kRays;  // (fx, fy, fz) per stance force
     ASSERT_EQ(mpc.condensedA().rows(), nx * s.horizon);
-    ASSERT_EQ(mpc.condensedB().cols(), nvar);
+    ASSERT_EQ(mpc.condensedB().cols(), nforce_vars);
 
     // Independent (Ad, Bd) and a step-by-step rollout with arbitrary stance forces.
     MatX A, B, Ad, Bd;
@@ -294,14 +308,14 @@ TEST(UnifiedMpcTest, CondensedPredictionMatchesStepwiseRollout) {
     x.head(kSrbStates) = in.x0;
     if (manipulation) x.tail(3) = in.F_b / a1Model().mass;
     const VecX x0 = x;
-    VecX U(nvar);
-    for (int i = 0; i < nvar; ++i) U[i] = std::sin(1.0 + 0.7 * i) * 20.0;
+    VecX U(nforce_vars);
+    for (int i = 0; i < nforce_vars; ++i) U[i] = std::sin(1.0 + 0.7 * i) * 20.0;
     VecX rollout(nx * s.horizon);
     for (int k = 0; k < s.horizon; ++k) {
       VecX u = VecX::Zero(12);
       for (int leg = 0; leg < kNumLegs; ++leg) {
         const int col = mpc.variableIndex(k, leg);
-        if (col >= 0) u.segment<3>(3 * leg) = U.segment<3>(col);
+        if (col >= 0) u.segment<3>(3 * leg) = U.segment<3>(3 * (col / UnifiedMpc::kRays));
       }
       x = Ad * x + Bd * u;
       rollout.segment(k * nx, nx) = x;
@@ -309,18 +323,36 @@ TEST(UnifiedMpcTest, CondensedPredictionMatchesStepwiseRollout) {
     const VecX condensed = mpc.condensedA() * x0 + mpc.condensedB() * U;
     EXPECT_LT((condensed - rollout).norm(), 1e-9 * (1.0 + rollout.norm())) << "nx " << nx;
 
-    // H and g of the QP from their definitions.
+    // H and g of the QP from their definitions: in forces F, then in ray weights u with F = T u.
     VecX L = VecX::Zero(nx * s.horizon);
     VecX x_des = VecX::Zero(nx * s.horizon);
     for (int k = 0; k < s.horizon; ++k) {
       L.segment(k * nx, kSrbStates) = s.Q;
       x_des.segment(k * nx, kSrbStates) = in.x_des[k];
     }
-    const MatX& Bqp = mpc.condensedB();
-    const MatX H = 2.0 * (Bqp.transpose() * L.asDiagonal() * Bqp + s.R * MatX::Identity(nvar, nvar));
-    const VecX g = 2.0 * Bqp.transpose() * L.asDiagonal() * (mpc.condensedA() * x0 - x_des);
+    const MatX Bqp = mpc.condensedB();
+    const MatX Hf = 2.0 * (Bqp.transpose() * L.asDiagonal() * Bqp + s.R * MatX::Identity(nforce_vars, nforce_vars));
+    const VecX gf = 2.0 * Bqp.transpose() * L.asDiagonal() * (mpc.condensedA() * x0 - x_des);
+    MatX T = MatX::Zero(nforce_vars, nvar);
+    for (int f = 0; f < nvar / UnifiedMpc::kRays; ++f) {
+      T.block<3, 4>(3 * f, 4 * f) << s.mu, s.mu, -s.mu, -s.mu,  //
+          s.mu, -s.mu, -s.mu, s.mu,                             //
+          1, 1, 1, 1;
+    }
+    const MatX H = T.transpose() * Hf * T;
+    const VecX g = T.transpose() * gf;
     EXPECT_LT((mpc.lastProblem().H - H).norm(), 1e-9 * H.norm());
     EXPECT_LT((mpc.lastProblem().g - g).norm(), 1e-9 * g.norm());
+    // Constraints: u >= 0 and fz_min <= sum(u of a force) <= fz_max, nothing else.
+    const QpProblem& p = mpc.lastProblem();
+    EXPECT_TRUE(p.lb.isZero(0.0));
+    EXPECT_GE(p.ub.minCoeff(), 1e19);
+    ASSERT_EQ(p.A.rows(), nvar / UnifiedMpc::kRays);
+    for (int f = 0; f < p.A.rows(); ++f) {
+      EXPECT_EQ(p.A.row(f), T.row(3 * f + 2)) << f;
+      EXPECT_DOUBLE_EQ(p.lbA[f], s.fz_min);
+      EXPECT_DOUBLE_EQ(p.ubA[f], s.fz_max);
+    }
   }
 }
 
@@ -336,5 +368,69 @@ TEST(UnifiedMpcTest, RepeatedSolveWithWarmStartIsConsistent) {
   ASSERT_EQ(second.status, QpStatus::Success);
   for (int leg = 0; leg < kNumLegs; ++leg) {
     EXPECT_LT((first.force_world[leg] - second.force_world[leg]).norm(), 1e-3 * (1 + first.force_world[leg].norm()));
+  }
+}
+
+TEST(UnifiedMpcTest, RaysGiveTheForcesOfTheTextbookFormulation) {
+  // The production QP (ray weights) and the textbook QP (forces, pyramid rows, fz bounds) of the same
+  // MPC problem, the latter solved by Ipopt's defaults, must give the same forces over the horizon.
+  for (bool pushing : {false, true}) {
+    const MpcSettings s = mpcSettings();
+    IpoptQpSolver* solver = nullptr;
+    UnifiedMpc mpc = makeMpc(s, &solver);
+    MpcInput in = constantVelocityInput(s, 0.3, kAllStance);
+    in.contact = trotTable(s.horizon);
+    in.contact[2] = kAllStance;
+    in.x0[6] = 0.1;
+    in.x0[4] = 0.04;
+    if (pushing) in.F_b = Vec3(40, 5, 0);
+    const MpcOutput out = mpc.solve(in);
+    ASSERT_EQ(out.status, QpStatus::Success);
+    std::vector<PerLeg<Vec3>> f_prod(s.horizon), f_ref(s.horizon);
+    mpc.horizonForces(solver->solution(), &f_prod);
+
+    const QpProblem ref = mpc.referenceProblem();
+    ASSERT_EQ(ref.g.size(), 3 * out.num_variables / UnifiedMpc::kRays);
+    ASSERT_EQ(ref.A.rows(), 4 * out.num_variables / UnifiedMpc::kRays);
+    IpoptQpSolver reference(IpoptQpSettings::ipoptDefaults());
+    ASSERT_EQ(reference.init(ref), QpStatus::Success);
+    mpc.referenceForces(reference.solution(), &f_ref);
+    double scale = 0.0, diff = 0.0;
+    for (int k = 0; k < s.horizon; ++k) {
+      for (int leg = 0; leg < kNumLegs; ++leg) {
+        scale = std::max(scale, f_ref[k][leg].norm());
+        diff = std::max(diff, (f_prod[k][leg] - f_ref[k][leg]).norm());
+        EXPECT_EQ(f_ref[k][leg].isZero(0.0), !in.contact[k][leg]);
+      }
+    }
+    EXPECT_GT(scale, 50.0);
+    EXPECT_LT(diff, 2e-3 * scale) << "pushing " << pushing;
+    // And the objective: the production optimum costs what the reference optimum costs.
+    EXPECT_NEAR(solver->objective(), reference.objective(), 1e-6 * std::abs(reference.objective()) + 1e-6);
+  }
+}
+
+TEST(UnifiedMpcTest, PrimalDualWarmStartReachesTheColdOptimum) {
+  // A sequence of solves along a trajectory (warm-started from the shifted previous primal-dual
+  // solution) gives, at each step, the forces of a cold solve of the same problem.
+  const MpcSettings s = mpcSettings();
+  UnifiedMpc warm = makeMpc(s);
+  MpcInput in = constantVelocityInput(s, 0.3, kAllStance);
+  for (int step = 0; step < 6; ++step) {
+    in.contact = trotTable(s.horizon);
+    if (step % 2 == 1) std::rotate(in.contact.begin(), in.contact.begin() + 1, in.contact.end());
+    in.x0[0] = 0.012 * step;
+    in.x0[6] = 0.25 + 0.01 * step;
+    in.x0[3] = 0.02 * std::sin(step);
+    in.F_b = Vec3(5.0 * step, 0, 0);
+    const MpcOutput a = warm.solve(in);
+    UnifiedMpc cold_mpc = makeMpc(s);
+    const MpcOutput b = cold_mpc.solve(in);
+    ASSERT_EQ(a.status, QpStatus::Success) << step;
+    ASSERT_EQ(b.status, QpStatus::Success) << step;
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      EXPECT_LT((a.force_world[leg] - b.force_world[leg]).norm(), 1e-3 * (1.0 + b.force_world[leg].norm()))
+          << "step " << step << " leg " << leg;
+    }
   }
 }

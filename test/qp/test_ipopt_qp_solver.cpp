@@ -57,6 +57,35 @@ TEST(IpoptQpSettingsTest, LoadsControllerYaml) {
   EXPECT_EQ(s.print_level, 0);
   EXPECT_TRUE(s.constant_derivatives);
   EXPECT_TRUE(s.warm_start);
+  EXPECT_EQ(s.mumps_pivot_order, 0);
+  EXPECT_EQ(s.mumps_scaling, 0);
+  EXPECT_EQ(s.mumps_permuting_scaling, 7);
+  EXPECT_EQ(s.min_refinement_steps, 0);
+  EXPECT_TRUE(s.reoptimize);
+  // Ipopt's own defaults stay Ipopt's.
+  const IpoptQpSettings d = IpoptQpSettings::ipoptDefaults();
+  EXPECT_EQ(d.mumps_pivot_order, 7);
+  EXPECT_EQ(d.mumps_scaling, 77);
+  EXPECT_EQ(d.mumps_permuting_scaling, 7);
+  EXPECT_EQ(d.min_refinement_steps, 1);
+  EXPECT_FALSE(d.reoptimize);
+  EXPECT_FALSE(d.warm_start);
+  auto refused = [](const std::string& extra, const std::string& key) {
+    const YAML::Node n = YAML::Load("{tol: 1.0e-6, max_iter: 10, mehrotra: true, print_level: 0, " + extra + "}");
+    try {
+      IpoptQpSettings::load(n, "qp");
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(e.field(), "qp." + key) << e.what();
+      return;
+    }
+    ADD_FAILURE() << extra << " was accepted";
+  };
+  refused("mumps_pivot_order: 8", "mumps_pivot_order");
+  refused("mumps_scaling: 9", "mumps_scaling");
+  refused("mumps_permuting_scaling: -1", "mumps_permuting_scaling");
+  refused("min_refinement_steps: -1", "min_refinement_steps");
+  refused("reoptimize: maybe", "reoptimize");
+  refused("warm_start_mult_bound_push: 0.0", "warm_start_mult_bound_push");
   YAML::Node bad = YAML::Load("{tol: -1.0, max_iter: 10, mehrotra: true, print_level: 0}");
   EXPECT_THROW(IpoptQpSettings::load(bad, "qp"), ConfigError);
   YAML::Node missing = YAML::Load("{tol: 1.0e-6, mehrotra: true, print_level: 0}");
@@ -215,6 +244,74 @@ TEST_P(IpoptQpSolverTest, HotstartFromOptimumReturnsSameSolution) {
   // A poor warm start still reaches the same optimum.
   ASSERT_EQ(solver.hotstart(p, VecX::Constant(3, 0.4)), QpStatus::Success);
   EXPECT_LT((solver.solution() - x).norm(), 1e-6);
+}
+
+TEST_P(IpoptQpSolverTest, PrimalDualHotstart) {
+  IpoptQpSolver solver(settings());
+  VecX g(3);
+  g << -3, 3, -0.5;
+  QpProblem p = boxProblem(spdMatrix(), g);
+  p.lb.setConstant(-0.5);
+  p.ub.setConstant(0.5);
+  p.A.resize(1, 3);
+  p.A << 1, 1, 1;
+  p.lbA = VecX::Constant(1, -kInf);
+  p.ubA = VecX::Constant(1, 0.2);
+  ASSERT_EQ(solver.init(p), QpStatus::Success);
+  const VecX x = solver.solution();
+  const QpDuals duals = solver.duals();
+  ASSERT_EQ(duals.z_lower.size(), 3);
+  ASSERT_EQ(duals.z_upper.size(), 3);
+  ASSERT_EQ(duals.y.size(), 1);
+  EXPECT_GE(duals.z_lower.minCoeff(), 0.0);
+  EXPECT_GE(duals.z_upper.minCoeff(), 0.0);
+  const int cold_iterations = solver.iterations();
+  ASSERT_EQ(solver.hotstart(p, x, duals), QpStatus::Success);
+  EXPECT_LT((solver.solution() - x).norm(), 1e-6);
+  EXPECT_LE(solver.iterations(), cold_iterations);
+  // The multipliers of another problem (a poor guess) still lead to the optimum.
+  QpDuals poor = duals;
+  poor.z_lower.setConstant(1.0);
+  poor.z_upper.setConstant(1.0);
+  poor.y.setConstant(-1.0);
+  ASSERT_EQ(solver.hotstart(p, VecX::Constant(3, 0.1), poor), QpStatus::Success);
+  EXPECT_LT((solver.solution() - x).norm(), 1e-6);
+  // Malformed multipliers are refused.
+  QpDuals bad = duals;
+  bad.y.resize(2);
+  EXPECT_EQ(solver.hotstart(p, x, bad), QpStatus::InvalidInput);
+  bad = duals;
+  bad.z_lower[0] = -1.0;
+  EXPECT_EQ(solver.hotstart(p, x, bad), QpStatus::InvalidInput);
+  bad = duals;
+  bad.z_upper[1] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(solver.hotstart(p, x, bad), QpStatus::InvalidInput);
+  EXPECT_EQ(solver.iterations(), 0);
+}
+
+TEST_P(IpoptQpSolverTest, SequenceOfChangingSizesMatchesFreshSolvers) {
+  // One solver reused (ReOptimizeTNLP in production) over problems whose sizes and structure change
+  // gives what a fresh solver gives for each.
+  IpoptQpSolver reused(settings());
+  for (int round = 0; round < 2; ++round) {
+    for (int n = 2; n <= 5; ++n) {
+      const int size = round == 0 ? n : 7 - n;
+      MatX H = MatX::Identity(size, size) * 2.0;
+      for (int i = 0; i + 1 < size; ++i) H(i, i + 1) = H(i + 1, i) = 0.5;
+      VecX g(size);
+      for (int i = 0; i < size; ++i) g[i] = std::sin(1.0 + i + size);
+      QpProblem p = boxProblem(H, g);
+      p.lb.setConstant(-0.2);
+      p.A = MatX::Ones(1, size);
+      p.lbA = VecX::Constant(1, -kInf);
+      p.ubA = VecX::Constant(1, 0.1 * size);
+      IpoptQpSolver fresh(settings());
+      ASSERT_EQ(fresh.init(p), QpStatus::Success);
+      const QpStatus s = (round + n) % 2 == 0 ? reused.init(p) : reused.hotstart(p, VecX::Zero(size));
+      ASSERT_EQ(s, QpStatus::Success) << size;
+      EXPECT_LT((reused.solution() - fresh.solution()).norm(), 1e-6) << size;
+    }
+  }
 }
 
 TEST_P(IpoptQpSolverTest, MaxIterationsIsReported) {

@@ -44,8 +44,15 @@ struct MpcOutput {
   int num_variables = 0;
 };
 
+// The QP's decision variables: for every stance leg at every horizon step (step-major, legs in order),
+// the four non-negative weights lambda of the friction pyramid's edge rays
+//   f = sum_i lambda_i (s_i mu, t_i mu, 1),  (s, t) = (+,+), (+,-), (-,-), (-,+),   lambda >= 0,
+// which is exactly |fx| <= mu fz, |fy| <= mu fz; one general row per force keeps fz_min <= fz <= fz_max.
+// The cost is the paper's, in f: sum_k |x_k - x_des,k|^2_Q + R |f|^2.
 class UnifiedMpc {
  public:
+  static constexpr int kRays = 4;  // QP variables per stance force
+
   UnifiedMpc(const MpcSettings& settings, const SrbModelParams& model, std::unique_ptr<QpSolver> solver);
   // Builds and solves the QP. On a failed solve, status says so and force_world is all zero:
   // the caller decides what is safe.
@@ -54,36 +61,65 @@ class UnifiedMpc {
   int numStates() const { return settings_.manipulation_states ? kUnifiedStates : kSrbStates; }
   // The input and the QP of the last solve() (for the benchmark's recorded problems).
   const MpcInput& lastInput() const { return last_input_; }
-  const QpProblem& lastProblem() const { return problem_; }
+  const QpProblem& lastProblem() const { return slots_[num_forces_].problem; }
   // The ground reaction forces per horizon step (world frame, 0 in swing) that a solution u of
   // lastProblem() stands for; forces must have horizon entries.
   void horizonForces(const VecX& u, std::vector<PerLeg<Vec3>>* forces) const;
-  // The condensed prediction of the last solve(): X = [x_1; ...; x_h] = Aqp [x0; F_b/m] + Bqp U, where U
-  // stacks only the stance forces, step-major, legs in order, (fx, fy, fz) each (the QP's variables).
+  // The last solve()'s MPC problem in the textbook formulation (Di Carlo 2018): the stance forces
+  // themselves as variables (as in condensedB()), fz_min <= fz <= fz_max as bounds, the pyramid as four
+  // rows per force. The reference the production formulation is checked against (benchmark, tests);
+  // built on demand, it allocates.
+  QpProblem referenceProblem() const;
+  // horizonForces() for a solution of referenceProblem().
+  void referenceForces(const VecX& f, std::vector<PerLeg<Vec3>>* forces) const;
+  // The condensed prediction of the last solve(): X = [x_1; ...; x_h] = Aqp [x0; F_b/m] + Bqp F, where F
+  // stacks only the stance forces, step-major, legs in order, (fx, fy, fz) each; F = T u for the QP's
+  // variables u (T block diagonal, one 3 x 4 block of the rays above per force).
   const MatX& condensedA() const { return Aqp_; }
-  const MatX& condensedB() const { return Bqp_; }
+  Eigen::Block<const MatX, Eigen::Dynamic, Eigen::Dynamic, true> condensedB() const {
+    return Bqp_.leftCols(3 * num_forces_);
+  }
   // The ZOH model (Ad, Bd) of the last solve(), Bd with all 12 force columns.
   const MatX& discreteA() const { return Ad_; }
   const MatX& discreteB() const { return Bd_; }
-  // Column of the fx variable of `leg` at `step` in the last QP, or -1 when that leg is in swing.
+  // Column of the first ray weight of `leg` at `step` in the last QP, or -1 when that leg is in swing.
   int variableIndex(int step, int leg) const;
 
  private:
+  // The QP, its warm start and multiplier guess for a number of stance forces over the horizon.
+  struct QpSlot {
+    QpProblem problem;
+    VecX x;
+    QpDuals duals;
+  };
+  QpSlot& slotFor(int num_forces);
+  // Ad_, Bd_ from A_, B_ (as zohDiscretize(), without allocating).
+  void discretize();
+
   MpcSettings settings_;
   SrbModelParams model_;
   std::unique_ptr<QpSolver> solver_;
-  QpProblem problem_;
+  // One slot per number of stance forces over the horizon, built on first use: the QP's sizes, bounds
+  // and constraint rows depend on nothing else, so a solve only refills H, g and the warm start.
+  std::vector<QpSlot> slots_;
+  int num_forces_ = 0;
   MpcInput last_input_;
-  VecX warm_start_;
-  // Preallocated work matrices.
+  Eigen::Matrix<double, 3, kRays> rays_;           // the 3 x 4 block of T: the edge rays as columns
+  Eigen::Matrix<double, kRays, kRays> rays_gram_;  // rays' rays
+  // Preallocated work matrices (sized for every leg in stance at every step).
   MatX A_, B_, Ad_, Bd_, Aqp_, Bqp_;
   MatX ad_pow_bd_;              // [Bd, Ad Bd, ..., Ad^{h-1} Bd]
-  MatX weighted_bqp_;           // sqrt(L) Bqp
+  MatX weighted_bqp_;           // sqrt(L) Bqp T
+  MatX ray_block_;              // nx x 4: one force's block of Bqp T
+  MatX exp_m_, exp_sum_, exp_term_, exp_tmp_;  // (nx + 12)^2, for discretize()
   VecX sqrt_l_;                 // sqrt of the diagonal of L over the horizon
   VecX x0_aug_, x_des_stack_, residual_;
-  std::vector<PerLeg<int>> var_index_;  // per step and leg: fx column, -1 in swing
-  // Last successful solution per step, for the shifted warm start.
-  std::vector<PerLeg<Vec3>> prev_forces_;
+  std::vector<PerLeg<int>> var_index_;  // per step and leg: first ray column, -1 in swing
+  // Last successful solution per step (ray weights, their bound multipliers, the fz row's multiplier),
+  // for the shifted primal-dual warm start.
+  std::vector<PerLeg<Eigen::Vector4d>> prev_weights_, prev_z_;
+  std::vector<PerLeg<double>> prev_y_;
+  bool have_prev_duals_ = false;
   std::vector<PerLeg<bool>> prev_contact_;
   bool have_prev_ = false;
 };

@@ -26,18 +26,28 @@ struct IpoptQpSettings {
   std::string linear_solver = "mumps";
   // hessian_constant, jac_c_constant, jac_d_constant: each QP's matrices are evaluated once.
   bool constant_derivatives = false;
-  // hotstart(): warm_start_init_point = yes with the given x and the previous multipliers when the
-  // dimensions match the previous solve (otherwise the given x is only a plain starting point).
+  // hotstart(): warm_start_init_point = yes with the given x and the given multipliers, or those of the
+  // previous solve when the dimensions match it (otherwise the given x is only a plain starting point).
   bool warm_start = false;
-  double warm_start_bound_push = 1e-3;       // Ipopt defaults; the production values are smaller
+  double warm_start_bound_push = 1e-3;       // Ipopt defaults; production: 1e-5, and 1e-3 for mult
   double warm_start_bound_frac = 1e-3;
   double warm_start_slack_bound_push = 1e-3;
   double warm_start_slack_bound_frac = 1e-3;
   double warm_start_mult_bound_push = 1e-3;
-  double mu_init = 0.1;                      // Ipopt "mu_init", used by warm starts (non-Mehrotra)
+  double mu_init = 0.1;  // Ipopt "mu_init" of warm starts (Mehrotra's probing ignores it; the fallback uses it)
   // A returned x counts as a solution only if it violates no bound or constraint by more than
   // solution_check_tol * max(1, |bound|) (Ipopt's own constr_viol_tol default is 1e-4).
   double solution_check_tol = 1e-4;
+  // MUMPS: "mumps_pivot_order" (ICNTL(7)), "mumps_scaling" (ICNTL(8)), "mumps_permuting_scaling"
+  // (ICNTL(6)); Ipopt's defaults are 7 (automatic), 77 (automatic), 7 (automatic).
+  int mumps_pivot_order = 7;
+  int mumps_scaling = 77;
+  int mumps_permuting_scaling = 7;
+  // Ipopt "min_refinement_steps": iterative refinement steps always done per linear solve (Ipopt: 1).
+  int min_refinement_steps = 1;
+  // Solve with IpoptApplication::ReOptimizeTNLP after the first solve: the algorithm objects (and the
+  // MUMPS instance) are reused instead of being rebuilt for every QP.
+  bool reoptimize = false;
   // Ipopt's Mehrotra mode has no restoration phase, so it runs into max_iter on infeasible problems
   // instead of detecting them. With this set, a Mehrotra solve that ends in MaxIterations or
   // NumericalError is repeated once, cold, by a second (reused) IpoptApplication without Mehrotra,
@@ -47,8 +57,10 @@ struct IpoptQpSettings {
   // Reads `tol`, `max_iter`, `mehrotra`, `print_level` (required) and the optional keys
   // `linear_solver`, `constant_derivatives`, `warm_start`, `warm_start_bound_push`,
   // `warm_start_bound_frac`, `warm_start_slack_bound_push`, `warm_start_slack_bound_frac`,
-  // `warm_start_mult_bound_push`, `mu_init`, `solution_check_tol`, `fallback_without_mehrotra`.
-  // The optional keys fall back to productionDefaults(): constant derivatives, warm starts, fallback on.
+  // `warm_start_mult_bound_push`, `mu_init`, `solution_check_tol`, `fallback_without_mehrotra`,
+  // `mumps_pivot_order`, `mumps_scaling`, `mumps_permuting_scaling`, `min_refinement_steps`,
+  // `reoptimize`. The optional keys fall back to productionDefaults() (docs/PERFORMANCE.md); a value
+  // Ipopt would refuse throws ConfigError naming the key.
   static IpoptQpSettings load(const YAML::Node& node, const std::string& prefix);
   // Ipopt's own defaults (only print_level 0 and option_file_name "" are set): the benchmark baseline.
   static IpoptQpSettings ipoptDefaults();
@@ -68,9 +80,14 @@ class IpoptQpSolver : public QpSolver {
   // Solve from warm_start (size n, finite, else InvalidInput); with settings.warm_start also reuses
   // the multipliers of the previous successful solve when n and m match it.
   QpStatus hotstart(const QpProblem& problem, const VecX& warm_start) override;
+  // Solve from the primal-dual point (warm_start, duals): sizes n, n, n, m, finite, bound multipliers
+  // >= 0, else InvalidInput. With settings.warm_start the multipliers seed Ipopt's warm start; without,
+  // this is hotstart(problem, warm_start).
+  QpStatus hotstart(const QpProblem& problem, const VecX& warm_start, const QpDuals& duals) override;
   const VecX& solution() const override;
   int iterations() const override;
   double objective() const override;
+  const QpDuals& duals() const override;
 
   QpStatus status() const;           // of the last solve
   const VecX& lastIterate() const;   // Ipopt's final x of the last solve, whatever its status
@@ -83,7 +100,7 @@ class IpoptQpSolver : public QpSolver {
 
  private:
   struct Impl;
-  QpStatus solve(const QpProblem& problem, const VecX* warm_start);
+  QpStatus solve(const QpProblem& problem, const VecX* warm_start, const QpDuals* duals);
 
   IpoptQpSettings settings_;
   std::unique_ptr<Impl> impl_;

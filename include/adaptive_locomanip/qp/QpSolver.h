@@ -17,6 +17,14 @@ struct QpProblem {
   VecX lbA, ubA;  // m
 };
 
+// Lagrange multipliers of a QP in the solver's own sign convention (what duals() returns is what a
+// primal-dual hotstart() takes): z_lower, z_upper >= 0 for the bounds (n each, 0 where no bound), y for
+// the rows of A (m).
+struct QpDuals {
+  VecX z_lower, z_upper;
+  VecX y;
+};
+
 enum class QpStatus { Success, MaxIterations, Infeasible, NumericalError, InvalidInput };
 
 const char* qpStatusName(QpStatus s);
@@ -26,9 +34,20 @@ class QpSolver {
   virtual ~QpSolver() = default;
   virtual QpStatus init(const QpProblem& problem) = 0;
   virtual QpStatus hotstart(const QpProblem& problem, const VecX& warm_start) = 0;
+  // Primal-dual warm start (e.g. the shifted previous solution and its multipliers). A solver that
+  // cannot use multipliers ignores them.
+  virtual QpStatus hotstart(const QpProblem& problem, const VecX& warm_start, const QpDuals& duals) {
+    (void)duals;
+    return hotstart(problem, warm_start);
+  }
   virtual const VecX& solution() const = 0;   // valid only after Success
   virtual int iterations() const = 0;         // of the last solve
   virtual double objective() const = 0;       // 1/2 x'Hx + g'x of the last solution
+  // Multipliers of the last successful solve; all empty when the solver provides none.
+  virtual const QpDuals& duals() const {
+    static const QpDuals kNone;
+    return kNone;
+  }
 };
 
 }  // namespace adaptive_locomanip
