@@ -9,7 +9,7 @@ export PATH := /usr/bin:$(PATH)
 DEBS := catkin ros-core-dev ros-message-generation ros-message-runtime libroscpp-dev librostest-dev \
   python3-rostest python3-catkin-pkg rosbash libstd-msgs-dev libgeometry-msgs-dev libsensor-msgs-dev \
   libnav-msgs-dev libvisualization-msgs-dev libros-rosgraph-msgs-dev libtf2-ros-dev liburdfdom-dev \
-  libnodeletlib-dev libnodeletlib-tools libnodelet-dev pluginlib-dev ros-robot-state-publisher \
+  libnodeletlib-dev libnodelet-dev pluginlib-dev ros-robot-state-publisher \
   python3-rospy python3-std-msgs python3-geometry-msgs python3-sensor-msgs python3-nav-msgs python3-rosgraph-msgs \
   libmujoco-dev libqhull-dev coinor-libipopt-dev libeigen3-dev libyaml-cpp-dev libgtest-dev \
   python3-yaml python3-numpy python3-matplotlib g++ cmake make
@@ -47,7 +47,7 @@ build: deps
 test: build
 	@rm -rf $(WS)/build/test_results
 	@$(CATKIN) run_tests -j1 > $(WS)/test.log 2>&1; true
-	@/usr/bin/python3 $(ROOT)/scripts/test_summary.py $(WS)/build/test_results $(WS)/test.log
+	@/usr/bin/python3 $(ROOT)/scripts/test_summary.py $(WS)/build/test_results $(WS)/test.log $(ROOT)
 
 demo: build
 	@$(ROOT)/scripts/demo

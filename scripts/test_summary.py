@@ -6,9 +6,20 @@ import sys
 import xml.etree.ElementTree as ET
 
 
+def expected_tests(source_dir):
+    """Every test the package defines: a gtest per test/<area>/test_*.cpp, a rostest per test/rostest/*.test."""
+    names = []
+    for path in glob.glob(os.path.join(source_dir, "test", "*", "test_*.cpp")):
+        names.append(os.path.splitext(os.path.basename(path))[0])
+    for path in glob.glob(os.path.join(source_dir, "test", "rostest", "*.test")):
+        names.append(os.path.splitext(os.path.basename(path))[0])
+    return sorted(names)
+
+
 def main():
     results_dir = sys.argv[1]
     log = sys.argv[2] if len(sys.argv) > 2 else None
+    source_dir = sys.argv[3] if len(sys.argv) > 3 else None
     passed = failed = skipped = 0
     failures = []
     files = sorted(glob.glob(os.path.join(results_dir, "**", "*.xml"), recursive=True))
@@ -40,6 +51,13 @@ def main():
                 failures.append(f"{name}: {msg[0] if msg else 'failed'}")
             else:
                 passed += 1
+    if source_dir:
+        # A test that crashed, hung or was never run leaves no result file: that is a failure too.
+        stems = [os.path.splitext(os.path.basename(f))[0] for f in files]
+        for name in expected_tests(source_dir):
+            if not any(stem == f"gtest-{name}" or stem.endswith(name) for stem in stems):
+                failed += 1
+                failures.append(f"{name}: no result (did not run, crashed or was killed; see {log})")
     if not files:
         failed += 1
         failures.append(f"no test results under {results_dir}" + (f" (see {log})" if log else ""))
