@@ -9,7 +9,7 @@ endif()
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
 find_package(catkin REQUIRED COMPONENTS roscpp std_msgs geometry_msgs sensor_msgs nav_msgs
-  visualization_msgs rosgraph_msgs tf2_ros message_generation)
+  visualization_msgs rosgraph_msgs tf2_ros nodelet message_generation)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(mujoco REQUIRED)
@@ -23,7 +23,7 @@ generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES adaptive_locomanip_core
-  CATKIN_DEPENDS roscpp std_msgs geometry_msgs sensor_msgs nav_msgs visualization_msgs message_runtime)
+  CATKIN_DEPENDS roscpp std_msgs geometry_msgs sensor_msgs nav_msgs visualization_msgs nodelet message_runtime)
 
 # ---- ROS-free core library: all the math, used by the nodes and by the in-process scenario runner ----
 file(GLOB_RECURSE CORE_SOURCES CONFIGURE_DEPENDS
@@ -47,13 +47,18 @@ foreach(src ${TOOL_SOURCES})
 endforeach()
 
 # ---- ROS nodes: thin wrappers over the core ----
+# src/nodes/ros/: one nodelet per node (plugin library, nodelet_plugins.xml) and their shared helpers;
+# src/nodes/*_node.cpp: a thin executable per node that loads its nodelet standalone.
 file(GLOB NODE_SOURCES CONFIGURE_DEPENDS src/nodes/*_node.cpp)
 file(GLOB NODE_LIB_SOURCES CONFIGURE_DEPENDS src/nodes/ros/*.cpp)
 if(NODE_LIB_SOURCES)
-  add_library(adaptive_locomanip_ros ${NODE_LIB_SOURCES})
+  add_library(adaptive_locomanip_ros SHARED ${NODE_LIB_SOURCES})
   target_include_directories(adaptive_locomanip_ros PUBLIC ${catkin_INCLUDE_DIRS})
   target_link_libraries(adaptive_locomanip_ros adaptive_locomanip_core ${catkin_LIBRARIES})
   add_dependencies(adaptive_locomanip_ros ${PROJECT_NAME}_generate_messages_cpp)
+  install(TARGETS adaptive_locomanip_ros adaptive_locomanip_core
+    LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION} ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+  install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 endif()
 foreach(src ${NODE_SOURCES})
   get_filename_component(name ${src} NAME_WE)

@@ -16,10 +16,16 @@
   <depend>visualization_msgs</depend>
   <depend>rosgraph_msgs</depend>
   <depend>tf2_ros</depend>
+  <depend>nodelet</depend>
+  <depend>pluginlib</depend>
+  <exec_depend>robot_state_publisher</exec_depend>
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
   <build_depend>message_generation</build_depend>
   <exec_depend>message_runtime</exec_depend>
   <test_depend>rostest</test_depend>
   <test_depend>gtest</test_depend>
+  <export>
+    <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
+  </export>
 </package>

@@ -3,11 +3,12 @@ topics:
   imu: /a1/imu                          # sensor_msgs/Imu
   joint_state: /a1/joint_state          # sensor_msgs/JointState (q, dq, tau; SDK motor order)
   foot_forces: /a1/foot_forces          # adaptive_locomanip/FootForces
-  low_cmd: /a1/low_cmd                  # adaptive_locomanip/LowCmd
+  low_cmd: /a1/low_cmd                  # adaptive_locomanip/LowCmdStamped
   ground_truth: /ground_truth/odom      # nav_msgs/Odometry — metrics and rviz only, never a controller
   object_pose: /ground_truth/object     # geometry_msgs/PoseStamped
   cmd_vel: /cmd_vel                     # geometry_msgs/Twist, heading frame
   cmd_vel_ack: /cmd_vel_ack            # geometry_msgs/Twist, echo of the last cmd_vel the gait node took (lockstep)
+  metrics_ready: /metrics/ready         # std_msgs/Empty, latched: metrics_node is connected to every input
   sim_status: /sim/status               # std_msgs/String, latched: empty while running, else why the sim stopped
   body_estimate: /state_estimator/body  # adaptive_locomanip/BodyEstimate (full estimator output)
   odom: /state_estimator/odom           # nav_msgs/Odometry, odom -> trunk
@@ -15,6 +16,6 @@ topics:
   gait_schedule: /gait/schedule         # adaptive_locomanip/GaitSchedule
   desired_state: /desired/state         # adaptive_locomanip/DesiredState
   manipulation_force: /adaptive/force   # geometry_msgs/WrenchStamped, F_b on the object, odom frame
-  adaptive_state: /adaptive/state       # adaptive_locomanip/AdaptiveState
+  adaptive_state: /adaptive/state       # adaptive_locomanip/AdaptiveStateStamped
   ground_forces: /mpc/ground_forces     # adaptive_locomanip/GroundReactionForces
   markers: /visualization/markers       # visualization_msgs/MarkerArray

@@ -24,6 +24,27 @@ void DesiredTrajectory::reset(const Vec3& position, double yaw) {
   command_ = VelocityCommand{};
 }
 
+DesiredSample DesiredTrajectory::sample() const {
+  DesiredSample d;
+  d.position = pos_;
+  d.velocity = velocity();
+  d.acceleration = accel_;
+  d.heading_velocity = v_heading_;
+  d.yaw = yaw_;
+  d.yaw_rate = yaw_rate_;
+  d.command = command_;
+  return d;
+}
+
+void DesiredTrajectory::restore(const DesiredSample& d) {
+  pos_ = d.position;
+  accel_ = d.acceleration;
+  v_heading_ = d.heading_velocity;
+  yaw_ = d.yaw;
+  yaw_rate_ = d.yaw_rate;
+  command_ = d.command;
+}
+
 Vec3 DesiredTrajectory::velocity() const { return rotationZ(yaw_) * v_heading_; }
 
 void DesiredTrajectory::update(double dt) {

@@ -16,6 +16,18 @@ struct TrajectorySettings {
   double max_yaw_accel = 2.0;  // rad/s^2
 };
 
+// The trajectory's whole state at one tick: what the gait stage hands to the stages after it (and the
+// ROS DesiredState message carries), enough to rebuild an identical DesiredTrajectory with restore().
+struct DesiredSample {
+  Vec3 position = Vec3::Zero();
+  Vec3 velocity = Vec3::Zero();           // world
+  Vec3 acceleration = Vec3::Zero();       // world
+  Vec3 heading_velocity = Vec3::Zero();
+  double yaw = 0.0;
+  double yaw_rate = 0.0;
+  VelocityCommand command;
+};
+
 class DesiredTrajectory {
  public:
   explicit DesiredTrajectory(const TrajectorySettings& settings);
@@ -31,6 +43,9 @@ class DesiredTrajectory {
   // Heading-frame velocity actually being tracked (the command after the acceleration limit).
   const Vec3& headingVelocity() const { return v_heading_; }
   const VelocityCommand& command() const { return command_; }
+  DesiredSample sample() const;
+  // Takes over the state of another trajectory's sample() (velocity is derived, so not read).
+  void restore(const DesiredSample& sample);
 
   // Desired SRB state `k` MPC steps of `dt` ahead, the current velocity held; ground height and
   // slope pitch come from the terrain estimate so that the body stays at body_height over the ground.

@@ -1,33 +1,25 @@
 #pragma once
-// One control tick of the hierarchical adaptive loco-manipulation controller, ROS-free:
-//   read sensors -> state estimator -> gait -> desired trajectory -> adaptive force (F_b)
-//   -> MPC (when due) -> leg control (stance J'f, swing PD) -> safety -> LowCmd.
-// The in-process scenario runner calls it directly; the ROS nodes call its parts.
-#include <memory>
+// One control tick of the hierarchical adaptive loco-manipulation controller, ROS-free, as the in-process
+// composition of its stages (the ROS nodes call one stage each, in the same order, tick for tick):
+//   GaitStage (schedule, desired trajectory) -> EstimationStage (state, terrain, fall check)
+//   -> AdaptiveStage (F_b) -> MpcStage (ground reaction forces, when due) -> LegStage (LowCmd).
 #include <string>
 #include <vector>
 
-#include "adaptive_locomanip/adaptive/AdaptiveForceEstimator.h"
+#include "adaptive_locomanip/control/AdaptiveStage.h"
 #include "adaptive_locomanip/control/ControllerSettings.h"
 #include "adaptive_locomanip/control/DesiredTrajectory.h"
-#include "adaptive_locomanip/control/FootSwingTrajectory.h"
-#include "adaptive_locomanip/control/LegController.h"
-#include "adaptive_locomanip/estimation/StateEstimator.h"
+#include "adaptive_locomanip/control/EstimationStage.h"
+#include "adaptive_locomanip/control/GaitStage.h"
+#include "adaptive_locomanip/control/LegStage.h"
+#include "adaptive_locomanip/control/MpcStage.h"
 #include "adaptive_locomanip/estimation/TerrainEstimator.h"
-#include "adaptive_locomanip/gait/GaitScheduler.h"
 #include "adaptive_locomanip/model/RobotParams.h"
 #include "adaptive_locomanip/mpc/UnifiedMpc.h"
 
 namespace adaptive_locomanip {
 
 enum class ControlMode { Walking, SafeDamping };
-
-struct MpcStats {
-  int solves = 0;
-  int failures = 0;
-  std::vector<double> solve_ms;  // wall-clock per solve
-  std::vector<int> iterations;
-};
 
 class LocomotionController {
  public:
@@ -43,54 +35,28 @@ class LocomotionController {
   // experiments; never used by the scenario runner's reported runs).
   LowCmd update(const LowState& state, const BodyState* external_state = nullptr);
 
-  double time() const { return t_; }
-  ControlMode mode() const { return mode_; }
-  const BodyState& estimate() const { return *body_; }
-  const DesiredTrajectory& desired() const { return desired_; }
-  const AdaptiveState& adaptiveState() const { return adaptive_.state(); }
+  double time() const { return gait_.output().t; }
+  ControlMode mode() const { return estimation_.output().fallen ? ControlMode::SafeDamping : ControlMode::Walking; }
+  const BodyState& estimate() const { return estimation_.output().body; }
+  const DesiredTrajectory& desired() const { return gait_.desired(); }
+  const AdaptiveState& adaptiveState() const { return adaptive_.output().state; }
   bool adaptiveEnabled() const { return settings_.adaptive_enabled; }
-  const PerLeg<Vec3>& groundForces() const { return forces_; }
-  Vec3 manipulationForceWorld() const { return F_b_world_; }
-  const MpcStats& mpcStats() const { return mpc_stats_; }
-  const PerLeg<bool>& contact() const { return contact_; }
-  const TerrainEstimator& terrain() const { return terrain_; }
+  const PerLeg<Vec3>& groundForces() const { return mpc_.output().force_world; }
+  Vec3 manipulationForceWorld() const { return adaptive_.output().F_b_world; }
+  const MpcStats& mpcStats() const { return mpc_.stats(); }
+  const PerLeg<bool>& contact() const { return gait_.output().contact; }
+  const TerrainEstimator& terrain() const { return estimation_.terrain(); }
   const ControllerSettings& settings() const { return settings_; }
   // The QP of the last MPC solve (for recording benchmark problems).
-  const UnifiedMpc& mpc() const { return *mpc_; }
+  const UnifiedMpc& mpc() const { return mpc_.mpc(); }
 
  private:
-  bool scheduledContact(int leg, double t) const;
-  double contactTrust(int leg, const LowState& state) const;
-  void updateAdaptive();
-  void solveMpc();
-  Vec3 foothold(int leg) const;
-  bool fallen() const;
-
-  RobotParams params_;
   ControllerSettings settings_;
-  GaitScheduler gait_;
-  StateEstimator estimator_;
-  TerrainEstimator terrain_;
-  DesiredTrajectory desired_;
-  AdaptiveForceEstimator adaptive_;
-  std::unique_ptr<UnifiedMpc> mpc_;
-  LegController legs_;
-
-  double t_ = 0.0;
-  long tick_ = 0;
-  double last_mpc_time_ = -1e9;
-  double last_good_mpc_time_ = -1e9;
-  ControlMode mode_ = ControlMode::Walking;
-  PerLeg<bool> contact_{};
-  PerLeg<bool> mpc_contact_{};
-  PerLeg<Vec3> forces_{};
-  PerLeg<Vec3> liftoff_{};
-  Vec3 F_b_world_ = Vec3::Zero();
-  MpcStats mpc_stats_;
-  MpcInput mpc_input_;
-  LowState last_state_;
-  BodyState external_body_;
-  const BodyState* body_ = nullptr;
+  GaitStage gait_;
+  EstimationStage estimation_;
+  AdaptiveStage adaptive_;
+  MpcStage mpc_;
+  LegStage legs_;
 };
 
 }  // namespace adaptive_locomanip

@@ -1,0 +1,12 @@
+# Parameters of the ROS node graph itself (not of the controller: config/controller.yaml, config/a1.yaml).
+# Loaded at the global namespace by launch/sim.launch: each top-level key is a node's private namespace.
+sim_node:
+  real_time_factor: 0.0    # 0 = as fast as lockstep allows; 1 = real time (for watching)
+  command_timeout: 1.0     # s (wall) without the LowCmd answering a state: one warning, damping-only command
+  startup_timeout: 60.0    # s (wall) for the graph to connect and answer the first state
+  wait_for_metrics: true   # start only once metrics_node is connected (it must see every tick)
+  resend_period: 0.5       # s (wall) between re-sends of the first state / a command while the graph connects
+state_estimator_node:
+  publish_tf: true         # odom -> trunk (REP-105)
+metrics_node:
+  log_every: 10            # ticks between log.csv rows (as the runner)

@@ -1,0 +1,28 @@
+#pragma once
+// Stage 3 of the control tick: the adaptive manipulation force F_b (paper Sec. III-A), computed in the
+// desired heading frame and handed on in the world frame; zero for the baseline controller.
+#include "adaptive_locomanip/adaptive/AdaptiveForceEstimator.h"
+#include "adaptive_locomanip/control/ControllerSettings.h"
+#include "adaptive_locomanip/control/DesiredTrajectory.h"
+#include "adaptive_locomanip/control/StageTypes.h"
+
+namespace adaptive_locomanip {
+
+class AdaptiveStage {
+ public:
+  explicit AdaptiveStage(const ControllerSettings& settings);
+  void reset();
+  // Holds the last output once the robot has fallen.
+  const AdaptiveOutput& update(const BodyState& body, const DesiredSample& desired, bool fallen);
+
+  const AdaptiveOutput& output() const { return out_; }
+  bool enabled() const { return enabled_; }
+
+ private:
+  bool enabled_;
+  double dt_;
+  AdaptiveForceEstimator adaptive_;
+  AdaptiveOutput out_;
+};
+
+}  // namespace adaptive_locomanip

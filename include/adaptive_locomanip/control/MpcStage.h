@@ -1,0 +1,52 @@
+#pragma once
+// Stage 4 of the control tick: the unified 16-state MPC (13-state baseline when adaptation is off),
+// solved every control.mpc_period and at every contact change, its forces held in between. A failed
+// solve keeps the last good stance forces for a bounded time, then shares the weight over the stance legs.
+#include <memory>
+
+#include "adaptive_locomanip/control/ControllerSettings.h"
+#include "adaptive_locomanip/control/DesiredTrajectory.h"
+#include "adaptive_locomanip/control/StageTypes.h"
+#include "adaptive_locomanip/model/RobotParams.h"
+#include "adaptive_locomanip/mpc/UnifiedMpc.h"
+
+namespace adaptive_locomanip {
+
+struct MpcStats {
+  int solves = 0;
+  int failures = 0;
+  std::vector<double> solve_ms;  // wall-clock per solve
+  std::vector<int> iterations;
+};
+
+class MpcStage {
+ public:
+  MpcStage(const RobotParams& params, const ControllerSettings& settings);
+  // All four feet in stance carrying the weight evenly.
+  void reset();
+  // Holds the last forces once the robot has fallen.
+  const MpcStageOutput& update(const BodyState& body, const TerrainEstimator& terrain, const DesiredSample& desired,
+                               const GaitOutput& gait, const Vec3& F_b_world, bool fallen);
+
+  const MpcStageOutput& output() const { return out_; }
+  const MpcStats& stats() const { return stats_; }
+  // The MPC of the last solve (its lastInput(), lastProblem(): benchmark recording).
+  const UnifiedMpc& mpc() const { return *mpc_; }
+
+ private:
+  void solve(const BodyState& body, const TerrainEstimator& terrain, const DesiredSample& desired,
+             const GaitOutput& gait, const Vec3& F_b_world);
+  void fallBack(const GaitOutput& gait);
+
+  RobotParams params_;
+  ControllerSettings settings_;
+  std::unique_ptr<UnifiedMpc> mpc_;
+  DesiredTrajectory desired_;  // restored from the gait stage's sample for the horizon reference
+  double last_mpc_time_ = 0.0;
+  double last_good_mpc_time_ = 0.0;
+  MpcInput input_;
+  MpcStats stats_;
+  MpcStageOutput out_;
+};
+
+}  // namespace adaptive_locomanip

@@ -1,0 +1,31 @@
+#pragma once
+// log.csv of a graph run, with the in-process runner's columns and formatting (scripts/plot_run.py
+// reads either), one row per `log_every` ticks.
+#include <ostream>
+
+#include "adaptive_locomanip/common/Types.h"
+#include "adaptive_locomanip/control/DesiredTrajectory.h"
+#include "adaptive_locomanip/control/StageTypes.h"
+
+namespace adaptive_locomanip {
+namespace ros_nodes {
+
+struct RunLogRow {
+  double t = 0.0;  // s, after the step
+  GroundTruth truth;
+  double forward_velocity_mean = 0.0;
+  BodyState estimate;
+  DesiredSample desired;
+  AdaptiveState adaptive;
+  Vec3 F_b_world = Vec3::Zero();
+  PerLeg<Vec3> ground_forces{};
+  PerLeg<bool> contact{};
+  PerLeg<double> foot_force{};
+  bool fallen = false;
+};
+
+void writeRunLogHeader(std::ostream& os);
+void writeRunLogRow(std::ostream& os, const RunLogRow& row);
+
+}  // namespace ros_nodes
+}  // namespace adaptive_locomanip

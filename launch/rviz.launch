@@ -1,0 +1,42 @@
+<?xml version="1.0"?>
+<!-- The A1 in rviz: robot_description, robot_state_publisher (trunk -> links from joint_states),
+     visualization_node (markers) and rviz. Included by sim.launch with rviz:=true; on its own it shows
+     whatever the running graph (or scripts/fake_state_publisher.py) publishes. -->
+<launch>
+  <!-- The scenario file, for the object's box size (empty: take ~object_size / a global `scenario` param). -->
+  <arg name="scenario" default=""/>
+  <!-- Broadcast odom -> trunk from the estimator's odometry. state_estimator_node already does (its
+       ~publish_tf); set true only without it, e.g. with scripts/fake_state_publisher.py or a bag without tf. -->
+  <arg name="publish_odom_tf" default="false"/>
+  <!-- Markers per second of ROS (sim) time. -->
+  <arg name="marker_rate" default="30.0"/>
+  <!-- ... and at most this many per second of wall time, when the sim runs faster than real time. -->
+  <arg name="max_wall_rate" default="30.0"/>
+  <!-- Start the rviz window (false: only robot_description, tf and markers, e.g. for a bag or a remote rviz). -->
+  <arg name="gui" default="true"/>
+  <arg name="rviz_config" default="$(find adaptive_locomanip)/rviz/adaptive_locomanip.rviz"/>
+
+  <param name="robot_description" textfile="$(find adaptive_locomanip)/urdf/a1.urdf"/>
+
+  <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher">
+    <param name="publish_frequency" value="$(arg marker_rate)"/>
+  </node>
+
+  <node pkg="adaptive_locomanip" type="visualization_node" name="visualization_node" output="screen" required="false">
+    <rosparam command="load" file="$(find adaptive_locomanip)/config/topics.yaml"/>
+    <param name="scenario" value="$(arg scenario)" if="$(eval arg('scenario') != '')"/>
+    <param name="robot_params" value="$(find adaptive_locomanip)/config/a1.yaml"/>
+    <param name="fixed_frame" value="odom"/>
+    <param name="base_frame" value="trunk"/>
+    <rosparam param="foot_frames">[FR_foot, FL_foot, RR_foot, RL_foot]</rosparam>
+    <param name="publish_odom_tf" value="$(arg publish_odom_tf)"/>
+    <param name="publish_rate" value="$(arg marker_rate)"/>
+    <param name="max_wall_rate" value="$(arg max_wall_rate)"/>
+    <param name="grf_scale" value="0.005"/>                <!-- m per N: 1 m per 200 N -->
+    <param name="manipulation_force_scale" value="0.01"/>  <!-- m per N: 1 m per 100 N (F_b is smaller) -->
+    <param name="path_max_points" value="2000"/>
+    <param name="path_min_spacing" value="0.01"/>          <!-- m: 2000 points cover >= 20 m of path -->
+  </node>
+
+  <node pkg="rviz" type="rviz" name="rviz" args="-d $(arg rviz_config)" if="$(arg gui)"/>
+</launch>

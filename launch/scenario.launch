@@ -1,0 +1,20 @@
+<?xml version="1.0"?>
+<!-- CONTRACT: roslaunch adaptive_locomanip scenario.launch scenario:=PATH [controller:=adaptive|baseline]
+     [out:=DIR] [rviz:=false]. Runs the scenario through the ROS graph headless and in lockstep, as fast as
+     possible, writes DIR/metrics.json (default results/<scenario>/) and shuts down at `duration`. -->
+<launch>
+  <arg name="scenario"/>
+  <arg name="controller" default="adaptive"/>
+  <arg name="out" default=""/>
+  <arg name="rviz" default="false"/>
+  <arg name="nodelets" default="true"/>
+  <arg name="real_time_factor" default="0.0"/>
+  <include file="$(find adaptive_locomanip)/launch/sim.launch">
+    <arg name="scenario" value="$(arg scenario)"/>
+    <arg name="controller" value="$(arg controller)"/>
+    <arg name="out" value="$(arg out)"/>
+    <arg name="rviz" value="$(arg rviz)"/>
+    <arg name="nodelets" value="$(arg nodelets)"/>
+    <arg name="real_time_factor" value="$(arg real_time_factor)"/>
+  </include>
+</launch>

@@ -1,0 +1,70 @@
+<?xml version="1.0"?>
+<!-- The whole node graph: sim_node (MuJoCo, lockstep) + state_estimator_node + gait_scheduler_node +
+     adaptive_force_node + mpc_node + leg_controller_node + metrics_node, by default as nodelets in one
+     manager (zero-copy), or as separate processes with nodelets:=false. Ends when the scenario does. -->
+<launch>
+  <!-- Scenario file (the runner's YAML); a relative path is taken from the folder roslaunch runs in. -->
+  <arg name="scenario" default="$(find adaptive_locomanip)/config/scenarios/push_5kg.yaml"/>
+  <arg name="controller" default="adaptive"/>  <!-- adaptive | baseline -->
+  <!-- Output folder of metrics.json and log.csv; default results/<scenario file name> in the current folder. -->
+  <arg name="out" default=""/>
+  <arg name="rviz" default="true"/>
+  <arg name="nodelets" default="true"/>
+  <arg name="real_time_factor" default="1.0"/>  <!-- 0 = as fast as possible -->
+  <arg name="controller_config" default="$(find adaptive_locomanip)/config/controller.yaml"/>
+  <arg name="robot_params" default="$(find adaptive_locomanip)/config/a1.yaml"/>
+
+  <arg name="scenario_path" value="$(eval arg('scenario') if arg('scenario').startswith('/') else env('PWD') + '/' + arg('scenario'))"/>
+  <arg name="scenario_stem" value="$(eval arg('scenario').split('/')[-1].rsplit('.', 1)[0])"/>
+  <arg name="out_dir" value="$(eval (arg('out') if arg('out').startswith('/') else env('PWD') + '/' + arg('out')) if arg('out') != '' else env('PWD') + '/results/' + arg('scenario_stem'))"/>
+
+  <param name="/use_sim_time" value="true"/>
+  <group ns="graph">
+    <param name="scenario" value="$(arg scenario_path)"/>
+    <param name="controller" value="$(arg controller)"/>
+    <param name="controller_config" value="$(arg controller_config)"/>
+    <param name="robot_params" value="$(arg robot_params)"/>
+  </group>
+  <rosparam command="load" file="$(find adaptive_locomanip)/config/ros.yaml"/>
+  <param name="sim_node/real_time_factor" value="$(arg real_time_factor)"/>
+  <param name="metrics_node/out_dir" value="$(arg out_dir)"/>
+
+  <node if="$(arg nodelets)" pkg="adaptive_locomanip" type="graph_manager_node" name="graph_manager" output="screen"
+        required="true">
+    <param name="num_worker_threads" value="2"/>
+    <rosparam param="nodelets">[sim_node/SimNodelet, gait_scheduler_node/GaitSchedulerNodelet,
+      state_estimator_node/StateEstimatorNodelet, adaptive_force_node/AdaptiveForceNodelet, mpc_node/MpcNodelet,
+      leg_controller_node/LegControllerNodelet, metrics_node/MetricsNodelet]</rosparam>
+  </node>
+
+  <include file="$(find adaptive_locomanip)/launch/include/graph_node.launch.xml">
+    <arg name="name" value="sim_node"/>
+    <arg name="nodelets" value="$(arg nodelets)"/>
+  </include>
+  <include file="$(find adaptive_locomanip)/launch/include/graph_node.launch.xml">
+    <arg name="name" value="gait_scheduler_node"/>
+    <arg name="nodelets" value="$(arg nodelets)"/>
+  </include>
+  <include file="$(find adaptive_locomanip)/launch/include/graph_node.launch.xml">
+    <arg name="name" value="state_estimator_node"/>
+    <arg name="nodelets" value="$(arg nodelets)"/>
+  </include>
+  <include file="$(find adaptive_locomanip)/launch/include/graph_node.launch.xml">
+    <arg name="name" value="adaptive_force_node"/>
+    <arg name="nodelets" value="$(arg nodelets)"/>
+  </include>
+  <include file="$(find adaptive_locomanip)/launch/include/graph_node.launch.xml">
+    <arg name="name" value="mpc_node"/>
+    <arg name="nodelets" value="$(arg nodelets)"/>
+  </include>
+  <include file="$(find adaptive_locomanip)/launch/include/graph_node.launch.xml">
+    <arg name="name" value="leg_controller_node"/>
+    <arg name="nodelets" value="$(arg nodelets)"/>
+  </include>
+  <include file="$(find adaptive_locomanip)/launch/include/graph_node.launch.xml">
+    <arg name="name" value="metrics_node"/>
+    <arg name="nodelets" value="$(arg nodelets)"/>
+  </include>
+
+  <include file="$(find adaptive_locomanip)/launch/rviz.launch" if="$(arg rviz)"/>
+</launch>

@@ -1,0 +1,16 @@
+# The state estimator's whole output for one tick, odom (world) frame: what the controller nodes read.
+# nav_msgs/Odometry on the odom topic carries the standard part of it for everyone else.
+Header header
+geometry_msgs/Point position                 # trunk origin
+geometry_msgs/Vector3 velocity               # m/s, world
+geometry_msgs/Quaternion orientation         # trunk -> odom
+float64[9] rotation                          # the same rotation, row-major (as the estimator computed it)
+geometry_msgs/Vector3 rpy                    # rad, ZYX Euler angles
+geometry_msgs/Vector3 angular_velocity_world # rad/s
+geometry_msgs/Vector3 angular_velocity_body  # rad/s
+geometry_msgs/Point[4] foot_position_world   # foot sphere centres, legs FR FL RR RL
+geometry_msgs/Point[4] foot_position_body    # relative to the trunk origin, trunk frame
+geometry_msgs/Vector3[4] foot_velocity_body  # relative to the trunk, trunk frame
+geometry_msgs/Point[4] terrain_footholds     # last firm stance position per foot (the terrain plane's data)
+geometry_msgs/Point[4] liftoff               # estimated foot position at its last lift-off
+bool fallen                                  # latched: tilted beyond safety.max_tilt, safe damping mode

@@ -1,0 +1,73 @@
+#include "adaptive_locomanip/control/EstimationStage.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "adaptive_locomanip/model/LegKinematics.h"
+
+namespace adaptive_locomanip {
+
+EstimationStage::EstimationStage(const RobotParams& params, const ControllerSettings& settings)
+    : params_(params),
+      settings_(settings),
+      estimator_(settings.estimator, params),
+      terrain_(params.foot_radius) {}
+
+const EstimationOutput& EstimationStage::reset(const LowState& state) {
+  // Height from the leg kinematics of the four standing feet (the estimator refines it).
+  LegKinematics kin(params_);
+  const Mat3 R = state.imu_quat.toRotationMatrix();
+  double height = 0.0;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    height += -(R * kin.footPosition(leg, LegKinematics::legJoints(state.q, leg))).z();
+  }
+  height = height / kNumLegs + params_.foot_radius;
+  estimator_.reset(state, height);
+  out_.body = estimator_.state();
+  terrain_.reset(out_.body.foot_pos_world);
+  out_.terrain_footholds = out_.body.foot_pos_world;
+  out_.liftoff = out_.body.foot_pos_world;
+  out_.fallen = false;
+  contact_.fill(true);
+  return out_;
+}
+
+BodyState EstimationStage::initialBodyState(const RobotParams& params, const ControllerSettings& settings,
+                                            const LowState& state) {
+  EstimationStage stage(params, settings);
+  return stage.reset(state).body;
+}
+
+// A scheduled stance foot is trusted by the estimator once its contact force says it is on the ground
+// (a late touchdown or an early lift-off would otherwise corrupt the leg odometry).
+double EstimationStage::contactTrust(int leg, const LowState& state) const {
+  if (!contact_[leg]) return 0.0;
+  return std::clamp(state.foot_force[leg] / settings_.contact_force_threshold, 0.0, 1.0);
+}
+
+const EstimationOutput& EstimationStage::update(const LowState& state, const GaitOutput& gait,
+                                                const BodyState* external) {
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    if (contact_[leg] && !gait.contact[leg]) out_.liftoff[leg] = out_.body.foot_pos_world[leg];
+    contact_[leg] = gait.contact[leg];
+  }
+  PerLeg<double> trust;
+  for (int leg = 0; leg < kNumLegs; ++leg) trust[leg] = contactTrust(leg, state);
+  estimator_.update(state, trust, settings_.dt);
+  out_.body = external ? *external : estimator_.state();
+  terrain_.update(out_.body.foot_pos_world, gait.firm);
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    if (gait.firm[leg]) out_.terrain_footholds[leg] = out_.body.foot_pos_world[leg];
+  }
+  if (!out_.fallen && tilted()) out_.fallen = true;
+  return out_;
+}
+
+bool EstimationStage::tilted() const {
+  const BodyState& body = out_.body;
+  const double pitch_ground = terrain_.bodyPitch(body.rpy.z());
+  return std::abs(body.rpy.x()) > settings_.safety.max_tilt ||
+         std::abs(body.rpy.y() - pitch_ground) > settings_.safety.max_tilt;
+}
+
+}  // namespace adaptive_locomanip

@@ -1,0 +1,130 @@
+#include "adaptive_locomanip/control/MpcStage.h"
+
+#include <algorithm>
+#include <chrono>
+
+#include "adaptive_locomanip/common/Rotation.h"
+#include "adaptive_locomanip/control/FootholdPlanner.h"
+#include "adaptive_locomanip/qp/IpoptQpSolver.h"
+
+namespace adaptive_locomanip {
+
+namespace {
+// "Never solved": far enough in the past that the first tick solves and no hold applies.
+constexpr double kLongAgo = -1e9;
+// Slack on the solve period so that a tick landing on it by rounding still solves.
+constexpr double kPeriodSlack = 1e-9;
+// A failed solve holds the last good forces for at most this many MPC periods.
+constexpr double kHoldPeriods = 2.0;
+}  // namespace
+
+MpcStage::MpcStage(const RobotParams& params, const ControllerSettings& settings)
+    : params_(params), settings_(settings), desired_(settings.trajectory) {
+  SrbModelParams model;
+  model.mass = params.srb_mass;
+  model.inertia_body = params.srb_inertia.asDiagonal();
+  MpcSettings mpc = settings.mpc;
+  mpc.manipulation_states = settings.adaptive_enabled;
+  mpc_ = std::make_unique<UnifiedMpc>(mpc, model, std::make_unique<IpoptQpSolver>(settings.qp));
+  input_.x_des.resize(mpc.horizon);
+  input_.contact.resize(mpc.horizon);
+  stats_.solve_ms.reserve(100000);
+  stats_.iterations.reserve(100000);
+  reset();
+}
+
+void MpcStage::reset() {
+  last_mpc_time_ = last_good_mpc_time_ = kLongAgo;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    out_.contact[leg] = true;
+    out_.force_world[leg] = Vec3(0.0, 0.0, params_.srb_mass * params_.gravity / kNumLegs);
+  }
+  out_.fresh = false;
+  out_.status = QpStatus::Success;
+  out_.solve_ms = 0.0;
+  out_.iterations = 0;
+}
+
+const MpcStageOutput& MpcStage::update(const BodyState& body, const TerrainEstimator& terrain,
+                                       const DesiredSample& desired, const GaitOutput& gait, const Vec3& F_b_world,
+                                       bool fallen) {
+  out_.fresh = false;
+  if (fallen) return out_;
+  if (gait.t - last_mpc_time_ >= settings_.mpc_period - kPeriodSlack || gait.contact != out_.contact) {
+    solve(body, terrain, desired, gait, F_b_world);
+  }
+  return out_;
+}
+
+void MpcStage::solve(const BodyState& body, const TerrainEstimator& terrain, const DesiredSample& desired,
+                     const GaitOutput& gait, const Vec3& F_b_world) {
+  const MpcSettings& ms = mpc_->settings();
+  desired_.restore(desired);
+  SrbState& x0 = input_.x0;
+  const double yaw = desired.yaw + wrapAngle(body.rpy.z() - desired.yaw);
+  x0 << body.pos, body.rpy.x(), body.rpy.y(), yaw, body.vel, body.omega_world, params_.gravity;
+  const double pitch_ground = terrain.bodyPitch(desired.yaw);
+  // As in Cheetah-Software's convex MPC, the MPC's reference starts at most max_position_error from
+  // the robot (per horizontal axis): the locomotion MPC tracks velocity and recovers position gently.
+  // The adaptive layer (F_b) tracks the unclamped desired trajectory.
+  const Vec3 p_des = desired.position;
+  Vec3 shift = Vec3::Zero();
+  for (int i = 0; i < 2; ++i) {
+    const double err = p_des[i] - body.pos[i];
+    shift[i] = std::clamp(err, -settings_.max_position_error, settings_.max_position_error) - err;
+  }
+  for (int k = 0; k < ms.horizon; ++k) {
+    SrbState xd = desired_.reference(k + 1, ms.dt, 0.0, pitch_ground, params_.gravity);
+    xd.head<3>() += shift;
+    xd[2] = terrain.heightAt(xd[0], xd[1]) + settings_.trajectory.body_height;
+    input_.x_des[k] = xd;
+    input_.contact[k] = gait.contact_table[k];
+  }
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const Vec3 foot = gait.contact[leg] ? body.foot_pos_world[leg]
+                                        : plannedFoothold(leg, params_, settings_.swing, body, gait, desired, terrain);
+    input_.foot_rel_world[leg] = foot - body.pos;
+  }
+  input_.F_b = F_b_world;
+
+  const auto start = std::chrono::steady_clock::now();
+  const MpcOutput out = mpc_->solve(input_);
+  const double ms_elapsed =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  ++stats_.solves;
+  stats_.solve_ms.push_back(ms_elapsed);
+  stats_.iterations.push_back(out.iterations);
+  last_mpc_time_ = gait.t;
+  out_.contact = gait.contact;
+  out_.fresh = true;
+  out_.status = out.status;
+  out_.solve_ms = ms_elapsed;
+  out_.iterations = out.iterations;
+
+  if (out.status == QpStatus::Success) {
+    out_.force_world = out.force_world;
+    last_good_mpc_time_ = gait.t;
+    return;
+  }
+  ++stats_.failures;
+  fallBack(gait);
+}
+
+void MpcStage::fallBack(const GaitOutput& gait) {
+  if (gait.t - last_good_mpc_time_ <= kHoldPeriods * settings_.mpc_period) {
+    // Keep the last good forces for legs still in stance: a short, bounded hold.
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      if (!gait.contact[leg]) out_.force_world[leg].setZero();
+    }
+    return;
+  }
+  // No recent good solution: share the weight evenly over the stance legs.
+  int n = 0;
+  for (int leg = 0; leg < kNumLegs; ++leg) n += gait.contact[leg] ? 1 : 0;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    out_.force_world[leg] = (gait.contact[leg] && n > 0) ? Vec3(0.0, 0.0, params_.srb_mass * params_.gravity / n)
+                                                         : Vec3::Zero();
+  }
+}
+
+}  // namespace adaptive_locomanip

@@ -1,0 +1,319 @@
+#include "adaptive_locomanip/ros/Conversions.h"
+
+#include <stdexcept>
+
+namespace adaptive_locomanip {
+namespace ros_nodes {
+
+const std::vector<std::string>& jointNames() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    const char* parts[kJointsPerLeg] = {"hip", "thigh", "calf"};
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      for (const char* part : parts) n.push_back(std::string(legName(leg)) + "_" + part + "_joint");
+    }
+    return n;
+  }();
+  return names;
+}
+
+geometry_msgs::Vector3 toVector3(const Vec3& v) {
+  geometry_msgs::Vector3 m;
+  m.x = v.x();
+  m.y = v.y();
+  m.z = v.z();
+  return m;
+}
+
+geometry_msgs::Point toPoint(const Vec3& v) {
+  geometry_msgs::Point m;
+  m.x = v.x();
+  m.y = v.y();
+  m.z = v.z();
+  return m;
+}
+
+geometry_msgs::Quaternion toQuaternion(const Quat& q) {
+  geometry_msgs::Quaternion m;
+  m.w = q.w();
+  m.x = q.x();
+  m.y = q.y();
+  m.z = q.z();
+  return m;
+}
+
+void toMsgs(const LowState& state, sensor_msgs::Imu* imu, sensor_msgs::JointState* joints, FootForces* feet) {
+  imu->header.frame_id = kBaseFrame;
+  imu->orientation = toQuaternion(state.imu_quat);
+  imu->angular_velocity = toVector3(state.gyro);
+  imu->linear_acceleration = toVector3(state.accel);
+  joints->name = jointNames();
+  joints->position.assign(state.q.data(), state.q.data() + kNumJoints);
+  joints->velocity.assign(state.dq.data(), state.dq.data() + kNumJoints);
+  joints->effort.assign(state.tau.data(), state.tau.data() + kNumJoints);
+  for (int leg = 0; leg < kNumLegs; ++leg) feet->force[leg] = state.foot_force[leg];
+}
+
+void checkJointState(const sensor_msgs::JointState& joints) {
+  if (joints.position.size() != kNumJoints || joints.velocity.size() != kNumJoints) {
+    throw std::invalid_argument("joint_state: needs 12 positions and velocities in SDK motor order");
+  }
+}
+
+LowState lowStateFrom(const sensor_msgs::Imu& imu, const sensor_msgs::JointState& joints, const FootForces* feet) {
+  checkJointState(joints);
+  LowState s;
+  s.time = imu.header.stamp.toSec();
+  s.imu_quat = toEigen(imu.orientation);
+  s.gyro = toEigen(imu.angular_velocity);
+  s.accel = toEigen(imu.linear_acceleration);
+  for (int i = 0; i < kNumJoints; ++i) {
+    s.q[i] = joints.position[i];
+    s.dq[i] = joints.velocity[i];
+    s.tau[i] = joints.effort.size() == kNumJoints ? joints.effort[i] : 0.0;
+  }
+  if (feet) {
+    for (int leg = 0; leg < kNumLegs; ++leg) s.foot_force[leg] = feet->force[leg];
+  }
+  return s;
+}
+
+LowCmd fromMsg(const LowCmdStamped& msg) {
+  LowCmd cmd;
+  for (int i = 0; i < kNumJoints; ++i) {
+    const MotorCommand& m = msg.motor[i];
+    cmd.motor[i] = MotorCmd{m.q, m.dq, m.kp, m.kd, m.tau};
+  }
+  return cmd;
+}
+
+LowCmdStamped toMsg(const LowCmdStamped::_header_type& header, const LowCmd& cmd) {
+  LowCmdStamped msg;
+  msg.header = header;
+  for (int i = 0; i < kNumJoints; ++i) {
+    const MotorCmd& m = cmd.motor[i];
+    msg.motor[i].q = m.q;
+    msg.motor[i].dq = m.dq;
+    msg.motor[i].kp = m.kp;
+    msg.motor[i].kd = m.kd;
+    msg.motor[i].tau = m.tau;
+  }
+  return msg;
+}
+
+VelocityCommand fromTwist(const geometry_msgs::Twist& twist) {
+  return VelocityCommand{twist.linear.x, twist.linear.y, twist.angular.z};
+}
+
+geometry_msgs::Twist toTwist(const VelocityCommand& cmd) {
+  geometry_msgs::Twist t;
+  t.linear.x = cmd.vx;
+  t.linear.y = cmd.vy;
+  t.angular.z = cmd.yaw_rate;
+  return t;
+}
+
+BodyEstimate toMsg(const EstimationOutput& est) {
+  const BodyState& b = est.body;
+  BodyEstimate m;
+  m.header.frame_id = kOdomFrame;
+  m.position = toPoint(b.pos);
+  m.velocity = toVector3(b.vel);
+  m.orientation = toQuaternion(b.quat);
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) m.rotation[3 * r + c] = b.R(r, c);
+  }
+  m.rpy = toVector3(b.rpy);
+  m.angular_velocity_world = toVector3(b.omega_world);
+  m.angular_velocity_body = toVector3(b.omega_body);
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    m.foot_position_world[leg] = toPoint(b.foot_pos_world[leg]);
+    m.foot_position_body[leg] = toPoint(b.foot_pos_body[leg]);
+    m.foot_velocity_body[leg] = toVector3(b.foot_vel_body[leg]);
+    m.terrain_footholds[leg] = toPoint(est.terrain_footholds[leg]);
+    m.liftoff[leg] = toPoint(est.liftoff[leg]);
+  }
+  m.fallen = est.fallen;
+  return m;
+}
+
+EstimationOutput fromMsg(const BodyEstimate& m) {
+  EstimationOutput est;
+  BodyState& b = est.body;
+  b.pos = toEigen(m.position);
+  b.vel = toEigen(m.velocity);
+  b.quat = toEigen(m.orientation);
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) b.R(r, c) = m.rotation[3 * r + c];
+  }
+  b.rpy = toEigen(m.rpy);
+  b.omega_world = toEigen(m.angular_velocity_world);
+  b.omega_body = toEigen(m.angular_velocity_body);
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    b.foot_pos_world[leg] = toEigen(m.foot_position_world[leg]);
+    b.foot_pos_body[leg] = toEigen(m.foot_position_body[leg]);
+    b.foot_vel_body[leg] = toEigen(m.foot_velocity_body[leg]);
+    est.terrain_footholds[leg] = toEigen(m.terrain_footholds[leg]);
+    est.liftoff[leg] = toEigen(m.liftoff[leg]);
+  }
+  est.fallen = m.fallen;
+  return est;
+}
+
+nav_msgs::Odometry toOdometry(const BodyState& body) {
+  nav_msgs::Odometry o;
+  o.header.frame_id = kOdomFrame;
+  o.child_frame_id = kBaseFrame;
+  o.pose.pose.position = toPoint(body.pos);
+  o.pose.pose.orientation = toQuaternion(body.quat);
+  o.twist.twist.linear = toVector3(body.R.transpose() * body.vel);
+  o.twist.twist.angular = toVector3(body.omega_body);
+  return o;
+}
+
+GaitSchedule toMsg(const GaitOutput& g) {
+  GaitSchedule m;
+  m.tick = g.tick;
+  m.t = g.t;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    m.contact[leg] = g.contact[leg];
+    m.firm[leg] = g.firm[leg];
+    m.stance_phase[leg] = g.stance_phase[leg];
+    m.swing_phase[leg] = g.swing_phase[leg];
+  }
+  m.stance_duration = g.stance_duration;
+  m.swing_duration = g.swing_duration;
+  m.walking = g.walking;
+  m.horizon = static_cast<int>(g.contact_table.size());
+  m.horizon_dt = g.horizon_dt;
+  m.contact_table.reserve(g.contact_table.size() * kNumLegs);
+  for (const auto& row : g.contact_table) {
+    for (int leg = 0; leg < kNumLegs; ++leg) m.contact_table.push_back(row[leg]);
+  }
+  return m;
+}
+
+GaitOutput fromMsg(const GaitSchedule& m) {
+  if (m.horizon < 0 || m.contact_table.size() != static_cast<std::size_t>(m.horizon) * kNumLegs) {
+    throw std::invalid_argument("gait_schedule: contact_table size is not horizon x 4");
+  }
+  GaitOutput g;
+  g.tick = m.tick;
+  g.t = m.t;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    g.contact[leg] = m.contact[leg];
+    g.firm[leg] = m.firm[leg];
+    g.stance_phase[leg] = m.stance_phase[leg];
+    g.swing_phase[leg] = m.swing_phase[leg];
+  }
+  g.stance_duration = m.stance_duration;
+  g.swing_duration = m.swing_duration;
+  g.walking = m.walking;
+  g.horizon_dt = m.horizon_dt;
+  g.contact_table.resize(m.horizon);
+  for (int k = 0; k < m.horizon; ++k) {
+    for (int leg = 0; leg < kNumLegs; ++leg) g.contact_table[k][leg] = m.contact_table[k * kNumLegs + leg];
+  }
+  return g;
+}
+
+DesiredState toMsg(const DesiredSample& d) {
+  DesiredState m;
+  m.header.frame_id = kOdomFrame;
+  m.position = toPoint(d.position);
+  m.yaw = d.yaw;
+  m.velocity = toVector3(d.velocity);
+  m.acceleration = toVector3(d.acceleration);
+  m.yaw_rate = d.yaw_rate;
+  m.heading_velocity = toVector3(d.heading_velocity);
+  m.command.x = d.command.vx;
+  m.command.y = d.command.vy;
+  m.command.z = d.command.yaw_rate;
+  return m;
+}
+
+DesiredSample fromMsg(const DesiredState& m) {
+  DesiredSample d;
+  d.position = toEigen(m.position);
+  d.yaw = m.yaw;
+  d.velocity = toEigen(m.velocity);
+  d.acceleration = toEigen(m.acceleration);
+  d.yaw_rate = m.yaw_rate;
+  d.heading_velocity = toEigen(m.heading_velocity);
+  d.command = VelocityCommand{m.command.x, m.command.y, m.command.z};
+  return d;
+}
+
+AdaptiveStateStamped toMsg(const AdaptiveOutput& a, bool enabled) {
+  AdaptiveStateStamped m;
+  m.enabled = enabled;
+  m.m_hat = a.state.m_hat;
+  m.theta_hat = toVector3(a.state.theta_hat);
+  m.s = toVector3(a.state.s);
+  m.e = toVector3(a.state.e);
+  m.F_b = toVector3(a.state.F_b);
+  m.lyapunov = 0.5 * a.state.m_hat * a.state.s.squaredNorm();
+  return m;
+}
+
+geometry_msgs::WrenchStamped toWrench(const AdaptiveOutput& a) {
+  geometry_msgs::WrenchStamped w;
+  w.header.frame_id = kOdomFrame;
+  w.wrench.force = toVector3(a.F_b_world);
+  return w;
+}
+
+GroundReactionForces toMsg(const MpcStageOutput& mpc) {
+  GroundReactionForces m;
+  m.header.frame_id = kOdomFrame;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    m.force[leg] = toVector3(mpc.force_world[leg]);
+    m.contact[leg] = mpc.contact[leg];
+  }
+  m.status = static_cast<std::uint8_t>(mpc.status);
+  m.fresh = mpc.fresh;
+  m.solve_ms = mpc.solve_ms;
+  m.iterations = mpc.iterations;
+  return m;
+}
+
+MpcStageOutput fromMsg(const GroundReactionForces& m) {
+  MpcStageOutput mpc;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    mpc.force_world[leg] = toEigen(m.force[leg]);
+    mpc.contact[leg] = m.contact[leg];
+  }
+  mpc.status = static_cast<QpStatus>(m.status);
+  mpc.fresh = m.fresh;
+  mpc.solve_ms = m.solve_ms;
+  mpc.iterations = m.iterations;
+  return mpc;
+}
+
+nav_msgs::Odometry toOdometry(const GroundTruth& g) {
+  nav_msgs::Odometry o;
+  o.header.frame_id = kOdomFrame;
+  o.child_frame_id = kBaseFrame;
+  o.pose.pose.position = toPoint(g.pos);
+  o.pose.pose.orientation = toQuaternion(g.quat);
+  o.twist.twist.linear = toVector3(g.quat.toRotationMatrix().transpose() * g.vel);
+  o.twist.twist.angular = toVector3(g.omega_body);
+  return o;
+}
+
+GroundTruth groundTruthFrom(const nav_msgs::Odometry& odom, const geometry_msgs::Pose* object) {
+  GroundTruth g;
+  g.pos = toEigen(odom.pose.pose.position);
+  g.quat = toEigen(odom.pose.pose.orientation);
+  g.vel = g.quat.toRotationMatrix() * toEigen(odom.twist.twist.linear);
+  g.omega_body = toEigen(odom.twist.twist.angular);
+  if (object) {
+    g.has_object = true;
+    g.object_pos = toEigen(object->position);
+    g.object_quat = toEigen(object->orientation);
+  }
+  return g;
+}
+
+}  // namespace ros_nodes
+}  // namespace adaptive_locomanip

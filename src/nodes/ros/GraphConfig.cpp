@@ -1,0 +1,65 @@
+#include "adaptive_locomanip/ros/GraphConfig.h"
+
+#include <cmath>
+
+#include "adaptive_locomanip/common/ConfigError.h"
+#include "adaptive_locomanip/scenario/ScenarioRunner.h"
+
+namespace adaptive_locomanip {
+namespace ros_nodes {
+
+namespace {
+std::string fullName(const ros::NodeHandle& nh, const std::string& name) { return nh.resolveName(name); }
+}  // namespace
+
+std::string requireString(const ros::NodeHandle& nh, const std::string& name) {
+  std::string v;
+  if (!nh.getParam(name, v)) throw ParamError("param " + fullName(nh, name) + ": missing or not a string");
+  if (v.empty()) throw ParamError("param " + fullName(nh, name) + ": empty");
+  return v;
+}
+
+double requireDouble(const ros::NodeHandle& nh, const std::string& name, double min, double max) {
+  double v = 0.0;
+  if (!nh.getParam(name, v)) throw ParamError("param " + fullName(nh, name) + ": missing or not a number");
+  if (!std::isfinite(v) || v < min || v > max) {
+    throw ParamError("param " + fullName(nh, name) + ": " + std::to_string(v) + " outside [" +
+                     std::to_string(min) + ", " + std::to_string(max) + "]");
+  }
+  return v;
+}
+
+int requireInt(const ros::NodeHandle& nh, const std::string& name, int min, int max) {
+  int v = 0;
+  if (!nh.getParam(name, v)) throw ParamError("param " + fullName(nh, name) + ": missing or not an integer");
+  if (v < min || v > max) {
+    throw ParamError("param " + fullName(nh, name) + ": " + std::to_string(v) + " outside [" +
+                     std::to_string(min) + ", " + std::to_string(max) + "]");
+  }
+  return v;
+}
+
+std::string topic(const ros::NodeHandle& private_nh, const std::string& key) {
+  return requireString(private_nh, "topics/" + key);
+}
+
+GraphConfig loadGraphConfig(const ros::NodeHandle& nh) {
+  const std::string scenario_path = requireString(nh, "/graph/scenario");
+  RunOptions options;
+  options.controller = requireString(nh, "/graph/controller");
+  options.config_path = requireString(nh, "/graph/controller_config");
+  options.robot_params_path = requireString(nh, "/graph/robot_params");
+  try {
+    GraphConfig c;
+    c.scenario = Scenario::load(scenario_path, ScenarioRunner::defaultRobotModelPath());
+    c.settings = ScenarioRunner::controllerSettings(c.scenario, options);
+    c.params = RobotParams::load(options.robot_params_path);
+    c.controller = options.controller;
+    return c;
+  } catch (const ConfigError& e) {
+    throw ParamError(scenario_path + ": " + e.what());
+  }
+}
+
+}  // namespace ros_nodes
+}  // namespace adaptive_locomanip

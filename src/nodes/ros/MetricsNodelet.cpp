@@ -1,0 +1,234 @@
+// metrics_node: records ground truth (t_{k+1}, after the step) against the estimate, desired state and
+// command of tick k with the runner's MetricsRecorder; at the scenario's duration writes
+// <out_dir>/metrics.json (the runner's keys) and log.csv, and shuts the graph down.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <map>
+
+#include <geometry_msgs/PoseStamped.h>
+#include <pluginlib/class_list_macros.hpp>
+#include <std_msgs/Empty.h>
+#include <std_msgs/String.h>
+
+#include "adaptive_locomanip/ros/Conversions.h"
+#include "adaptive_locomanip/ros/GraphNodelet.h"
+#include "adaptive_locomanip/ros/RunLog.h"
+#include "adaptive_locomanip/ros/TickSync.h"
+#include "adaptive_locomanip/scenario/MetricsRecorder.h"
+
+namespace adaptive_locomanip {
+namespace ros_nodes {
+
+namespace fs = std::filesystem;
+
+namespace {
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const double idx = p * (v.size() - 1);
+  const std::size_t lo = static_cast<std::size_t>(std::floor(idx));
+  const std::size_t hi = std::min(v.size() - 1, lo + 1);
+  return v[lo] + (v[hi] - v[lo]) * (idx - lo);
+}
+}  // namespace
+
+class MetricsNodelet : public GraphNodelet {
+ private:
+  void init() override {
+    ros::NodeHandle& nh = getNodeHandle();
+    ros::NodeHandle& pnh = getPrivateNodeHandle();
+    config_ = loadGraphConfig(pnh);
+    out_dir_ = requireString(pnh, "out_dir");
+    log_every_ = requireInt(pnh, "log_every", 1, 1000000);
+    const Scenario& sc = config_.scenario;
+    recorder_ = std::make_unique<MetricsRecorder>(sc.terrain, sc.window_start, sc.window_end, config_.settings.dt);
+    ticks_ = std::lround(sc.duration / config_.settings.dt);
+    fs::create_directories(out_dir_);
+    log_.open(fs::path(out_dir_) / "log.csv");
+    if (!log_) throw ParamError("param " + pnh.resolveName("out_dir") + ": cannot write " + out_dir_ + "/log.csv");
+    log_ << std::setprecision(6);
+    writeRunLogHeader(log_);
+
+    subs_.push_back(subscribe<BodyEstimate>(nh, topic(pnh, "body_estimate"),
+                                            [this](const BodyEstimateConstPtr& m) { tick_sync_.add<0>(m); }, kUnboundedQueue));
+    subs_.push_back(subscribe<DesiredState>(nh, topic(pnh, "desired_state"),
+                                            [this](const DesiredStateConstPtr& m) { tick_sync_.add<1>(m); }, kUnboundedQueue));
+    subs_.push_back(subscribe<GaitSchedule>(nh, topic(pnh, "gait_schedule"),
+                                            [this](const GaitScheduleConstPtr& m) { tick_sync_.add<2>(m); }, kUnboundedQueue));
+    subs_.push_back(subscribe<AdaptiveStateStamped>(
+        nh, topic(pnh, "adaptive_state"),
+        [this](const AdaptiveStateStampedConstPtr& m) { tick_sync_.add<3>(m); }, kUnboundedQueue));
+    subs_.push_back(subscribe<geometry_msgs::WrenchStamped>(
+        nh, topic(pnh, "manipulation_force"),
+        [this](const geometry_msgs::WrenchStampedConstPtr& m) { tick_sync_.add<4>(m); }, kUnboundedQueue));
+    subs_.push_back(subscribe<GroundReactionForces>(
+        nh, topic(pnh, "ground_forces"), [this](const GroundReactionForcesConstPtr& m) { tick_sync_.add<5>(m); }, kUnboundedQueue));
+    subs_.push_back(subscribe<FootForces>(nh, topic(pnh, "foot_forces"),
+                                          [this](const FootForcesConstPtr& m) { tick_sync_.add<6>(m); }, kUnboundedQueue));
+    subs_.push_back(subscribe<nav_msgs::Odometry>(nh, topic(pnh, "ground_truth"),
+                                                  [this](const nav_msgs::OdometryConstPtr& m) { truth_sync_.add<0>(m); }, kUnboundedQueue));
+    subs_.push_back(subscribe<geometry_msgs::PoseStamped>(
+        nh, topic(pnh, "object_pose"), [this](const geometry_msgs::PoseStampedConstPtr& m) { truth_sync_.add<1>(m); }, kUnboundedQueue));
+    subs_.push_back(subscribe<std_msgs::String>(nh, topic(pnh, "sim_status"), [this](const std_msgs::StringConstPtr& m) {
+      if (m->data.rfind("error", 0) == 0) finish(false, m->data);
+    }, kUnboundedQueue));
+    ready_pub_ = nh.advertise<std_msgs::Empty>(topic(pnh, "metrics_ready"), 1, true);
+    ready_timer_ = nh.createWallTimer(ros::WallDuration(kReadyPoll), [this](const ros::WallTimerEvent&) {
+      announceWhenConnected();
+    });
+  }
+
+  // The sim does not wait for this node tick by tick, so it waits for this before its first tick.
+  void announceWhenConnected() {
+    for (const ros::Subscriber& s : subs_) {
+      if (s.getNumPublishers() == 0) return;
+    }
+    ready_pub_.publish(std_msgs::Empty());
+    ready_timer_.stop();
+  }
+
+  long tickOf(const ros::Time& stamp) const { return std::lround(stamp.toSec() / config_.settings.dt); }
+
+  void onTick(const BodyEstimateConstPtr& body, const DesiredStateConstPtr& desired, const GaitScheduleConstPtr& gait,
+              const AdaptiveStateStampedConstPtr& adaptive,
+              const geometry_msgs::WrenchStampedConstPtr& force, const GroundReactionForcesConstPtr& forces,
+              const FootForcesConstPtr& feet, bool repeat) {
+    if (repeat || done_) return;
+    if (!wall_started_) {
+      wall_start_ = std::chrono::steady_clock::now();
+      wall_started_ = true;
+    }
+    RunLogRow row;
+    const EstimationOutput est = fromMsg(*body);
+    row.estimate = est.body;
+    row.fallen = est.fallen;
+    row.desired = fromMsg(*desired);
+    const GaitOutput g = fromMsg(*gait);
+    row.contact = g.contact;
+    row.adaptive.m_hat = adaptive->m_hat;
+    row.adaptive.theta_hat = toEigen(adaptive->theta_hat);
+    row.adaptive.s = toEigen(adaptive->s);
+    row.F_b_world = toEigen(force->wrench.force);
+    const MpcStageOutput mpc = fromMsg(*forces);
+    row.ground_forces = mpc.force_world;
+    for (int leg = 0; leg < kNumLegs; ++leg) row.foot_force[leg] = feet->force[leg];
+    if (mpc.fresh) {
+      ++mpc_solves_;
+      if (mpc.status != QpStatus::Success) ++mpc_failures_;
+      solve_ms_.push_back(mpc.solve_ms);
+      iterations_.push_back(mpc.iterations);
+    }
+    pending_[tickOf(body->header.stamp)] = row;
+    process();
+  }
+
+  void onTruth(const nav_msgs::OdometryConstPtr& odom, const geometry_msgs::PoseStampedConstPtr& object, bool repeat) {
+    if (repeat || done_) return;
+    truths_[tickOf(odom->header.stamp)] =
+        groundTruthFrom(*odom, config_.scenario.object.enabled ? &object->pose : nullptr);
+    process();
+  }
+
+  // Records tick k once its controller outputs and the ground truth after its step are both in.
+  void process() {
+    while (!done_) {
+      const auto row_it = pending_.find(next_);
+      const auto truth_it = truths_.find(next_ + 1);
+      if (row_it == pending_.end() || truth_it == truths_.end()) return;
+      RunLogRow& row = row_it->second;
+      row.truth = truth_it->second;
+      row.t = (next_ + 1) * config_.settings.dt;
+      MetricsSample sample;
+      sample.t = row.t;
+      sample.truth = row.truth;
+      sample.estimate = row.estimate;
+      sample.desired_pos = row.desired.position;
+      sample.desired_yaw = row.desired.yaw;
+      sample.command = row.desired.command;
+      recorder_->record(sample);
+      row.forward_velocity_mean = recorder_->forwardVelocityMean();
+      if (next_ % log_every_ == 0) writeRunLogRow(log_, row);
+      last_adaptive_ = row.adaptive;
+      pending_.erase(row_it);
+      truths_.erase(truths_.begin(), truth_it);
+      ++next_;
+      if (next_ == ticks_) finish(true, "");
+    }
+  }
+
+  void finish(bool completed, const std::string& error) {
+    if (done_) return;
+    done_ = true;
+    const double wall =
+        wall_started_ ? std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count() : 0.0;
+    Metrics m;
+    m.scenario = config_.scenario.name;
+    m.controller = config_.controller;
+    m.has_object = config_.scenario.object.enabled;
+    getNodeHandle().param("/graph/robot_mass_sim_kg", m.robot_mass_sim_kg, 0.0);
+    m.completed = completed;
+    m.error = error;
+    m.sim_time_s = next_ * config_.settings.dt;
+    m.wall_time_s = wall;
+    m.realtime_factor = wall > 0.0 ? m.sim_time_s / wall : 0.0;
+    recorder_->finish(&m);
+    m.mass_hat_final = last_adaptive_.m_hat;
+    for (int i = 0; i < 3; ++i) {
+      if (config_.settings.adaptive.active_axes[i] > 0.5) m.theta_hat_final.push_back(last_adaptive_.theta_hat[i]);
+    }
+    m.mpc_solves = mpc_solves_;
+    m.mpc_failures = mpc_failures_;
+    m.mpc_solve_ms_p50 = percentile(solve_ms_, 0.5);
+    m.mpc_solve_ms_p99 = percentile(solve_ms_, 0.99);
+    m.mpc_solve_ms_max = solve_ms_.empty() ? 0.0 : *std::max_element(solve_ms_.begin(), solve_ms_.end());
+    double iters = 0;
+    for (int it : iterations_) iters += it;
+    m.mpc_iters_mean = iterations_.empty() ? 0.0 : iters / iterations_.size();
+    log_.close();
+    std::ofstream(fs::path(out_dir_) / "metrics.json") << m.toJson();
+    NODELET_INFO("wrote %s/metrics.json (%s, realtime factor %.2f): shutting the graph down", out_dir_.c_str(),
+                 completed ? "completed" : error.c_str(), m.realtime_factor);
+    ros::shutdown();
+  }
+
+  static constexpr double kReadyPoll = 0.02;  // s (wall)
+
+  GraphConfig config_;
+  std::string out_dir_;
+  ros::Publisher ready_pub_;
+  ros::WallTimer ready_timer_;
+  int log_every_ = 10;
+  long ticks_ = 0;
+  long next_ = 0;
+  bool done_ = false;
+  std::unique_ptr<MetricsRecorder> recorder_;
+  std::ofstream log_;
+  std::map<long, RunLogRow> pending_;
+  std::map<long, GroundTruth> truths_;
+  AdaptiveState last_adaptive_;
+  int mpc_solves_ = 0, mpc_failures_ = 0;
+  std::vector<double> solve_ms_;
+  std::vector<int> iterations_;
+  bool wall_started_ = false;
+  std::chrono::steady_clock::time_point wall_start_;
+  std::vector<ros::Subscriber> subs_;
+  TickSync<BodyEstimate, DesiredState, GaitSchedule, AdaptiveStateStamped, geometry_msgs::WrenchStamped,
+           GroundReactionForces, FootForces>
+      tick_sync_{[this](const BodyEstimateConstPtr& b, const DesiredStateConstPtr& d, const GaitScheduleConstPtr& g,
+                        const AdaptiveStateStampedConstPtr& a,
+                        const geometry_msgs::WrenchStampedConstPtr& f, const GroundReactionForcesConstPtr& r,
+                        const FootForcesConstPtr& ff, bool rep) { onTick(b, d, g, a, f, r, ff, rep); }};
+  TickSync<nav_msgs::Odometry, geometry_msgs::PoseStamped> truth_sync_{
+      [this](const nav_msgs::OdometryConstPtr& o, const geometry_msgs::PoseStampedConstPtr& p, bool r) {
+        onTruth(o, p, r);
+      }};
+};
+
+}  // namespace ros_nodes
+}  // namespace adaptive_locomanip
+
+PLUGINLIB_EXPORT_CLASS(adaptive_locomanip::ros_nodes::MetricsNodelet, nodelet::Nodelet)

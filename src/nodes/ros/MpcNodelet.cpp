@@ -1,0 +1,62 @@
+// mpc_node: estimate + desired state + gait schedule + F_b -> MpcStage -> ground reaction forces, every
+// tick (fresh = true on the ticks it solved; the last solution is held in between).
+#include <pluginlib/class_list_macros.hpp>
+
+#include "adaptive_locomanip/control/MpcStage.h"
+#include "adaptive_locomanip/ros/Conversions.h"
+#include "adaptive_locomanip/ros/GraphNodelet.h"
+#include "adaptive_locomanip/ros/TickSync.h"
+
+namespace adaptive_locomanip {
+namespace ros_nodes {
+
+class MpcNodelet : public GraphNodelet {
+ private:
+  void init() override {
+    ros::NodeHandle& nh = getNodeHandle();
+    ros::NodeHandle& pnh = getPrivateNodeHandle();
+    config_ = loadGraphConfig(pnh);
+    stage_ = std::make_unique<MpcStage>(config_.params, config_.settings);
+    forces_pub_ = nh.advertise<GroundReactionForces>(topic(pnh, "ground_forces"), kQueueSize);
+    body_sub_ = subscribe<BodyEstimate>(nh, topic(pnh, "body_estimate"),
+                                        [this](const BodyEstimateConstPtr& m) { sync_.add<0>(m); });
+    desired_sub_ = subscribe<DesiredState>(nh, topic(pnh, "desired_state"),
+                                           [this](const DesiredStateConstPtr& m) { sync_.add<1>(m); });
+    gait_sub_ = subscribe<GaitSchedule>(nh, topic(pnh, "gait_schedule"),
+                                        [this](const GaitScheduleConstPtr& m) { sync_.add<2>(m); });
+    force_sub_ = subscribe<geometry_msgs::WrenchStamped>(
+        nh, topic(pnh, "manipulation_force"), [this](const geometry_msgs::WrenchStampedConstPtr& m) { sync_.add<3>(m); });
+  }
+
+  void onTick(const BodyEstimateConstPtr& body, const DesiredStateConstPtr& desired, const GaitScheduleConstPtr& gait,
+              const geometry_msgs::WrenchStampedConstPtr& force, bool repeat) {
+    if (!repeat) {
+      const EstimationOutput est = fromMsg(*body);
+      const TerrainEstimator terrain = terrainFromFootholds(config_.params.foot_radius, est.terrain_footholds);
+      const MpcStageOutput& out = stage_->update(est.body, terrain, fromMsg(*desired), fromMsg(*gait),
+                                                 toEigen(force->wrench.force), est.fallen);
+      if (out.fresh && out.status != QpStatus::Success) {
+        NODELET_WARN_THROTTLE(1.0, "MPC solve failed at t=%.3f (%s): holding / standing forces",
+                              body->header.stamp.toSec(), qpStatusName(out.status));
+      }
+      auto forces = boost::make_shared<GroundReactionForces>(toMsg(out));
+      forces->header.stamp = body->header.stamp;
+      forces_ = forces;
+    }
+    forces_pub_.publish(forces_);
+  }
+
+  GraphConfig config_;
+  std::unique_ptr<MpcStage> stage_;
+  GroundReactionForcesConstPtr forces_;  // shared: zero-copy between nodelets
+  ros::Publisher forces_pub_;
+  ros::Subscriber body_sub_, desired_sub_, gait_sub_, force_sub_;
+  TickSync<BodyEstimate, DesiredState, GaitSchedule, geometry_msgs::WrenchStamped> sync_{
+      [this](const BodyEstimateConstPtr& b, const DesiredStateConstPtr& d, const GaitScheduleConstPtr& g,
+             const geometry_msgs::WrenchStampedConstPtr& f, bool r) { onTick(b, d, g, f, r); }};
+};
+
+}  // namespace ros_nodes
+}  // namespace adaptive_locomanip
+
+PLUGINLIB_EXPORT_CLASS(adaptive_locomanip::ros_nodes::MpcNodelet, nodelet::Nodelet)

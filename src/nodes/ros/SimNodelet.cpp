@@ -1,0 +1,247 @@
+// sim_node: MuJoCo in lockstep with the controller graph. Publishes the low-level state of tick k (imu,
+// joint_state, foot_forces), ground truth, the object pose and /clock, all stamped t_k, and steps only
+// when the LowCmd stamped t_k has arrived. Also publishes the scenario's piecewise-constant command on
+// cmd_vel (waiting for the gait node's echo, so a command change reaches tick k deterministically).
+#include <atomic>
+#include <memory>
+#include <thread>
+
+#include <geometry_msgs/PoseStamped.h>
+#include <pluginlib/class_list_macros.hpp>
+#include <ros/callback_queue.h>
+#include <rosgraph_msgs/Clock.h>
+#include <std_msgs/Empty.h>
+#include <std_msgs/String.h>
+
+#include "adaptive_locomanip/common/ConfigError.h"
+#include "adaptive_locomanip/control/GaitStage.h"
+#include "adaptive_locomanip/control/LegController.h"
+#include "adaptive_locomanip/ros/Conversions.h"
+#include "adaptive_locomanip/ros/GraphNodelet.h"
+#include "adaptive_locomanip/sim/MujocoSim.h"
+
+namespace adaptive_locomanip {
+namespace ros_nodes {
+
+class SimNodelet : public GraphNodelet {
+ public:
+  ~SimNodelet() override {
+    stop_ = true;
+    if (worker_.joinable()) worker_.join();
+  }
+
+ private:
+  void init() override {
+    ros::NodeHandle& nh = getNodeHandle();
+    ros::NodeHandle& pnh = getPrivateNodeHandle();
+    config_ = loadGraphConfig(pnh);
+    real_time_factor_ = requireDouble(pnh, "real_time_factor", 0.0, 1000.0);
+    command_timeout_ = requireDouble(pnh, "command_timeout", 1e-3, 3600.0);
+    startup_timeout_ = requireDouble(pnh, "startup_timeout", 1e-3, 3600.0);
+    resend_period_ = requireDouble(pnh, "resend_period", 1e-3, 60.0);
+    if (!pnh.getParam("wait_for_metrics", wait_for_metrics_)) {
+      throw ParamError("param " + pnh.resolveName("wait_for_metrics") + ": missing or not a bool");
+    }
+    const Scenario& sc = config_.scenario;
+    for (std::size_t i = 0; i < sc.command.size(); ++i) {
+      try {
+        GaitStage::validateCommand(config_.settings.safety, sc.command[i].cmd);
+      } catch (const ConfigError& e) {
+        throw ParamError(sc.path + ": command[" + std::to_string(i) + "]: " + e.what());
+      }
+    }
+    SimSettings sim_settings;
+    sim_settings.timestep = config_.settings.dt;
+    sim_settings.torque_limit = config_.params.torque_limit;
+    sim_ = std::make_unique<MujocoSim>(sc.robot_model, sc.terrain, sc.object, config_.params, sim_settings);
+    sim_->reset();
+    damping_ = std::make_unique<LegController>(config_.params, config_.settings);
+    nh.setParam("/graph/robot_mass_sim_kg", sim_->totalRobotMass());
+
+    imu_pub_ = nh.advertise<sensor_msgs::Imu>(topic(pnh, "imu"), kQueueSize);
+    joint_pub_ = nh.advertise<sensor_msgs::JointState>(topic(pnh, "joint_state"), kQueueSize);
+    feet_pub_ = nh.advertise<FootForces>(topic(pnh, "foot_forces"), kQueueSize);
+    truth_pub_ = nh.advertise<nav_msgs::Odometry>(topic(pnh, "ground_truth"), kQueueSize);
+    object_pub_ = nh.advertise<geometry_msgs::PoseStamped>(topic(pnh, "object_pose"), kQueueSize);
+    cmd_vel_pub_ = nh.advertise<geometry_msgs::Twist>(topic(pnh, "cmd_vel"), kQueueSize);
+    status_pub_ = nh.advertise<std_msgs::String>(topic(pnh, "sim_status"), 1, true);
+    clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", kQueueSize);
+
+    // The lockstep loop runs on its own thread and waits on its own callback queue.
+    cb_nh_ = nh;
+    cb_nh_.setCallbackQueue(&queue_);
+    low_cmd_sub_ = subscribe<LowCmdStamped>(cb_nh_, topic(pnh, "low_cmd"),
+                                                        [this](const LowCmdStampedConstPtr& m) {
+                                                          if (m->header.stamp == expected_) {
+                                                            received_ = fromMsg(*m);
+                                                            have_cmd_ = true;
+                                                          }
+                                                        });
+    ack_sub_ = subscribe<geometry_msgs::Twist>(cb_nh_, topic(pnh, "cmd_vel_ack"),
+                                               [this](const geometry_msgs::TwistConstPtr& m) {
+                                                 ack_ = *m;
+                                                 have_ack_ = true;
+                                               });
+    metrics_ready_sub_ = subscribe<std_msgs::Empty>(cb_nh_, topic(pnh, "metrics_ready"),
+                                                    [this](const std_msgs::EmptyConstPtr&) { metrics_ready_ = true; });
+    worker_ = std::thread([this] { run(); });
+  }
+
+  template <class Done>
+  bool waitFor(Done done, double timeout) {
+    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(timeout);
+    while (ros::ok() && !stop_ && !done()) {
+      const double left = (deadline - ros::WallTime::now()).toSec();
+      if (left <= 0.0) return false;
+      queue_.callAvailable(ros::WallDuration(std::min(left, kPollSlice)));
+    }
+    return done();
+  }
+
+  // Publishes the command and waits for the gait node's echo (re-sending while the graph connects).
+  bool sendCommand(const VelocityCommand& cmd) {
+    const geometry_msgs::Twist twist = toTwist(cmd);
+    auto acked = [&] {
+      return have_ack_ && ack_.linear.x == twist.linear.x && ack_.linear.y == twist.linear.y && ack_.angular.z == twist.angular.z;
+    };
+    have_ack_ = false;
+    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(startup_timeout_);
+    while (ros::ok() && !stop_ && ros::WallTime::now() < deadline) {
+      cmd_vel_pub_.publish(twist);
+      if (waitFor(acked, resend_period_)) return true;
+    }
+    return false;
+  }
+
+  void publishState(const ros::Time& stamp) {
+    // Shared pointers: zero-copy to the nodelets in the same manager.
+    auto clock = boost::make_shared<rosgraph_msgs::Clock>();
+    clock->clock = stamp;
+    clock_pub_.publish(clock);
+    const GroundTruth g = sim_->groundTruth();
+    auto odom = boost::make_shared<nav_msgs::Odometry>(toOdometry(g));
+    odom->header.stamp = stamp;
+    truth_pub_.publish(odom);
+    auto object = boost::make_shared<geometry_msgs::PoseStamped>();
+    object->header.stamp = stamp;
+    object->header.frame_id = kOdomFrame;
+    object->pose.position = toPoint(g.object_pos);
+    object->pose.orientation = toQuaternion(g.object_quat);
+    object_pub_.publish(object);
+    auto imu = boost::make_shared<sensor_msgs::Imu>();
+    auto joints = boost::make_shared<sensor_msgs::JointState>();
+    auto feet = boost::make_shared<FootForces>();
+    toMsgs(sim_->read(), imu.get(), joints.get(), feet.get());
+    imu->header.stamp = joints->header.stamp = feet->header.stamp = stamp;
+    feet_pub_.publish(feet);
+    joint_pub_.publish(joints);
+    imu_pub_.publish(imu);
+  }
+
+  void finish(const std::string& status) {
+    std_msgs::String s;
+    s.data = status;
+    status_pub_.publish(s);
+  }
+
+  void run() {
+    auto connected = [this] {
+      return low_cmd_sub_.getNumPublishers() > 0 && cmd_vel_pub_.getNumSubscribers() > 0 &&
+             (metrics_ready_ || !wait_for_metrics_);
+    };
+    if (!waitFor(connected, startup_timeout_)) {
+      NODELET_ERROR("no controller graph connected within startup_timeout %.1f s (wall)", startup_timeout_);
+      finish("error: no controller graph connected");
+      return;
+    }
+    const Scenario& sc = config_.scenario;
+    const double dt = config_.settings.dt;
+    const long ticks = std::lround(sc.duration / dt);
+    VelocityCommand current{};
+    bool have_current = false;
+    ros::WallTime wall_start;
+    for (long k = 0; ros::ok() && !stop_; ++k) {
+      const ros::Time stamp(sim_->time());
+      if (k < ticks) {
+        const VelocityCommand c = sc.commandAt(k * dt);
+        if (!have_current || c.vx != current.vx || c.vy != current.vy || c.yaw_rate != current.yaw_rate) {
+          if (!sendCommand(c)) {
+            NODELET_ERROR("gait node did not echo cmd_vel within startup_timeout %.1f s (wall)", startup_timeout_);
+            finish("error: cmd_vel not acknowledged");
+            return;
+          }
+          current = c;
+          have_current = true;
+        }
+      }
+      expected_ = stamp;
+      have_cmd_ = false;
+      publishState(stamp);
+      if (k == ticks) break;  // the last state closes the metrics; the metrics node ends the graph
+      bool got = false;
+      if (k == 0) {
+        // Until every link of the graph is up, the first state may be lost somewhere: re-send it.
+        const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(startup_timeout_);
+        while (!(got = waitFor([this] { return have_cmd_; }, resend_period_)) && ros::ok() && !stop_ &&
+               ros::WallTime::now() < deadline) {
+          publishState(stamp);
+        }
+        if (!got) {
+          NODELET_ERROR("no LowCmd for the first state within startup_timeout %.1f s (wall)", startup_timeout_);
+          finish("error: no LowCmd for the first state");
+          return;
+        }
+        wall_start = ros::WallTime::now();
+      } else {
+        got = waitFor([this] { return have_cmd_; }, command_timeout_);
+      }
+      if (!ros::ok() || stop_) return;
+      LowCmd cmd = received_;
+      if (!got) {
+        NODELET_WARN("no LowCmd for t=%.3f within command_timeout %.3f s (wall): applying damping only",
+                     stamp.toSec(), command_timeout_);
+        cmd = LowCmd{};
+        damping_->damping(&cmd);
+      }
+      sim_->write(cmd);
+      try {
+        sim_->step();
+      } catch (const std::runtime_error& e) {
+        NODELET_ERROR("simulation failed at t=%.3f: %s", stamp.toSec(), e.what());
+        finish(std::string("error: ") + e.what());
+        return;
+      }
+      if (real_time_factor_ > 0.0) {
+        const ros::WallTime due = wall_start + ros::WallDuration((k + 1) * dt / real_time_factor_);
+        const ros::WallDuration wait = due - ros::WallTime::now();
+        if (wait > ros::WallDuration(0)) wait.sleep();
+      }
+    }
+    finish("finished");
+  }
+
+  static constexpr double kPollSlice = 0.01;  // s (wall) of one wait on the callback queue
+
+  GraphConfig config_;
+  double real_time_factor_ = 0.0, command_timeout_ = 0.0, startup_timeout_ = 0.0, resend_period_ = 0.0;
+  std::unique_ptr<MujocoSim> sim_;
+  std::unique_ptr<LegController> damping_;
+  ros::Publisher imu_pub_, joint_pub_, feet_pub_, truth_pub_, object_pub_, cmd_vel_pub_, status_pub_, clock_pub_;
+  ros::NodeHandle cb_nh_;
+  ros::CallbackQueue queue_;
+  ros::Subscriber low_cmd_sub_, ack_sub_, metrics_ready_sub_;
+  bool wait_for_metrics_ = true;
+  bool metrics_ready_ = false;
+  ros::Time expected_;
+  bool have_cmd_ = false;
+  LowCmd received_;
+  geometry_msgs::Twist ack_;
+  bool have_ack_ = false;
+  std::atomic<bool> stop_{false};
+  std::thread worker_;
+};
+
+}  // namespace ros_nodes
+}  // namespace adaptive_locomanip
+
+PLUGINLIB_EXPORT_CLASS(adaptive_locomanip::ros_nodes::SimNodelet, nodelet::Nodelet)

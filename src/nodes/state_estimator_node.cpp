@@ -1,0 +1,6 @@
+// state_estimator_node: the StateEstimatorNodelet as a standalone process (the launch files load it into a nodelet manager by default).
+#include "adaptive_locomanip/ros/GraphNodelet.h"
+
+int main(int argc, char** argv) {
+  return adaptive_locomanip::ros_nodes::runStandalone(argc, argv, "state_estimator_node", "adaptive_locomanip/StateEstimatorNodelet");
+}

@@ -1,0 +1,41 @@
+"""Helpers of the graph rostests: run a scenario through the graph or the in-process runner, read metrics."""
+import json
+import os
+import subprocess
+
+# Figures that depend on the wall clock (and so differ between two identical runs).
+WALL_CLOCK_KEYS = {"wall_time_s", "realtime_factor", "mpc_solve_ms_p50", "mpc_solve_ms_p99", "mpc_solve_ms_max"}
+GRAPH_TIMEOUT_S = 600
+
+
+def package_dir():
+    return subprocess.check_output(["rospack", "find", "adaptive_locomanip"], text=True).strip()
+
+
+def scenario_path(name):
+    return os.path.join(package_dir(), "config", "scenarios", name + ".yaml")
+
+
+def run_graph(scenario, controller, out_dir, nodelets=True):
+    """roslaunch scenario.launch (on the test's ROS master); returns metrics.json as a dict."""
+    cmd = ["roslaunch", "adaptive_locomanip", "scenario.launch", "scenario:=" + scenario,
+           "controller:=" + controller, "out:=" + out_dir, "nodelets:=" + ("true" if nodelets else "false")]
+    os.makedirs(os.path.dirname(out_dir.rstrip("/")), exist_ok=True)
+    with open(out_dir.rstrip("/") + ".launch.log", "w") as log:
+        subprocess.run(cmd, stdout=log, stderr=subprocess.STDOUT, timeout=GRAPH_TIMEOUT_S, check=False)
+    return read_metrics(out_dir)
+
+
+def run_runner(scenario, controller, out_dir):
+    subprocess.run(["rosrun", "adaptive_locomanip", "run_scenario", scenario, "--controller", controller,
+                    "--out", out_dir, "--quiet"], timeout=GRAPH_TIMEOUT_S, check=True)
+    return read_metrics(out_dir)
+
+
+def read_metrics(out_dir):
+    with open(os.path.join(out_dir, "metrics.json")) as f:
+        return json.load(f)
+
+
+def differing_keys(a, b):
+    return sorted(k for k in set(a) | set(b) if k not in WALL_CLOCK_KEYS and a.get(k) != b.get(k))

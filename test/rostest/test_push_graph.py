@@ -1,0 +1,42 @@
+#!/usr/bin/python3
+"""push_5kg through the graph: the adaptive thresholds, and the same metrics as the in-process runner.
+Also reports the graph's realtime factor (a benchmark figure, not a test)."""
+import os
+import sys
+import unittest
+
+import rostest
+
+import graph_common as gc
+
+OUT = "/tmp/adaptive_locomanip_rostest/push_5kg"
+VX_RMSE_MAX = 0.05
+POS_ERR_RMSE_MAX = 0.10
+RUNNER_VX_RMSE_TOL = 0.01
+
+
+class PushGraph(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        scenario = gc.scenario_path("push_5kg")
+        cls.graph = gc.run_graph(scenario, "adaptive", os.path.join(OUT, "graph"))
+        cls.runner = gc.run_runner(scenario, "adaptive", os.path.join(OUT, "runner"))
+        print("realtime_factor: graph (nodelets) %.2f, in-process runner %.2f"
+              % (cls.graph["realtime_factor"], cls.runner["realtime_factor"]))
+
+    def test_adaptive_thresholds(self):
+        m = self.graph
+        self.assertTrue(m["completed"], m.get("error"))
+        self.assertFalse(m["fell"])
+        self.assertLessEqual(m["vx_rmse"], VX_RMSE_MAX)
+        self.assertLessEqual(m["pos_err_rmse"], POS_ERR_RMSE_MAX)
+
+    def test_matches_runner(self):
+        self.assertEqual(sorted(self.graph), sorted(self.runner), "metrics.json keys differ")
+        self.assertLessEqual(abs(self.graph["vx_rmse"] - self.runner["vx_rmse"]), RUNNER_VX_RMSE_TOL)
+        print("graph vs runner, differing non-wall-clock fields:",
+              {k: (self.graph[k], self.runner[k]) for k in gc.differing_keys(self.graph, self.runner)})
+
+
+if __name__ == "__main__":
+    rostest.rosrun("adaptive_locomanip", "push_graph", PushGraph, sys.argv)
