@@ -46,7 +46,7 @@ build: deps
 
 test: build
 	@rm -rf $(WS)/build/test_results
-	@$(CATKIN) run_tests -j1 > $(WS)/test.log 2>&1; true
+	@source $(WS)/devel/setup.bash && export ROS_HOME=$(WS)/ros_home && $(CATKIN) run_tests -j1 > $(WS)/test.log 2>&1; true
 	@/usr/bin/python3 $(ROOT)/scripts/test_summary.py $(WS)/build/test_results $(WS)/test.log $(ROOT)
 
 demo: build

@@ -15,7 +15,7 @@ from adaptive_locomanip.msg import (AdaptiveStateStamped, BodyEstimate, DesiredS
 
 TICK_HZ = 1000.0        # control.dt = 1 ms
 MIN_RATE_FRACTION = 0.99
-WINDOW_DELAY = 0.2      # s of sim time after this node first sees /clock (all its links are up by then)
+WINDOW_DELAY = 0.2      # s of sim time after every subscription of this node is connected
 WINDOW_LENGTH = 0.5     # s of sim time measured
 TOPICS = {
     "imu": sensor_msgs.msg.Imu, "joint_state": sensor_msgs.msg.JointState, "foot_forces": FootForces,
@@ -43,7 +43,13 @@ class GraphRates(unittest.TestCase):
         while not rospy.is_shutdown() and not clock:
             self.assertLess(time.monotonic(), deadline, "no /clock from the graph")
             time.sleep(0.01)
-        window = (clock[0] + WINDOW_DELAY, clock[0] + WINDOW_DELAY + WINDOW_LENGTH)
+        # The graph runs as fast as it can: measure only once every subscription is connected, so that a
+        # topic whose connection came up late is not counted as silent.
+        while not rospy.is_shutdown() and any(sub.get_num_connections() == 0 for sub in subs):
+            self.assertLess(time.monotonic(), deadline, "not every topic has a publisher")
+            time.sleep(0.01)
+        start = clock[-1]
+        window = (start + WINDOW_DELAY, start + WINDOW_DELAY + WINDOW_LENGTH)
         while not rospy.is_shutdown() and clock[-1] < window[1] + 0.1:
             self.assertLess(time.monotonic(), deadline, "the graph did not reach sim time %.2f s" % window[1])
             time.sleep(0.01)
