@@ -66,5 +66,7 @@
     <arg name="nodelets" value="$(arg nodelets)"/>
   </include>
 
-  <include file="$(find adaptive_locomanip)/launch/rviz.launch" if="$(arg rviz)"/>
+  <include file="$(find adaptive_locomanip)/launch/rviz.launch" if="$(arg rviz)">
+    <arg name="scenario" value="$(arg scenario)"/>
+  </include>
 </launch>
