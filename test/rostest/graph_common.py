@@ -2,6 +2,14 @@
 import json
 import os
 import subprocess
+import sys
+
+# catkin's run_tests runs with the environment cached at the first configure, before the devel space
+# existed (PYTHONPATH empty): put the devel space's generated Python messages on the path ourselves.
+for _prefix in os.environ.get("CMAKE_PREFIX_PATH", "").split(os.pathsep):
+    _site = os.path.join(_prefix, "lib", "python3", "dist-packages")
+    if os.path.isdir(os.path.join(_site, "adaptive_locomanip")) and _site not in sys.path:
+        sys.path.insert(0, _site)
 
 # Figures that depend on the wall clock (and so differ between two identical runs).
 WALL_CLOCK_KEYS = {"wall_time_s", "realtime_factor", "mpc_solve_ms_p50", "mpc_solve_ms_p99", "mpc_solve_ms_max"}
@@ -26,9 +34,18 @@ def run_graph(scenario, controller, out_dir, nodelets=True):
     return read_metrics(out_dir)
 
 
+def runner_binary():
+    """The built run_scenario (rosrun would also find scripts/run_scenario and ask which one)."""
+    for prefix in os.environ.get("CMAKE_PREFIX_PATH", "").split(os.pathsep):
+        exe = os.path.join(prefix, "lib", "adaptive_locomanip", "run_scenario")
+        if os.access(exe, os.X_OK):
+            return exe
+    return os.path.join(package_dir(), "scripts", "run_scenario")
+
+
 def run_runner(scenario, controller, out_dir):
-    subprocess.run(["rosrun", "adaptive_locomanip", "run_scenario", scenario, "--controller", controller,
-                    "--out", out_dir, "--quiet"], timeout=GRAPH_TIMEOUT_S, check=True)
+    subprocess.run([runner_binary(), scenario, "--controller", controller, "--out", out_dir, "--quiet"],
+                   timeout=GRAPH_TIMEOUT_S, check=True)
     return read_metrics(out_dir)
 
 

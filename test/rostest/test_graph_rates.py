@@ -4,6 +4,7 @@ import sys
 import time
 import unittest
 
+import graph_common  # noqa: F401  (puts the package's generated messages on sys.path)
 import rospy
 import rostest
 import rosgraph_msgs.msg
