@@ -6,6 +6,7 @@ import csv
 import os
 
 import matplotlib
+import yaml
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
@@ -24,19 +25,27 @@ def load(path):
     return cols
 
 
+def regressor_gain():
+    """Y_f of config/controller.yaml: theta_hat times it is the learnt force in N."""
+    path = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "config", "controller.yaml")
+    with open(path) as f:
+        return float(yaml.safe_load(f)["adaptive"]["Y_f"])
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--out", required=True)
     ap.add_argument("runs", nargs="+", help="label=DIR")
     args = ap.parse_args()
     runs = [(r.split("=", 1)[0], load(r.split("=", 1)[1])) for r in args.runs]
+    y_f = regressor_gain()
     fig, ax = plt.subplots(4, 1, figsize=(9, 11), sharex=True)
     for label, c in runs:
         ax[0].plot(c["t"], c["v_fwd_mean"], label=f"{label}: v (0.5 s mean)")
         ax[1].plot(c["t"], [x - xd for x, xd in zip(c["x"], c["des_x"])], label=label)
         ax[2].plot(c["t"], c["m_hat"], label=f"{label}: m_hat")
         ax[3].plot(c["t"], c["F_b_x"], label=f"{label}: F_b,x")
-        ax[3].plot(c["t"], c["theta_x"], "--", label=f"{label}: theta_hat,x")
+        ax[3].plot(c["t"], [y_f * th for th in c["theta_x"]], "--", label=f"{label}: Y_f theta_hat,x (N)")
     t0 = runs[0][1]
     ax[0].plot(t0["t"], t0["cmd_vx"], "k--", label="commanded vx")
     ax[0].set_ylabel("forward velocity [m/s]")
