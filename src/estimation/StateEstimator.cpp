@@ -72,11 +72,7 @@ void StateEstimator::fillSensorState(const LowState& state) {
   state_.rpy = rpyFromRotation(state_.R);
   state_.omega_body = state.gyro;
   state_.omega_world = state_.R * state.gyro;
-  for (int leg = 0; leg < kNumLegs; ++leg) {
-    const Vec3 q = LegKinematics::legJoints(state.q, leg);
-    state_.foot_pos_body[leg] = kinematics_.footPosition(leg, q);
-    state_.foot_vel_body[leg] = kinematics_.footJacobian(leg, q) * LegKinematics::legJoints(state.dq, leg);
-  }
+  kinematics_.footStates(state.q, state.dq, &state_.foot_pos_body, &state_.foot_vel_body);
 }
 
 void StateEstimator::reset(const LowState& state, double initial_height) {

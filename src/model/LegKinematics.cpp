@@ -43,6 +43,15 @@ Mat3 LegKinematics::footJacobian(int leg, const Vec3& q) const {
   return J;
 }
 
+void LegKinematics::footStates(const Vec12& q, const Vec12& dq, PerLeg<Vec3>* pos_body,
+                               PerLeg<Vec3>* vel_body) const {
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const Vec3 ql = legJoints(q, leg);
+    (*pos_body)[leg] = footPosition(leg, ql);
+    (*vel_body)[leg] = footJacobian(leg, ql) * legJoints(dq, leg);
+  }
+}
+
 bool LegKinematics::inverseKinematics(int leg, const Vec3& p_body, Vec3* q) const {
   const double l1 = legSideY(leg) * params_.thigh_offset_y;
   const double l2 = params_.thigh_length, l3 = params_.calf_length;

@@ -1,5 +1,6 @@
 #include "adaptive_locomanip/scenario/MetricsRecorder.h"
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
@@ -19,6 +20,15 @@ std::string num(double v) {
   return os.str();
 }
 }  // namespace
+
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const double idx = p * (v.size() - 1);
+  const std::size_t lo = static_cast<std::size_t>(std::floor(idx));
+  const std::size_t hi = std::min(v.size() - 1, lo + 1);
+  return v[lo] + (v[hi] - v[lo]) * (idx - lo);
+}
 
 std::string Metrics::toJson() const {
   std::ostringstream os;

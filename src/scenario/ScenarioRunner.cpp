@@ -41,15 +41,6 @@ ControllerSettings ScenarioRunner::controllerSettings(const Scenario& scenario, 
 
 namespace {
 
-double percentile(std::vector<double> v, double p) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const double idx = p * (v.size() - 1);
-  const std::size_t lo = static_cast<std::size_t>(std::floor(idx));
-  const std::size_t hi = std::min(v.size() - 1, lo + 1);
-  return v[lo] + (v[hi] - v[lo]) * (idx - lo);
-}
-
 void writeLogHeader(std::ostream& os) {
   os << "t,x,y,z,roll,pitch,yaw,vx,vy,vz,v_fwd_mean,est_x,est_y,est_z,est_roll,est_pitch,est_yaw,est_vx,est_vy,est_vz,"
         "des_x,des_y,des_yaw,des_vx,des_vy,cmd_vx,cmd_vy,cmd_yaw_rate,m_hat,theta_x,theta_y,theta_z,"
@@ -66,12 +57,8 @@ BodyState bodyStateFromTruth(const GroundTruth& g, const LowState& low, const Le
   b.rpy = rpyFromRotation(b.R);
   b.omega_body = g.omega_body;
   b.omega_world = b.R * g.omega_body;
-  for (int leg = 0; leg < kNumLegs; ++leg) {
-    const Vec3 q = LegKinematics::legJoints(low.q, leg);
-    b.foot_pos_body[leg] = kin.footPosition(leg, q);
-    b.foot_vel_body[leg] = kin.footJacobian(leg, q) * LegKinematics::legJoints(low.dq, leg);
-    b.foot_pos_world[leg] = b.pos + b.R * b.foot_pos_body[leg];
-  }
+  kin.footStates(low.q, low.dq, &b.foot_pos_body, &b.foot_vel_body);
+  for (int leg = 0; leg < kNumLegs; ++leg) b.foot_pos_world[leg] = b.pos + b.R * b.foot_pos_body[leg];
   return b;
 }
 

@@ -165,15 +165,6 @@ struct Stats {
   int failures = 0;
 };
 
-double percentile(std::vector<double> v, double p) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const double idx = p * (v.size() - 1);
-  const std::size_t lo = static_cast<std::size_t>(std::floor(idx));
-  const std::size_t hi = std::min(v.size() - 1, lo + 1);
-  return v[lo] + (v[hi] - v[lo]) * (idx - lo);
-}
-
 double mean(const std::vector<int>& v) {
   double s = 0.0;
   for (int x : v) s += x;

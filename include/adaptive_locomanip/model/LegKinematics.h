@@ -20,6 +20,9 @@ class LegKinematics {
 
   static Vec3 legJoints(const Vec12& q, int leg) { return q.segment<3>(3 * leg); }
 
+  // Every foot's position and velocity relative to the trunk, trunk frame, from all 12 joints.
+  void footStates(const Vec12& q, const Vec12& dq, PerLeg<Vec3>* pos_body, PerLeg<Vec3>* vel_body) const;
+
  private:
   RobotParams params_;
 };

@@ -33,6 +33,9 @@ struct Metrics {
   std::string toJson() const;
 };
 
+// Linear-interpolated p-quantile (p in [0, 1]) of the values; 0 for none.
+double percentile(std::vector<double> values, double p);
+
 struct MetricsSample {
   double t = 0.0;
   GroundTruth truth;

@@ -25,17 +25,6 @@ namespace ros_nodes {
 
 namespace fs = std::filesystem;
 
-namespace {
-double percentile(std::vector<double> v, double p) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const double idx = p * (v.size() - 1);
-  const std::size_t lo = static_cast<std::size_t>(std::floor(idx));
-  const std::size_t hi = std::min(v.size() - 1, lo + 1);
-  return v[lo] + (v[hi] - v[lo]) * (idx - lo);
-}
-}  // namespace
-
 class MetricsNodelet : public GraphNodelet {
  private:
   void init() override {
