@@ -40,7 +40,7 @@ qp:                         # Ipopt options of the production QP path (docs/PERF
   max_iter: 100
   mehrotra: true            # Mehrotra predictor-corrector
   print_level: 0
-  linear_solver: mumps
+  linear_solver: kkt_ldlt            # KktLdlt in Ipopt's MA27 slot (same iterates as MUMPS, ~3x less per iteration); or mumps
   constant_derivatives: true        # hessian_constant / jac_c_constant / jac_d_constant
   warm_start: true                  # shifted previous primal-dual solution (warm_start_init_point)
   warm_start_bound_push: 1.0e-5       # x off its bounds by this (1e-3: a poor start ends 1e-5 off the optimum)

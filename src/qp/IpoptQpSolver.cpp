@@ -11,6 +11,7 @@
 #include <IpTNLP.hpp>
 
 #include "adaptive_locomanip/common/YamlLoad.h"
+#include "adaptive_locomanip/qp/Ma27Interface.h"
 
 namespace adaptive_locomanip {
 
@@ -272,7 +273,12 @@ IpoptQpSettings IpoptQpSettings::load(const YAML::Node& node, const std::string&
   s.max_iter = yaml::getInt(node, prefix, "max_iter", 0);
   s.mehrotra = yaml::getBool(node, prefix, "mehrotra");
   s.print_level = yaml::getInt(node, prefix, "print_level", 0, 12);
-  if (node["linear_solver"]) s.linear_solver = yaml::getString(node, prefix, "linear_solver");
+  if (node["linear_solver"]) {
+    s.linear_solver = yaml::getString(node, prefix, "linear_solver");
+    if (s.linear_solver != "mumps" && s.linear_solver != "kkt_ldlt") {
+      throw ConfigError(yaml::join(prefix, "linear_solver"), "must be mumps or kkt_ldlt, got '" + s.linear_solver + "'");
+    }
+  }
   s.constant_derivatives = yaml::getBool(node, prefix, "constant_derivatives", s.constant_derivatives);
   s.warm_start = yaml::getBool(node, prefix, "warm_start", s.warm_start);
   auto positive = [&](const char* key, double fallback) {
@@ -323,7 +329,20 @@ Ipopt::SmartPtr<Ipopt::IpoptApplication> makeApplication(const IpoptQpSettings& 
   o->SetNumericValue("tol", s.tol);
   o->SetIntegerValue("max_iter", s.max_iter);
   o->SetStringValue("mehrotra_algorithm", mehrotra ? "yes" : "no");
-  o->SetStringValue("linear_solver", s.linear_solver);
+  if (s.linear_solver == "kkt_ldlt") {
+    // KktLdlt fills Ipopt's MA27 slot (Ma27Interface.h). It pivots statically, so MA27's pivot
+    // tolerance means nothing to it (pivtolmax = pivtol: no "quality increase" to ask for), it needs
+    // exactly the workspace it asks for, and it is not combined with MC19 scaling.
+    if (!registerKktLdltAsMa27()) return nullptr;
+    o->SetStringValue("linear_solver", "ma27");
+    o->SetStringValue("linear_system_scaling", "none");
+    o->SetNumericValue("ma27_la_init_factor", 1.0);
+    o->SetNumericValue("ma27_liw_init_factor", 1.0);
+    o->SetNumericValue("ma27_pivtolmax", 1e-8);
+    o->SetNumericValue("ma27_pivtol", 1e-8);
+  } else {
+    o->SetStringValue("linear_solver", s.linear_solver);
+  }
   const char* constant = s.constant_derivatives ? "yes" : "no";
   o->SetStringValue("hessian_constant", constant);
   o->SetStringValue("jac_c_constant", constant);

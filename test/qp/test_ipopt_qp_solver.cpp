@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <limits>
+#include <string>
 
 #include "adaptive_locomanip/common/YamlLoad.h"
 #include "adaptive_locomanip/qp/IpoptQpSolver.h"
@@ -42,9 +43,17 @@ MatX spdMatrix() {
   return H;
 }
 
-class IpoptQpSolverTest : public ::testing::TestWithParam<bool> {
+// "Production": config/controller.yaml as it is; "ProductionMumps" / "ProductionKktLdlt": with that
+// linear solver; "IpoptDefaults": Ipopt's own options (MUMPS).
+class IpoptQpSolverTest : public ::testing::TestWithParam<std::string> {
  protected:
-  IpoptQpSettings settings() const { return GetParam() ? productionSettings() : IpoptQpSettings::ipoptDefaults(); }
+  IpoptQpSettings settings() const {
+    if (GetParam() == "IpoptDefaults") return IpoptQpSettings::ipoptDefaults();
+    IpoptQpSettings s = productionSettings();
+    if (GetParam() == "ProductionMumps") s.linear_solver = "mumps";
+    if (GetParam() == "ProductionKktLdlt") s.linear_solver = "kkt_ldlt";
+    return s;
+  }
 };
 
 }  // namespace
@@ -56,6 +65,7 @@ TEST(IpoptQpSettingsTest, LoadsControllerYaml) {
   EXPECT_TRUE(s.mehrotra);
   EXPECT_EQ(s.print_level, 0);
   EXPECT_TRUE(s.constant_derivatives);
+  EXPECT_EQ(s.linear_solver, "kkt_ldlt");
   EXPECT_TRUE(s.warm_start);
   EXPECT_EQ(s.mumps_pivot_order, 0);
   EXPECT_EQ(s.mumps_scaling, 0);
@@ -85,6 +95,7 @@ TEST(IpoptQpSettingsTest, LoadsControllerYaml) {
   refused("mumps_permuting_scaling: -1", "mumps_permuting_scaling");
   refused("min_refinement_steps: -1", "min_refinement_steps");
   refused("reoptimize: maybe", "reoptimize");
+  refused("linear_solver: ma57", "linear_solver");
   refused("warm_start_mult_bound_push: 0.0", "warm_start_mult_bound_push");
   YAML::Node bad = YAML::Load("{tol: -1.0, max_iter: 10, mehrotra: true, print_level: 0}");
   EXPECT_THROW(IpoptQpSettings::load(bad, "qp"), ConfigError);
@@ -356,7 +367,36 @@ TEST(IpoptQpSolverOptionFile, StrayOptionFileIsIgnored) {
   EXPECT_NEAR(solver.solution()[0], -0.5, 1e-6);
 }
 
-INSTANTIATE_TEST_SUITE_P(ProductionAndDefaults, IpoptQpSolverTest, ::testing::Values(true, false),
-                         [](const ::testing::TestParamInfo<bool>& info) {
-                           return info.param ? "Production" : "IpoptDefaults";
-                         });
+// The two linear solvers factorise the same KKT systems: same optima on random dense QPs with bounds
+// and two-sided rows (the MPC's shape), cold and warm.
+TEST(IpoptQpSolverLinearSolvers, KktLdltMatchesMumps) {
+  IpoptQpSettings mumps = productionSettings();
+  mumps.linear_solver = "mumps";
+  IpoptQpSettings ldlt = mumps;
+  ldlt.linear_solver = "kkt_ldlt";
+  IpoptQpSolver a(mumps), b(ldlt);
+  std::srand(5);
+  int compared = 0;
+  for (int trial = 0; trial < 30; ++trial) {
+    const int n = 6 + trial % 20, m = 2 + trial % 7;
+    const MatX M = MatX::Random(n, n);
+    QpProblem p = boxProblem(M * M.transpose() + 1e-3 * MatX::Identity(n, n), VecX::Random(n) * 10.0);
+    p.lb = VecX::Zero(n);
+    p.ub = VecX::Constant(n, 5.0);
+    p.A = MatX::Random(m, n).cwiseAbs();
+    p.lbA = VecX::Constant(m, 0.5);
+    p.ubA = VecX::Constant(m, 3.0);
+    const QpStatus sa = trial % 3 ? a.hotstart(p, VecX::Constant(n, 0.1)) : a.init(p);
+    const QpStatus sb = trial % 3 ? b.hotstart(p, VecX::Constant(n, 0.1)) : b.init(p);
+    ASSERT_EQ(sa, sb) << trial;
+    if (sa != QpStatus::Success) continue;
+    ++compared;
+    EXPECT_LT((a.solution() - b.solution()).cwiseAbs().maxCoeff(), 1e-5) << trial;
+    EXPECT_NEAR(a.objective(), b.objective(), 1e-6 * std::max(1.0, std::abs(a.objective()))) << trial;
+  }
+  EXPECT_GE(compared, 25);
+}
+
+INSTANTIATE_TEST_SUITE_P(ProductionAndDefaults, IpoptQpSolverTest,
+                         ::testing::Values("Production", "ProductionMumps", "ProductionKktLdlt", "IpoptDefaults"),
+                         [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });

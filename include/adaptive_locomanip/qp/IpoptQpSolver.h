@@ -23,6 +23,7 @@ struct IpoptQpSettings {
   int max_iter = 3000;                // Ipopt "max_iter"
   bool mehrotra = false;              // Ipopt "mehrotra_algorithm" (suited to convex QPs)
   int print_level = 0;                // Ipopt "print_level"
+  // "mumps", or "kkt_ldlt": KktLdlt (KktLdlt.h) in Ipopt's MA27 slot (Ma27Interface.h).
   std::string linear_solver = "mumps";
   // hessian_constant, jac_c_constant, jac_d_constant: each QP's matrices are evaluated once.
   bool constant_derivatives = false;

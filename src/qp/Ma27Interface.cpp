@@ -1,0 +1,119 @@
+#include "adaptive_locomanip/qp/Ma27Interface.h"
+
+#include <algorithm>
+#include <cstdint>
+#include <limits>
+#include <mutex>
+
+#include <HSLLoader.h>
+
+#include "adaptive_locomanip/qp/KktLdlt.h"
+
+namespace adaptive_locomanip {
+
+namespace {
+
+// IW(1..3) of a factorisation: a tag, n, nz; IW(4..3+n): the pivot order.
+constexpr ipfint kTag = 0x4B4C4454;  // "KLDT"
+constexpr int kHeader = 3;
+// INFO indices (0-based) of the MA27 fields Ipopt reads.
+constexpr int kIflag = 0, kIerror = 1, kNrlnec = 4, kNirnec = 5, kNrladu = 8, kNiradu = 9, kNcmpbr = 11,
+              kNcmpbi = 12, kNeig = 14;
+constexpr int kInfoSize = 20;
+
+// Reals: the values (NZ), the factor, n of scratch for factor().
+std::int64_t realsNeeded(int n, int nz) { return nz + kkt_ldlt::factorSize(n) + n; }
+std::int64_t integersNeeded(int n) { return kHeader + n; }
+
+bool fitsInt(std::int64_t v) { return v <= std::numeric_limits<ipfint>::max(); }
+
+}  // namespace
+
+namespace kkt_ldlt_ma27 {
+
+void ma27id(ipfint* icntl, double* cntl) {
+  std::fill(icntl, icntl + 30, 0);
+  std::fill(cntl, cntl + 5, 0.0);
+}
+
+void ma27ad(ipfint* N, ipfint* NZ, const ipfint* IRN, const ipfint* ICN, ipfint* IW, ipfint* LIW, ipfint* IKEEP,
+            ipfint* IW1, ipfint* NSTEPS, ipfint* IFLAG, ipfint* ICNTL, double* CNTL, ipfint* INFO, double* OPS) {
+  std::fill(INFO, INFO + kInfoSize, 0);
+  const int n = *N, nz = *NZ;
+  *NSTEPS = 1;
+  *OPS = 0.0;
+  if (n < 1 || n > kkt_ldlt::kMaxOrder || !fitsInt(realsNeeded(n, nz))) {
+    INFO[kIflag] = -1;  // MA27: N out of range
+    INFO[kIerror] = n;
+    return;
+  }
+  if (kkt_ldlt::minimumDegreeOrder(n, nz, IRN, ICN, 1, IKEEP) != kkt_ldlt::Result::Ok) {
+    INFO[kIflag] = 1;  // an index out of range (Ipopt treats it as fatal)
+    return;
+  }
+  kkt_ldlt::invertPermutation(n, IKEEP, IKEEP + n);
+  INFO[kNrlnec] = static_cast<ipfint>(realsNeeded(n, nz));
+  INFO[kNirnec] = static_cast<ipfint>(integersNeeded(n));
+  *OPS = static_cast<double>(n) * n * n / 3.0;  // upper bound
+}
+
+void ma27bd(ipfint* N, ipfint* NZ, const ipfint* IRN, const ipfint* ICN, double* A, ipfint* LA, ipfint* IW,
+            ipfint* LIW, ipfint* IKEEP, ipfint* NSTEPS, ipfint* MAXFRT, ipfint* IW1, ipfint* ICNTL, double* CNTL,
+            ipfint* INFO) {
+  std::fill(INFO, INFO + kInfoSize, 0);
+  const int n = *N, nz = *NZ;
+  *MAXFRT = n;  // MA27CD's W: the solve's scratch
+  if (*LIW < integersNeeded(n)) {
+    INFO[kIflag] = -3;
+    INFO[kIerror] = static_cast<ipfint>(integersNeeded(n));
+    return;
+  }
+  if (*LA < realsNeeded(n, nz)) {
+    INFO[kIflag] = -4;
+    INFO[kIerror] = static_cast<ipfint>(realsNeeded(n, nz));
+    return;
+  }
+  IW[0] = kTag;
+  IW[1] = n;
+  IW[2] = nz;
+  std::copy(IKEEP, IKEEP + n, IW + kHeader);
+  double* factor = A + nz;
+  double* work = factor + kkt_ldlt::factorSize(n);
+  int negative = 0, rank = 0;
+  const kkt_ldlt::Result r =
+      kkt_ldlt::factor(n, nz, IRN, ICN, 1, A, IKEEP + n, factor, work, &negative, &rank);
+  INFO[kNrladu] = static_cast<ipfint>(kkt_ldlt::factorSize(n));
+  INFO[kNiradu] = static_cast<ipfint>(integersNeeded(n));
+  INFO[kNcmpbr] = 0;
+  INFO[kNcmpbi] = 0;
+  INFO[kNeig] = negative;
+  if (r == kkt_ldlt::Result::Singular) {
+    INFO[kIflag] = 3;  // MA27: rank deficient; IERROR = rank
+    INFO[kIerror] = rank;
+  } else if (r != kkt_ldlt::Result::Ok) {
+    INFO[kIflag] = -1;
+  }
+}
+
+void ma27cd(ipfint* N, double* A, ipfint* LA, ipfint* IW, ipfint* LIW, double* W, ipfint* MAXFRT, double* RHS,
+            ipfint* IW1, ipfint* NSTEPS, ipfint* ICNTL, double* CNTL) {
+  // Only called after a successful MA27BD on these arrays (Ipopt's protocol); the tag guards misuse.
+  if (IW[0] != kTag || IW[1] != *N || *MAXFRT < *N) {
+    std::fill(RHS, RHS + std::max<ipfint>(*N, 0), std::numeric_limits<double>::quiet_NaN());
+    return;
+  }
+  const int n = IW[1], nz = IW[2];
+  kkt_ldlt::solve(n, IW + kHeader, A + nz, RHS, W);
+}
+
+}  // namespace kkt_ldlt_ma27
+
+bool registerKktLdltAsMa27() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    LSL_setMA27(&kkt_ldlt_ma27::ma27ad, &kkt_ldlt_ma27::ma27bd, &kkt_ldlt_ma27::ma27cd, &kkt_ldlt_ma27::ma27id);
+  });
+  return LSL_isMA27available() != 0;
+}
+
+}  // namespace adaptive_locomanip
