@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <limits>
 #include <mutex>
+#include <vector>
 
 #include <HSLLoader.h>
 
@@ -13,17 +14,30 @@ namespace adaptive_locomanip {
 
 namespace {
 
-// IW(1..3) of a factorisation: a tag, n, nz; IW(4..3+n): the pivot order.
+// IKEEP (3n) after the analysis: the pivot order, its inverse, dense_from.
+// IW of a factorisation: a tag, n, nz, dense_from; the pivot order (n); the sparse columns' lists.
 constexpr ipfint kTag = 0x4B4C4454;  // "KLDT"
-constexpr int kHeader = 3;
+constexpr int kHeader = 4;
 // INFO indices (0-based) of the MA27 fields Ipopt reads.
 constexpr int kIflag = 0, kIerror = 1, kNrlnec = 4, kNirnec = 5, kNrladu = 8, kNiradu = 9, kNcmpbr = 11,
               kNcmpbi = 12, kNeig = 14;
 constexpr int kInfoSize = 20;
 
-// Reals: the values (NZ), the factor, n of scratch for factor().
-std::int64_t realsNeeded(int n, int nz) { return nz + kkt_ldlt::factorSize(n) + n; }
-std::int64_t integersNeeded(int n) { return kHeader + n; }
+// Reals: the values (NZ), the factor, the scratch of factor().
+std::int64_t realsNeeded(int n, int nz, int dense_from) {
+  return nz + kkt_ldlt::factorSize(n) + kkt_ldlt::workSize(n, dense_from);
+}
+std::int64_t integersNeeded(int n, int dense_from) { return kHeader + n + kkt_ldlt::columnListSize(n, dense_from); }
+
+// The last pattern analysed by this thread and its result: consecutive MPC QPs mostly share one.
+struct AnalysisCache {
+  std::vector<ipfint> irn, icn, perm;
+  int dense_from = 0;
+  bool matches(int n, int nz, const ipfint* IRN, const ipfint* ICN) const {
+    return static_cast<int>(perm.size()) == n && static_cast<int>(irn.size()) == nz &&
+           std::equal(irn.begin(), irn.end(), IRN) && std::equal(icn.begin(), icn.end(), ICN);
+  }
+};
 
 bool fitsInt(std::int64_t v) { return v <= std::numeric_limits<ipfint>::max(); }
 
@@ -42,18 +56,31 @@ void ma27ad(ipfint* N, ipfint* NZ, const ipfint* IRN, const ipfint* ICN, ipfint*
   const int n = *N, nz = *NZ;
   *NSTEPS = 1;
   *OPS = 0.0;
-  if (n < 1 || n > kkt_ldlt::kMaxOrder || !fitsInt(realsNeeded(n, nz))) {
+  if (n < 1 || n > kkt_ldlt::kMaxOrder || nz < 0 || !fitsInt(realsNeeded(n, nz, 0)) ||
+      !fitsInt(integersNeeded(n, n))) {
     INFO[kIflag] = -1;  // MA27: N out of range
     INFO[kIerror] = n;
     return;
   }
-  if (kkt_ldlt::minimumDegreeOrder(n, nz, IRN, ICN, 1, IKEEP) != kkt_ldlt::Result::Ok) {
-    INFO[kIflag] = 1;  // an index out of range (Ipopt treats it as fatal)
-    return;
+  thread_local AnalysisCache cache;
+  int dense_from = 0;
+  if (cache.matches(n, nz, IRN, ICN)) {
+    std::copy(cache.perm.begin(), cache.perm.end(), IKEEP);
+    dense_from = cache.dense_from;
+  } else {
+    if (kkt_ldlt::minimumDegreeOrder(n, nz, IRN, ICN, 1, IKEEP, &dense_from) != kkt_ldlt::Result::Ok) {
+      INFO[kIflag] = 1;  // an index out of range (Ipopt treats it as fatal)
+      return;
+    }
+    cache.irn.assign(IRN, IRN + nz);
+    cache.icn.assign(ICN, ICN + nz);
+    cache.perm.assign(IKEEP, IKEEP + n);
+    cache.dense_from = dense_from;
   }
   kkt_ldlt::invertPermutation(n, IKEEP, IKEEP + n);
-  INFO[kNrlnec] = static_cast<ipfint>(realsNeeded(n, nz));
-  INFO[kNirnec] = static_cast<ipfint>(integersNeeded(n));
+  IKEEP[2 * n] = dense_from;
+  INFO[kNrlnec] = static_cast<ipfint>(realsNeeded(n, nz, dense_from));
+  INFO[kNirnec] = static_cast<ipfint>(integersNeeded(n, dense_from));
   *OPS = static_cast<double>(n) * n * n / 3.0;  // upper bound
 }
 
@@ -63,27 +90,36 @@ void ma27bd(ipfint* N, ipfint* NZ, const ipfint* IRN, const ipfint* ICN, double*
   std::fill(INFO, INFO + kInfoSize, 0);
   const int n = *N, nz = *NZ;
   *MAXFRT = n;  // MA27CD's W: the solve's scratch
-  if (*LIW < integersNeeded(n)) {
+  const int dense_from = IKEEP[2 * n];
+  if (*LIW < integersNeeded(n, dense_from)) {
     INFO[kIflag] = -3;
-    INFO[kIerror] = static_cast<ipfint>(integersNeeded(n));
+    INFO[kIerror] = static_cast<ipfint>(integersNeeded(n, dense_from));
     return;
   }
-  if (*LA < realsNeeded(n, nz)) {
+  if (*LA < realsNeeded(n, nz, dense_from)) {
     INFO[kIflag] = -4;
-    INFO[kIerror] = static_cast<ipfint>(realsNeeded(n, nz));
+    INFO[kIerror] = static_cast<ipfint>(realsNeeded(n, nz, dense_from));
     return;
   }
-  IW[0] = kTag;
+  IW[0] = 0;  // valid only once the factorisation succeeded
   IW[1] = n;
   IW[2] = nz;
-  std::copy(IKEEP, IKEEP + n, IW + kHeader);
+  IW[3] = dense_from;
+  ipfint* perm = IW + kHeader;
+  ipfint* colptr = perm + n;
+  ipfint* rowidx = colptr + dense_from + 1;
+  std::copy(IKEEP, IKEEP + n, perm);
   double* factor = A + nz;
   double* work = factor + kkt_ldlt::factorSize(n);
   int negative = 0, rank = 0;
   const kkt_ldlt::Result r =
-      kkt_ldlt::factor(n, nz, IRN, ICN, 1, A, IKEEP + n, factor, work, &negative, &rank);
+      kkt_ldlt::factor(n, nz, IRN, ICN, 1, A, IKEEP + n, dense_from, factor, work, &negative, &rank);
+  if (r == kkt_ldlt::Result::Ok) {
+    kkt_ldlt::sparseColumns(n, dense_from, factor, colptr, rowidx);
+    IW[0] = kTag;
+  }
   INFO[kNrladu] = static_cast<ipfint>(kkt_ldlt::factorSize(n));
-  INFO[kNiradu] = static_cast<ipfint>(integersNeeded(n));
+  INFO[kNiradu] = static_cast<ipfint>(integersNeeded(n, dense_from));
   INFO[kNcmpbr] = 0;
   INFO[kNcmpbi] = 0;
   INFO[kNeig] = negative;
@@ -102,8 +138,10 @@ void ma27cd(ipfint* N, double* A, ipfint* LA, ipfint* IW, ipfint* LIW, double* W
     std::fill(RHS, RHS + std::max<ipfint>(*N, 0), std::numeric_limits<double>::quiet_NaN());
     return;
   }
-  const int n = IW[1], nz = IW[2];
-  kkt_ldlt::solve(n, IW + kHeader, A + nz, RHS, W);
+  const int n = IW[1], nz = IW[2], dense_from = IW[3];
+  const ipfint* perm = IW + kHeader;
+  const ipfint* colptr = perm + n;
+  kkt_ldlt::solve(n, perm, dense_from, colptr, colptr + dense_from + 1, A + nz, RHS, W);
 }
 
 }  // namespace kkt_ldlt_ma27

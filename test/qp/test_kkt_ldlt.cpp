@@ -85,8 +85,11 @@ TEST(KktLdltOrder, ArrowMatrixEliminatesTheHubLast) {
   for (int i = 0; i < n; ++i) t.add(i, i, 1.0);
   for (int i = 1; i < n; ++i) t.add(i, 0, 1.0);
   std::vector<int> perm(n);
-  ASSERT_EQ(minimumDegreeOrder(n, static_cast<int>(t.rows.size()), t.rows.data(), t.cols.data(), 0, perm.data()),
+  int dense_from = -1;
+  ASSERT_EQ(minimumDegreeOrder(n, static_cast<int>(t.rows.size()), t.rows.data(), t.cols.data(), 0, perm.data(),
+                               &dense_from),
             Result::Ok);
+  EXPECT_EQ(dense_from, n - 2);  // the last two (hub and one leaf) are a clique
   // The leaves go first; the hub is one of the last two (at the end it has one neighbour left).
   EXPECT_TRUE(perm[n - 1] == 0 || perm[n - 2] == 0);
   std::vector<int> sorted = perm;
@@ -99,9 +102,11 @@ TEST(KktLdltOrder, IpoptKktEliminatesSlacksThenMultipliersThenHessian) {
   const int nx = 16, nd = 4;
   const Triplets t = lowerTriplets(ipoptKkt(nx, nd, 4, 0.0, rng));
   std::vector<int> perm(nx + 2 * nd);
+  int dense_from = -1;
   ASSERT_EQ(minimumDegreeOrder(nx + 2 * nd, static_cast<int>(t.rows.size()), t.rows.data(), t.cols.data(), 0,
-                               perm.data()),
+                               perm.data(), &dense_from),
             Result::Ok);
+  EXPECT_EQ(dense_from, 2 * nd);  // the Hessian block is the dense tail
   for (int k = 0; k < nd; ++k) EXPECT_GE(perm[k], nx) << k;                    // slacks first
   for (int k = 0; k < nd; ++k) EXPECT_LT(perm[k], nx + nd) << k;
   for (int k = nd; k < 2 * nd; ++k) EXPECT_GE(perm[k], nx + nd) << k;          // then multipliers
@@ -110,12 +115,13 @@ TEST(KktLdltOrder, IpoptKktEliminatesSlacksThenMultipliersThenHessian) {
 
 TEST(KktLdltOrder, RejectsBadInput) {
   std::vector<int> perm(3);
+  int dense_from = 0;
   const std::vector<int> rows{0, 1, 3}, cols{0, 1, 0};
-  EXPECT_EQ(minimumDegreeOrder(3, 3, rows.data(), cols.data(), 0, perm.data()), Result::BadInput);
-  EXPECT_EQ(minimumDegreeOrder(0, 0, rows.data(), cols.data(), 0, perm.data()), Result::BadInput);
+  EXPECT_EQ(minimumDegreeOrder(3, 3, rows.data(), cols.data(), 0, perm.data(), &dense_from), Result::BadInput);
+  EXPECT_EQ(minimumDegreeOrder(0, 0, rows.data(), cols.data(), 0, perm.data(), &dense_from), Result::BadInput);
   const std::vector<int> one_based{1, 2, 3}, cols1{1, 1, 1};
-  EXPECT_EQ(minimumDegreeOrder(3, 3, one_based.data(), cols1.data(), 1, perm.data()), Result::Ok);
-  EXPECT_EQ(minimumDegreeOrder(3, 3, one_based.data(), cols1.data(), 0, perm.data()), Result::BadInput);
+  EXPECT_EQ(minimumDegreeOrder(3, 3, one_based.data(), cols1.data(), 1, perm.data(), &dense_from), Result::Ok);
+  EXPECT_EQ(minimumDegreeOrder(3, 3, one_based.data(), cols1.data(), 0, perm.data(), &dense_from), Result::BadInput);
 }
 
 TEST(KktLdltFactorization, SolvesIpoptKktAndCountsItsInertia) {
@@ -128,6 +134,7 @@ TEST(KktLdltFactorization, SolvesIpoptKktAndCountsItsInertia) {
     KktLdltFactorization f;
     ASSERT_EQ(f.analyse(static_cast<int>(K.rows()), t.rows, t.cols), Result::Ok);
     ASSERT_EQ(f.factorize(t.values), Result::Ok) << trial;
+    EXPECT_EQ(f.denseFrom(), 2 * nd);
     EXPECT_EQ(f.negativePivots(), nd) << trial;  // Ipopt asks for exactly n_d negative eigenvalues
     EXPECT_EQ(f.negativePivots(), negativeEigenvalues(K));
     std::normal_distribution<double> nd01;
@@ -159,6 +166,7 @@ TEST(KktLdltFactorization, QuasiDefiniteMatricesInAnyOrder) {
     const Triplets t = lowerTriplets(K);
     KktLdltFactorization f;
     ASSERT_EQ(f.analyse(na + nc, t.rows, t.cols), Result::Ok);
+    EXPECT_EQ(f.denseFrom(), 0);  // a dense indefinite block: the Cholesky fails, 1x1 LDL' takes over
     ASSERT_EQ(f.factorize(t.values), Result::Ok);
     EXPECT_EQ(f.negativePivots(), nc);
     VecX b = VecX::LinSpaced(na + nc, -1.0, 2.0);
@@ -166,6 +174,24 @@ TEST(KktLdltFactorization, QuasiDefiniteMatricesInAnyOrder) {
     f.solve(x.data());
     EXPECT_LT((K * x - b).norm(), 1e-10 * b.norm());
   }
+}
+
+TEST(KktLdltFactorization, IndefiniteHessianBlockGivesItsTrueInertia) {
+  // Ipopt's first trial at a nonconvex point: W + Sigma_x has a negative eigenvalue, so the dense tail
+  // is not positive definite; the count must say so (Ipopt then raises delta_x).
+  std::mt19937 rng(5);
+  MatX K = ipoptKkt(12, 3, 4, 0.0, rng);
+  K.topLeftCorner(12, 12) -= 40.0 * MatX::Identity(12, 12);
+  const Triplets t = lowerTriplets(K);
+  KktLdltFactorization f;
+  ASSERT_EQ(f.analyse(18, t.rows, t.cols), Result::Ok);
+  ASSERT_EQ(f.factorize(t.values), Result::Ok);
+  EXPECT_EQ(f.negativePivots(), negativeEigenvalues(K));
+  EXPECT_GT(f.negativePivots(), 3);
+  VecX b = VecX::LinSpaced(18, -2.0, 1.0);
+  VecX x = b;
+  f.solve(x.data());
+  EXPECT_LT((K * x - b).norm(), 1e-9 * b.norm());
 }
 
 TEST(KktLdltFactorization, SumsDuplicatesAndAcceptsEitherTriangle) {

@@ -4,23 +4,24 @@
 //
 //   P K P' = L D L'   (L unit lower triangular, D diagonal: 1x1 pivots only)
 //
-// * Ordering: minimum degree on the sparsity pattern, computed once per structure (analyse()). On
+// * Ordering: minimum degree on the sparsity pattern, once per structure (minimumDegreeOrder). On
 //   Ipopt's KKT matrix of a condensed QP with inequality rows this eliminates every slack (degree 1),
 //   then every row multiplier, then the dense Hessian block: the row multipliers' pivots
 //   -delta_d - 1/(Sigma_s + delta_s) are < 0 and the Hessian block's pivots are those of the
 //   positive definite reduced Hessian W + Sigma_x + J' S J, so static 1x1 pivots never break down
 //   there. In general they are safe for quasi-definite matrices, which is what Ipopt's
 //   regularisation (delta_x, delta_c > 0) produces after a reported singularity.
-// * Storage: dense, in pivot order, lower triangle only; the update of each pivot runs over the rows
-//   of its pattern only, so the sparse leading part costs O(n * degree) and only the trailing dense
-//   block costs O(m^3 / 3).
+// * The ordering ends in a clique (every remaining node adjacent to every other): from `dense_from`
+//   on, the trailing block is dense. Pivots before it are sparse right-looking updates, O(n * degree)
+//   each; the dense block is factorised as a blocked Cholesky when it is positive definite (Ipopt's
+//   Hessian block at the right inertia) and by the same 1x1 LDL' otherwise, so its inertia is exact.
 // * A pivot that is zero, or whose value is lost to cancellation (|d| <= kCancellationTol times
 //   the sum of magnitudes that formed it), stops the factorisation as "singular": Ipopt then
 //   perturbs the system and factorises again, exactly as it does with MA27 or MUMPS.
 //
-// Everything lives in caller-provided arrays (KktLdltLayout) so that the MA27-interface adapter
-// (Ma27Interface.h) can keep the factors in the workspaces Ipopt owns; KktLdltFactorization is the
-// self-contained form, for tests and direct use.
+// Everything lives in caller-provided arrays so that the MA27-interface adapter (Ma27Interface.h)
+// can keep the factors in the workspaces Ipopt owns; KktLdltFactorization is the self-contained
+// form, for tests and direct use.
 #include <cstdint>
 #include <vector>
 
@@ -36,26 +37,38 @@ enum class Result { Ok, Singular, BadInput };
 
 // Minimum-degree pivot order of the symmetric pattern given by nz (row, col) pairs, 0-based when
 // base = 0 and 1-based (Fortran) when base = 1; either triangle, duplicates allowed. Writes
-// perm[k] = the original index of the k-th pivot (n entries). BadInput for an index out of range,
-// n < 1 or n > kMaxOrder.
-Result minimumDegreeOrder(int n, int nz, const int* rows, const int* cols, int base, int* perm);
-
-// Number of doubles factor() needs in `factor` (n*n + n).
-inline std::int64_t factorSize(int n) { return static_cast<std::int64_t>(n) * n + n; }
+// perm[k] = the original index of the k-th pivot (n entries) and *dense_from = the first pivot of
+// the trailing clique. BadInput for an index out of range, n < 1 or n > kMaxOrder.
+Result minimumDegreeOrder(int n, int nz, const int* rows, const int* cols, int base, int* perm, int* dense_from);
 
 // inverse[perm[k]] = k.
 void invertPermutation(int n, const int* perm, int* inverse);
 
+// Doubles factor() needs in `factor` (L: n*n, then D: n) and in `work`.
+inline std::int64_t factorSize(int n) { return static_cast<std::int64_t>(n) * n + n; }
+inline std::int64_t workSize(int n, int dense_from) {
+  const std::int64_t m = n - dense_from;
+  return n + m * m;
+}
+// Integers the sparse column lists (sparseColumns) need at most.
+inline std::int64_t columnListSize(int n, int dense_from) {
+  return dense_from + 1 + static_cast<std::int64_t>(dense_from) * n;
+}
+
 // Factorises the matrix with entries values[k] at (rows[k], cols[k]) (duplicates are summed, either
 // triangle; indices already checked by minimumDegreeOrder) in the order perm (inverse: its inverse).
-// `factor` holds factorSize(n) doubles (L in its first n*n, column-major in pivot order, then D);
-// `work` n doubles. On Ok, *negative_pivots is the number of negative eigenvalues; on Singular,
-// *rank is the number of pivots accepted before the failing one.
+// L is stored column-major in pivot order. On Ok, *negative_pivots is the number of negative
+// eigenvalues; on Singular, *rank is the number of pivots accepted before the failing one.
 Result factor(int n, int nz, const int* rows, const int* cols, int base, const double* values,
-              const int* inverse, double* factor, double* work, int* negative_pivots, int* rank);
+              const int* inverse, int dense_from, double* factor, double* work, int* negative_pivots, int* rank);
 
-// Solves K x = b in place (rhs: n doubles) with a factor from factor(); `work`: n doubles.
-void solve(int n, const int* perm, const double* factor, double* rhs, double* work);
+// After factor(): the rows (pivot order) of the nonzeros of L's columns before dense_from, as
+// column pointers (dense_from + 1) and row indices (columnListSize in all), for solve().
+void sparseColumns(int n, int dense_from, const double* factor, int* colptr, int* rowidx);
+
+// Solves K x = b in place (rhs: n doubles); `work`: n doubles.
+void solve(int n, const int* perm, int dense_from, const int* colptr, const int* rowidx, const double* factor,
+           double* rhs, double* work);
 
 // Owning form: analyse once per pattern, factorise and solve as often as needed.
 class KktLdltFactorization {
@@ -65,11 +78,12 @@ class KktLdltFactorization {
   void solve(double* rhs);  // n doubles, in place; only after factorize() returned Ok
   int negativePivots() const { return negative_pivots_; }
   int rank() const { return rank_; }
+  int denseFrom() const { return dense_from_; }
   const std::vector<int>& order() const { return perm_; }
 
  private:
-  int n_ = 0;
-  std::vector<int> rows_, cols_, perm_, inverse_;
+  int n_ = 0, dense_from_ = 0;
+  std::vector<int> rows_, cols_, perm_, inverse_, colptr_, rowidx_;
   std::vector<double> factor_, work_;
   int negative_pivots_ = 0;
   int rank_ = 0;
