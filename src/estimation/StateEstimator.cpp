@@ -1,6 +1,7 @@
 #include "adaptive_locomanip/estimation/StateEstimator.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "adaptive_locomanip/common/Rotation.h"
 #include "adaptive_locomanip/common/YamlLoad.h"
@@ -24,6 +25,78 @@ double positive(const YAML::Node& node, const std::string& prefix, const std::st
   const double v = yaml::getDouble(node, prefix, key, 0.0, yaml::kInf);
   if (v <= 0.0) throw ConfigError(yaml::join(prefix, key), "must be positive");
   return v;
+}
+
+using AxisVec = Eigen::Matrix<double, 2 + kNumLegs, 1>;
+using AxisMat = Eigen::Matrix<double, 2 + kNumLegs, 2 + kNumLegs>;
+
+// The measurement rows of one world axis over its states [p, v, p_foot[0..3]], as C(j, kMeasPlus[j]) = 1 and
+// C(j, kMeasMinus[j]) = -1 (none if < 0): p - p_foot[leg] for each leg, then v for each leg, then (z only)
+// p_foot[leg] for each leg.
+constexpr int kAxisPosRows = kNumLegs;
+constexpr int kAxisVelRows = kNumLegs;
+constexpr int kAxisHeightRows = kNumLegs;
+constexpr int kMeasPlus[] = {0, 0, 0, 0, 1, 1, 1, 1, 2, 3, 4, 5};
+constexpr int kMeasMinus[] = {2, 3, 4, 5, -1, -1, -1, -1, -1, -1, -1, -1};
+static_assert(sizeof(kMeasPlus) / sizeof(int) == kAxisPosRows + kAxisVelRows + kAxisHeightRows, "");
+
+// P = A P A' + Q with A = I + dt e_p e_v' (one axis).
+void predictCovariance(double dt, const AxisVec& q, AxisMat* P) {
+  P->row(0) += dt * P->row(1);
+  P->col(0) += dt * P->col(1);
+  P->diagonal() += q;
+}
+
+// In place: the lower triangle of S becomes L with S = L L', and B becomes L^-1 B. (Eigen's LLT plus
+// triangular solve cost twice as much at these sizes.)
+template <int M, int N>
+void choleskyForwardSolve(Eigen::Matrix<double, M, M>* S, Eigen::Matrix<double, M, N>* B) {
+  Eigen::Matrix<double, M, M>& L = *S;
+  for (int j = 0; j < M; ++j) {
+    for (int k = 0; k < j; ++k) {
+      double sum = L(j, k);
+      for (int m = 0; m < k; ++m) sum -= L(j, m) * L(k, m);
+      L(j, k) = sum / L(k, k);
+    }
+    double d = L(j, j);
+    for (int m = 0; m < j; ++m) d -= L(j, m) * L(j, m);
+    L(j, j) = std::sqrt(d);
+    for (int m = 0; m < j; ++m) B->row(j) -= L(j, m) * B->row(m);
+    B->row(j) /= L(j, j);
+  }
+}
+
+// Kalman correction of K state columns that share the covariance P, with the first M rows of the
+// measurement table, measurements y (M x K) and noise variances r. With S = C P C' + R = L L' and
+// [W, z] = L^-1 [C P, y - C x]: x += P C' S^-1 (y - C x) = W' z and P -= P C' S^-1 C P = W' W.
+template <int M, int K>
+void correct(const Eigen::Matrix<double, M, K>& y, const Eigen::Matrix<double, M, 1>& r, AxisMat* P,
+             Eigen::Ref<Eigen::Matrix<double, 2 + kNumLegs, K>> x) {
+  constexpr int n = 2 + kNumLegs;
+  Eigen::Matrix<double, M, n + K> rhs;
+  for (int j = 0; j < M; ++j) {
+    rhs.row(j).template head<n>() = P->row(kMeasPlus[j]);
+    rhs.row(j).template tail<K>() = y.row(j) - x.row(kMeasPlus[j]);
+    if (kMeasMinus[j] >= 0) {
+      rhs.row(j).template head<n>() -= P->row(kMeasMinus[j]);
+      rhs.row(j).template tail<K>() += x.row(kMeasMinus[j]);
+    }
+  }
+  Eigen::Matrix<double, M, M> S;
+  for (int j = 0; j < M; ++j) {
+    S.col(j) = rhs.col(kMeasPlus[j]);
+    if (kMeasMinus[j] >= 0) S.col(j) -= rhs.col(kMeasMinus[j]);
+  }
+  S.diagonal() += r;
+  choleskyForwardSolve(&S, &rhs);
+  const auto W = rhs.template leftCols<n>();
+  x.noalias() += W.transpose().lazyProduct(rhs.template rightCols<K>());
+  for (int j = 0; j < n; ++j) {
+    for (int i = j; i < n; ++i) {
+      (*P)(i, j) -= W.col(i).dot(W.col(j));
+      (*P)(j, i) = (*P)(i, j);
+    }
+  }
 }
 
 }  // namespace
@@ -55,14 +128,6 @@ EstimatorSettings EstimatorSettings::load(const YAML::Node& node, const std::str
 
 StateEstimator::StateEstimator(const EstimatorSettings& settings, const RobotParams& params)
     : settings_(settings), params_(params), kinematics_(params) {
-  C_.setZero();
-  for (int leg = 0; leg < kNumLegs; ++leg) {
-    const int f = 6 + 3 * leg;
-    C_.block<3, 3>(3 * leg, 0) = Mat3::Identity();  // p - p_foot
-    C_.block<3, 3>(3 * leg, f) = -Mat3::Identity();
-    C_.block<3, 3>(3 * kNumLegs + 3 * leg, 3) = Mat3::Identity();  // v
-    C_(6 * kNumLegs + leg, f + 2) = 1.0;                            // p_foot z
-  }
   reset(LowState(), 0.0);
 }
 
@@ -78,50 +143,69 @@ void StateEstimator::fillSensorState(const LowState& state) {
 void StateEstimator::reset(const LowState& state, double initial_height) {
   fillSensorState(state);
   x_.setZero();
-  x_(2) = initial_height;
+  x_(0, 2) = initial_height;
   for (int leg = 0; leg < kNumLegs; ++leg) {
-    x_.segment<3>(6 + 3 * leg) = x_.head<3>() + state_.R * state_.foot_pos_body[leg];
+    x_.row(2 + leg) = (x_.row(0).transpose() + state_.R * state_.foot_pos_body[leg]).transpose();
   }
-  P_.setZero();
-  P_.diagonal().segment<2>(0).setConstant(kInitialStdPosXy * kInitialStdPosXy);
-  P_(2, 2) = kInitialStdHeight * kInitialStdHeight;
-  P_.diagonal().segment<3>(3).setConstant(kInitialStdVel * kInitialStdVel);
-  P_.diagonal().segment<12>(6).setConstant(kInitialStdFoot * kInitialStdFoot);
-  state_.pos = x_.head<3>();
-  state_.vel = x_.segment<3>(3);
+  AxisVec p0 = AxisVec::Constant(kInitialStdFoot * kInitialStdFoot);
+  p0(0) = kInitialStdPosXy * kInitialStdPosXy;
+  p0(1) = kInitialStdVel * kInitialStdVel;
+  P_xy_ = p0.asDiagonal();
+  p0(0) = kInitialStdHeight * kInitialStdHeight;
+  P_z_ = p0.asDiagonal();
+  state_.pos = x_.row(0).transpose();
+  state_.vel = x_.row(1).transpose();
   for (int leg = 0; leg < kNumLegs; ++leg) {
-    state_.foot_pos_world[leg] = x_.segment<3>(6 + 3 * leg);
+    state_.foot_pos_world[leg] = x_.row(2 + leg).transpose();
   }
 }
 
-const BodyState& StateEstimator::update(const LowState& state, const PerLeg<double>& contact_trust, double dt) {
-  using StateMat = Eigen::Matrix<double, kNumStates, kNumStates>;
-  using MeasVec = Eigen::Matrix<double, kNumMeasurements, 1>;
-  using MeasMat = Eigen::Matrix<double, kNumMeasurements, kNumMeasurements>;
+Eigen::Matrix<double, 18, 1> StateEstimator::filterState() const {
+  Eigen::Matrix<double, 18, 1> x;
+  for (int i = 0; i < kAxisStates; ++i) x.segment<3>(3 * i) = x_.row(i).transpose();
+  return x;
+}
 
+Eigen::Matrix<double, 18, 18> StateEstimator::covariance() const {
+  Eigen::Matrix<double, 18, 18> P = Eigen::Matrix<double, 18, 18>::Zero();
+  for (int i = 0; i < kAxisStates; ++i) {
+    for (int j = 0; j < kAxisStates; ++j) {
+      P(3 * i, 3 * j) = P_xy_(i, j);
+      P(3 * i + 1, 3 * j + 1) = P_xy_(i, j);
+      P(3 * i + 2, 3 * j + 2) = P_z_(i, j);
+    }
+  }
+  return P;
+}
+
+const BodyState& StateEstimator::update(const LowState& state, const PerLeg<double>& contact_trust, double dt) {
   // Orientation and angular velocity straight from the IMU, foot kinematics from the joint encoders.
   fillSensorState(state);
   const Mat3& R = state_.R;
 
   // Predict: the accelerometer reads the specific force, so gravity is added back in the world frame.
   const Vec3 a_world = R * state.accel + Vec3(0.0, 0.0, -params_.gravity);
-  StateMat A = StateMat::Identity();
-  A.block<3, 3>(0, 3) = dt * Mat3::Identity();
-  x_.head<3>() += dt * x_.segment<3>(3);
-  x_.segment<3>(3) += dt * a_world;
+  x_.row(0) += dt * x_.row(1);
+  x_.row(1) += dt * a_world.transpose();
   // A stance foot's sphere rolls: its centre (the foot state) moves with omega_calf x (0, 0, radius).
+  PerLeg<Vec3> rolling;
   for (int leg = 0; leg < kNumLegs; ++leg) {
-    x_.segment<3>(6 + 3 * leg) += dt * footRollingVelocity(state, leg);
+    rolling[leg] = footRollingVelocity(state, leg);
+    x_.row(2 + leg) += dt * rolling[leg].transpose();
   }
-  StateMat Q = StateMat::Zero();
-  Q.diagonal().segment<3>(0).setConstant(dt * kCheetahProcessScale * settings_.process_noise_pos);
-  Q.diagonal().segment<3>(3).setConstant(dt * params_.gravity * kCheetahProcessScale * settings_.process_noise_vel);
+  AxisVec q;
+  q(0) = dt * kCheetahProcessScale * settings_.process_noise_pos;
+  q(1) = dt * params_.gravity * kCheetahProcessScale * settings_.process_noise_vel;
 
   // Measurements from the leg kinematics. A foot's trust t in [0, 1] inflates its noises by
   // 1 + (1 - t) * swing_noise_scale (Cheetah's high_suspect_number) and blends an untrusted foot's
   // velocity/height measurements towards the current estimate, so a swing foot barely moves p and v.
-  MeasVec y;
-  MeasVec r_diag;
+  // Rows as in kMeasPlus/kMeasMinus; x and y share the noises r.
+  constexpr int kXyRows = kAxisPosRows + kAxisVelRows;
+  constexpr int kZRows = kXyRows + kAxisHeightRows;
+  Eigen::Matrix<double, kXyRows, 2> y_xy;
+  Eigen::Matrix<double, kZRows, 1> y_z;
+  Eigen::Matrix<double, kZRows, 1> r;
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const double trust = std::min(1.0, std::max(0.0, contact_trust[leg]));
     const double inflate = 1.0 + (1.0 - trust) * settings_.swing_noise_scale;
@@ -131,31 +215,29 @@ const BodyState& StateEstimator::update(const LowState& state, const PerLeg<doub
     // A stance foot is a sphere rolling without slip: its contact point is still, so its centre moves
     // with omega_calf x (0, 0, radius). Hence v = -R (omega x r + J dq) + omega_calf x (0, 0, radius).
     // Ignoring the rolling under-estimates walking speed by ~10 % (radius x calf rotation rate).
-    const Vec3 v_from_foot = -R * (state.gyro.cross(r_body) + v_rel_body) + footRollingVelocity(state, leg);
-    y.segment<3>(3 * leg) = -p_rel;
-    y.segment<3>(3 * kNumLegs + 3 * leg) = trust * v_from_foot + (1.0 - trust) * x_.segment<3>(3);
+    const Vec3 v_from_foot = -R * (state.gyro.cross(r_body) + v_rel_body) + rolling[leg];
+    const Vec3 v_meas = trust * v_from_foot + (1.0 - trust) * x_.row(1).transpose();
+    y_xy.row(leg) = -p_rel.head<2>().transpose();
+    y_z(leg) = -p_rel.z();
+    y_xy.row(kAxisPosRows + leg) = v_meas.head<2>().transpose();
+    y_z(kAxisPosRows + leg) = v_meas.z();
     // Flat ground at z = 0: a stance foot's sphere centre sits one foot radius above it.
-    y(6 * kNumLegs + leg) = trust * params_.foot_radius + (1.0 - trust) * (x_(2) + p_rel.z());
+    y_z(kXyRows + leg) = trust * params_.foot_radius + (1.0 - trust) * (x_(0, 2) + p_rel.z());
 
-    Q.diagonal().segment<3>(6 + 3 * leg).setConstant(inflate * dt * settings_.process_noise_foot);
-    r_diag.segment<3>(3 * leg).setConstant(inflate * settings_.sensor_noise_foot_pos);
-    r_diag.segment<3>(3 * kNumLegs + 3 * leg).setConstant(inflate * settings_.sensor_noise_foot_vel);
-    r_diag(6 * kNumLegs + leg) = inflate * settings_.sensor_noise_foot_height;
+    q(2 + leg) = inflate * dt * settings_.process_noise_foot;
+    r(leg) = inflate * settings_.sensor_noise_foot_pos;
+    r(kAxisPosRows + leg) = inflate * settings_.sensor_noise_foot_vel;
+    r(kXyRows + leg) = inflate * settings_.sensor_noise_foot_height;
   }
-  P_ = A * P_ * A.transpose() + Q;
+  predictCovariance(dt, q, &P_xy_);
+  predictCovariance(dt, q, &P_z_);
 
   // Correct.
-  const MeasVec innovation = y - C_ * x_;
-  MeasMat S = C_ * P_ * C_.transpose();
-  S.diagonal() += r_diag;
-  const Eigen::LLT<MeasMat> llt(S);
-  const Eigen::Matrix<double, kNumStates, kNumMeasurements> PCt = P_ * C_.transpose();
-  x_ += PCt * llt.solve(innovation);
-  const StateMat P_new = (StateMat::Identity() - PCt * llt.solve(C_)) * P_;
-  P_ = 0.5 * (P_new + P_new.transpose());
+  correct<kXyRows, 2>(y_xy, r.head<kXyRows>(), &P_xy_, x_.leftCols<2>());
+  correct<kZRows, 1>(y_z, r, &P_z_, x_.rightCols<1>());
 
-  state_.pos = x_.head<3>();
-  state_.vel = x_.segment<3>(3);
+  state_.pos = x_.row(0).transpose();
+  state_.vel = x_.row(1).transpose();
   for (int leg = 0; leg < kNumLegs; ++leg) {
     state_.foot_pos_world[leg] = state_.pos + R * state_.foot_pos_body[leg];
   }

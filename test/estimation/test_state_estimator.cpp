@@ -1,8 +1,11 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <random>
 #include <string>
+#include <vector>
 
 #include "../common/TestPaths.h"
 #include "adaptive_locomanip/common/Rotation.h"
@@ -84,7 +87,130 @@ Vec3 swingJoints(const Vec3& stand, double t) {
                       0.5 * std::sin(2.0 * M_PI * 2.5 * t));
 }
 
+using StateVec = Eigen::Matrix<double, 18, 1>;
+using StateMat = Eigen::Matrix<double, 18, 18>;
+
+// The estimator's Kalman filter written out densely: 18 states [p, v, p_foot(4 x 3)], 28 measurements
+// [p - p_foot (4 x 3), v (4 x 3), p_foot z (4)], full matrix products and a 28 x 28 Cholesky solve.
+// The sensor-derived fields (R, foot kinematics) come from the estimator's BodyState of the same reading.
+class DenseReferenceFilter {
+ public:
+  using MeasVec = Eigen::Matrix<double, 28, 1>;
+  using MeasMat = Eigen::Matrix<double, 28, 28>;
+
+  DenseReferenceFilter(const EstimatorSettings& settings, const RobotParams& params, const StateVec& x0,
+                       const StateMat& P0)
+      : x(x0), P(P0), settings_(settings), params_(params) {
+    C_.setZero();
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      const int f = 6 + 3 * leg;
+      C_.block<3, 3>(3 * leg, 0) = Mat3::Identity();
+      C_.block<3, 3>(3 * leg, f) = -Mat3::Identity();
+      C_.block<3, 3>(12 + 3 * leg, 3) = Mat3::Identity();
+      C_(24 + leg, f + 2) = 1.0;
+    }
+  }
+
+  void update(const LowState& s, const BodyState& b, const PerLeg<double>& contact_trust, double dt) {
+    const Mat3& R = b.R;
+    StateMat A = StateMat::Identity();
+    A.block<3, 3>(0, 3) = dt * Mat3::Identity();
+    StateVec u = StateVec::Zero();
+    u.segment<3>(3) = dt * (R * s.accel - Vec3(0.0, 0.0, params_.gravity));
+    PerLeg<Vec3> rolling;
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      const Vec3 q = LegKinematics::legJoints(s.q, leg);
+      const Vec3 dq = LegKinematics::legJoints(s.dq, leg);
+      const Vec3 calf_axis = Eigen::AngleAxisd(q[0], Vec3::UnitX()) * Vec3::UnitY();
+      const Vec3 omega_calf = dq[0] * Vec3::UnitX() + (dq[1] + dq[2]) * calf_axis;
+      rolling[leg] = (R * (s.gyro + omega_calf)).cross(Vec3(0.0, 0.0, params_.foot_radius));
+      u.segment<3>(6 + 3 * leg) = dt * rolling[leg];
+    }
+    x = A * x + u;
+    StateVec q_diag;
+    q_diag.head<3>().setConstant(dt * settings_.process_noise_pos / 20.0);
+    q_diag.segment<3>(3).setConstant(dt * params_.gravity * settings_.process_noise_vel / 20.0);
+    MeasVec y;
+    MeasVec r_diag;
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      const double trust = std::min(1.0, std::max(0.0, contact_trust[leg]));
+      const double inflate = 1.0 + (1.0 - trust) * settings_.swing_noise_scale;
+      const Vec3 p_rel = R * b.foot_pos_body[leg];
+      const Vec3 v_foot = -R * (s.gyro.cross(b.foot_pos_body[leg]) + b.foot_vel_body[leg]) + rolling[leg];
+      y.segment<3>(3 * leg) = -p_rel;
+      y.segment<3>(12 + 3 * leg) = trust * v_foot + (1.0 - trust) * x.segment<3>(3);
+      y(24 + leg) = trust * params_.foot_radius + (1.0 - trust) * (x(2) + p_rel.z());
+      q_diag.segment<3>(6 + 3 * leg).setConstant(inflate * dt * settings_.process_noise_foot);
+      r_diag.segment<3>(3 * leg).setConstant(inflate * settings_.sensor_noise_foot_pos);
+      r_diag.segment<3>(12 + 3 * leg).setConstant(inflate * settings_.sensor_noise_foot_vel);
+      r_diag(24 + leg) = inflate * settings_.sensor_noise_foot_height;
+    }
+    P = A * P * A.transpose() + StateMat(q_diag.asDiagonal());
+    const MeasMat S = C_ * P * C_.transpose() + MeasMat(r_diag.asDiagonal());
+    const Eigen::Matrix<double, 18, 28> K = P * C_.transpose() * S.llt().solve(MeasMat::Identity());
+    x += K * (y - C_ * x);
+    P = (StateMat::Identity() - K * C_) * P;
+  }
+
+  StateVec x;
+  StateMat P;
+
+ private:
+  EstimatorSettings settings_;
+  RobotParams params_;
+  Eigen::Matrix<double, 28, 18> C_;
+};
+
 }  // namespace
+
+TEST_F(StateEstimatorTest, UpdateMatchesDenseReferenceFilter) {
+  // Sphere feet, so the rolling terms take part.
+  const RobotParams params = RobotParams::load(test::sourcePath("config/a1.yaml"));
+  ASSERT_GT(params.foot_radius, 0.0);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const auto randomVec3 = [&](double scale) { return Vec3(scale * unit(rng), scale * unit(rng), scale * unit(rng)); };
+  const auto randomReading = [&]() {
+    LowState s;
+    const Vec3 rpy = randomVec3(0.3);
+    s.imu_quat = quatFromRpy(rpy.x(), rpy.y(), 3.0 * rpy.z());
+    s.gyro = randomVec3(1.0);
+    s.accel = s.imu_quat.inverse() * Vec3(0.0, 0.0, params.gravity) + randomVec3(2.0);
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      s.q.segment<3>(3 * leg) = params.stand_pose + randomVec3(0.3);
+      s.dq.segment<3>(3 * leg) = randomVec3(5.0);
+    }
+    return s;
+  };
+  // Out-of-range trusts are clamped; exact 0 and 1 are the common cases.
+  const std::vector<double> trust_values = {0.0, 1.0, 0.0, 1.0, 0.3, 0.9, -0.5, 1.5};
+
+  StateEstimator est(settings_, params);
+  est.reset(randomReading(), 0.28);
+  DenseReferenceFilter ref(settings_, params, est.filterState(), est.covariance());
+  double worst_x = 0.0;
+  double worst_P = 0.0;
+  for (int k = 0; k < 400; ++k) {
+    const LowState s = randomReading();
+    PerLeg<double> trust;
+    for (double& t : trust) t = trust_values[static_cast<std::size_t>(rng() % trust_values.size())];
+    const double dt = kDt * (1.0 + 0.5 * unit(rng));
+    const BodyState& b = est.update(s, trust, dt);
+    ref.update(s, b, trust, dt);
+    const StateVec x = est.filterState();
+    const StateMat P = est.covariance();
+    const double err_x = (x - ref.x).cwiseAbs().maxCoeff() / std::max(1.0, ref.x.cwiseAbs().maxCoeff());
+    const double err_P = (P - ref.P).cwiseAbs().maxCoeff() / ref.P.cwiseAbs().maxCoeff();
+    ASSERT_LT(err_x, 1e-9) << "step " << k;
+    ASSERT_LT(err_P, 1e-9) << "step " << k;
+    ASSERT_EQ(P, P.transpose()) << "step " << k;
+    EXPECT_LT((b.pos - x.head<3>()).norm(), 1e-15);
+    EXPECT_LT((b.vel - x.segment<3>(3)).norm(), 1e-15);
+    worst_x = std::max(worst_x, err_x);
+    worst_P = std::max(worst_P, err_P);
+  }
+  std::printf("dense reference: max relative difference x %.2e, P %.2e\n", worst_x, worst_P);
+}
 
 TEST_F(StateEstimatorTest, StandingStillConvergesToRestAndTrueHeight) {
   const double height = 0.3;

@@ -33,6 +33,9 @@ class StateEstimator {
   // contact_trust[leg] in [0, 1]: 1 = a stance foot fixed on the ground, 0 = swing.
   const BodyState& update(const LowState& state, const PerLeg<double>& contact_trust, double dt);
   const BodyState& state() const { return state_; }
+  // The filter's state [p, v, p_foot(4 x 3)] (world) and its 18 x 18 covariance, for tests and diagnostics.
+  Eigen::Matrix<double, 18, 1> filterState() const;
+  Eigen::Matrix<double, 18, 18> covariance() const;
 
  private:
   // Orientation, angular velocity and the per-leg kinematic fields of state_ from one sensor reading.
@@ -42,17 +45,20 @@ class StateEstimator {
   // World velocity of a rolling stance foot's sphere centre (uses state_.R of this reading).
   Vec3 footRollingVelocity(const LowState& state, int leg) const;
 
-  static constexpr int kNumStates = 18;
-  // Per leg: p_foot - p (3), body velocity (3), foot height (1).
-  static constexpr int kNumMeasurements = 7 * kNumLegs;
+  // The model, the noises and the initial covariance treat the world axes alike and never couple them
+  // (A, Q, R and the selection matrix C act on each axis separately; the foot-height measurements only
+  // on z), so the 18-state filter is exactly three independent 6-state filters over [p, v, p_foot(4)]
+  // along one world axis. x and y also share their covariance: same model, noises and initial std.
+  static constexpr int kAxisStates = 2 + kNumLegs;
+  using AxisMat = Eigen::Matrix<double, kAxisStates, kAxisStates>;
 
   EstimatorSettings settings_;
   RobotParams params_;
   LegKinematics kinematics_;
   BodyState state_;
-  Eigen::Matrix<double, 18, 1> x_;   // [p, v, p_foot(4 x 3)] world
-  Eigen::Matrix<double, 18, 18> P_;
-  Eigen::Matrix<double, kNumMeasurements, kNumStates> C_;  // constant measurement matrix
+  Eigen::Matrix<double, kAxisStates, 3> x_;  // rows p, v, p_foot[leg]; columns world x, y, z
+  AxisMat P_xy_;                             // covariance of column x and (identically) of column y
+  AxisMat P_z_;
 };
 
 }  // namespace adaptive_locomanip
