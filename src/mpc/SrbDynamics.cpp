@@ -1,5 +1,6 @@
 #include "adaptive_locomanip/mpc/SrbDynamics.h"
 
+#include <cmath>
 #include <stdexcept>
 
 #include <unsupported/Eigen/MatrixFunctions>
@@ -17,6 +18,26 @@ constexpr int kVel = 6;
 constexpr int kOmega = 9;
 constexpr int kGravity = 12;
 constexpr int kManipulation = 13;
+// Scaled series: ||[A B] dt / 2^s||_inf <= 1/2, so 16 terms leave < 1e-19.
+constexpr int kTaylorTerms = 16;
+
+// Phi = sum_{k<=terms} (A t)^k / k!, Gamma = sum_{k<terms} (A t)^k / (k+1)! B t. True when a term of Phi's
+// series vanished exactly (A nilpotent): then both sums are the exact, infinite series.
+bool zohSeries(const MatX& A, const MatX& B, double t, int terms, MatX* Phi, MatX* Gamma, ZohWorkspace* w) {
+  Phi->setIdentity(A.rows(), A.cols());
+  *Gamma = B * t;
+  w->term = A * t;  // (A t)^k / k!
+  for (int k = 1; k <= terms; ++k) {
+    if (k > 1) {
+      w->product.noalias() = (t / k) * w->term * A;
+      w->term.swap(w->product);
+    }
+    if (w->term.isZero(0.0)) return true;
+    *Phi += w->term;
+    if (k < terms) Gamma->noalias() += (t / (k + 1)) * w->term * B;
+  }
+  return false;
+}
 }  // namespace
 
 void srbContinuousDynamics(const SrbModelParams& model, double yaw, const PerLeg<Vec3>& foot_rel_world,
@@ -56,6 +77,21 @@ void zohDiscretize(const MatX& A, const MatX& B, double dt, MatX* Ad, MatX* Bd) 
   const MatX E = M.exp();
   *Ad = E.topLeftCorner(nx, nx);
   *Bd = E.topRightCorner(nx, nu);
+}
+
+void zohDiscretize(const MatX& A, const MatX& B, double dt, MatX* Ad, MatX* Bd, ZohWorkspace* work) {
+  if (zohSeries(A, B, dt, kTaylorTerms, Ad, Bd, work)) return;
+  // e^{M dt} = (e^{M dt / 2^s})^(2^s), squared in blocks: [[Phi, Gamma], [0, I]]^2 = [[Phi^2, Phi Gamma + Gamma], [0, I]].
+  const double norm = (A.cwiseAbs().rowwise().sum() + B.cwiseAbs().rowwise().sum()).maxCoeff() * dt;
+  int squarings = 0;
+  while (norm / std::ldexp(1.0, squarings) > 0.5) ++squarings;
+  zohSeries(A, B, dt / std::ldexp(1.0, squarings), kTaylorTerms, Ad, Bd, work);
+  for (int i = 0; i < squarings; ++i) {
+    work->gamma.noalias() = *Ad * *Bd;
+    *Bd += work->gamma;
+    work->product.noalias() = *Ad * *Ad;
+    Ad->swap(work->product);
+  }
 }
 
 }  // namespace adaptive_locomanip

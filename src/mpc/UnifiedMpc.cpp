@@ -18,7 +18,6 @@ constexpr int kYawState = 5;
 // Bound multiplier guess for a force that has no previous solution (Ipopt lifts it to at least
 // warm_start_mult_bound_push).
 constexpr double kNewForceMultiplier = 1e-3;
-constexpr int kTaylorTerms = 16;
 
 bool finite(const PerLeg<Vec3>& v) {
   for (const Vec3& x : v) {
@@ -64,18 +63,26 @@ UnifiedMpc::UnifiedMpc(const MpcSettings& settings, const SrbModelParams& model,
   Bd_.setZero(nx, kForceInputs);
   Aqp_.setZero(nx * h, nx);
   Bqp_.setZero(nx * h, 3 * max_forces);
-  weighted_bqp_.setZero(nx * h, kRays * max_forces);
   ad_pow_bd_.setZero(nx, kForceInputs * h);
-  ray_block_.setZero(nx, kRays);
-  exp_m_.setZero(nx + kForceInputs, nx + kForceInputs);
-  exp_sum_ = exp_term_ = exp_tmp_ = exp_m_;
   sqrt_l_.setZero(nx * h);
   for (int k = 0; k < h; ++k) {
     sqrt_l_.segment(k * nx, kSrbStates) = settings_.Q.cwiseSqrt();  // F_b/m states carry no weight
   }
+  for (int i = 0; i < kSrbStates; ++i) {
+    if (settings_.Q[i] > 0.0) weighted_states_.push_back(i);
+  }
+  const int nq = static_cast<int>(weighted_states_.size());
+  sqrt_q_.resize(nq);
+  for (int r = 0; r < nq; ++r) sqrt_q_[r] = std::sqrt(settings_.Q[weighted_states_[r]]);
+  weighted_pow_bd_.setZero(nq, kForceInputs * h);
+  gram_.setZero(kForceInputs * h, kForceInputs * h);
+  q_.setZero(nx);
+  q_.head<kSrbStates>() = settings_.Q;
+  costate_.setZero(nx, h);
+  force_gradient_.setZero(kForceInputs, h);
   x0_aug_.setZero(nx);
   x_des_stack_.setZero(nx * h);
-  residual_.setZero(nx * h);
+  x_free_.setZero(nx * h);
   var_index_.assign(h, PerLeg<int>{});
   prev_weights_.assign(h, PerLeg<Eigen::Vector4d>{});
   prev_z_.assign(h, PerLeg<Eigen::Vector4d>{});
@@ -119,34 +126,92 @@ void UnifiedMpc::horizonForces(const VecX& u, std::vector<PerLeg<Vec3>>* forces)
   }
 }
 
-void UnifiedMpc::discretize() {
-  // Zero-order hold as zohDiscretize(), e^{[[A, B], [0, 0]] dt}, in the preallocated work matrices:
-  // scaling and squaring with a Taylor series (the scaled norm is below 1/2, so 16 terms leave < 1e-19).
+void UnifiedMpc::buildPrediction() const {
+  if (prediction_built_) return;
+  const int h = settings_.horizon;
   const int nx = numStates();
-  const int n = nx + kForceInputs;
-  exp_m_.setZero();
-  exp_m_.topLeftCorner(nx, nx) = A_ * settings_.dt;
-  exp_m_.topRightCorner(nx, kForceInputs) = B_ * settings_.dt;
-  const double norm = exp_m_.cwiseAbs().rowwise().sum().maxCoeff();
-  int squarings = 0;
-  while (norm / std::ldexp(1.0, squarings) > 0.5) ++squarings;
-  exp_m_ /= std::ldexp(1.0, squarings);
-  exp_sum_.setIdentity(n, n);
-  exp_term_.setIdentity(n, n);
-  for (int k = 1; k <= kTaylorTerms; ++k) {
-    exp_tmp_.noalias() = exp_term_ * exp_m_;
-    exp_term_ = exp_tmp_ / k;
-    exp_sum_ += exp_term_;
+  // Aqp block k = Ad^{k+1}. Bqp: the column of the force of `leg` at step j affects x_{k+1} for k >= j
+  // through Ad^{k-j} Bd.
+  Aqp_.topRows(nx) = Ad_;
+  for (int k = 1; k < h; ++k) Aqp_.middleRows(k * nx, nx).noalias() = Ad_ * Aqp_.middleRows((k - 1) * nx, nx);
+  for (int j = 0; j < h; ++j) {
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      const int col = var_index_[j][leg];
+      if (col < 0) continue;
+      const int fcol = 3 * (col / kRays);
+      Bqp_.block(0, fcol, nx * j, 3).setZero();
+      for (int k = j; k < h; ++k) {
+        Bqp_.block(k * nx, fcol, nx, 3) = ad_pow_bd_.block(0, (k - j) * kForceInputs + 3 * leg, nx, 3);
+      }
+    }
   }
-  for (int i = 0; i < squarings; ++i) {
-    exp_tmp_.noalias() = exp_sum_ * exp_sum_;
-    exp_sum_ = exp_tmp_;
+  prediction_built_ = true;
+}
+
+void UnifiedMpc::condense(QpProblem* p) {
+  // In forces F: H = 2 (Bqp' L Bqp + R I), g = 2 Bqp' L (Aqp x0 - X_des); in ray weights u (F = T u): T' H T
+  // and T' g. The forces of steps j <= l, d = l - j, meet in the states x_{k+1}, k >= l:
+  //   (Bqp' L Bqp)_{jl} = sum_{k=l}^{h-1} (Ad^{k-j} Bd)' Q Ad^{k-l} Bd = sum_{m=0}^{h-1-l} gram_(m + d, m),
+  // a running sum over m shared by all (j, l) of one d (l = h-1-m). The gradient by the backward recursion
+  //   (Bqp' L (Aqp x0 - X_des))_j = Bd' c_j,  c_j = Q (x_{j+1} - x_des,j+1) + Ad' c_{j+1}.
+  // H is filled block by block, each written with its mirror, so that it is exactly symmetric.
+  using ForceBlock = Eigen::Matrix<double, kForceInputs, kForceInputs>;
+  const int h = settings_.horizon;
+  const int nx = numStates();
+  for (int r = 0; r < static_cast<int>(weighted_states_.size()); ++r) {
+    weighted_pow_bd_.row(r) = sqrt_q_[r] * ad_pow_bd_.row(weighted_states_[r]);
   }
-  Ad_ = exp_sum_.topLeftCorner(nx, nx);
-  Bd_ = exp_sum_.topRightCorner(nx, kForceInputs);
+  if (weighted_states_.empty()) {
+    gram_.setZero();  // Eigen's product kernel divides by the inner size
+  } else {
+    gram_.triangularView<Eigen::Lower>() = weighted_pow_bd_.transpose() * weighted_pow_bd_;
+  }
+  for (int k = 0; k < h; ++k) {
+    auto block = gram_.block<kForceInputs, kForceInputs>(kForceInputs * k, kForceInputs * k);
+    block.triangularView<Eigen::StrictlyUpper>() = block.transpose();
+  }
+
+  const Eigen::Matrix<double, kRays, 3> two_rays_t = 2.0 * rays_.transpose();
+  const Eigen::Matrix<double, kRays, kRays> diag_term = 2.0 * settings_.R * rays_gram_;
+  for (int d = 0; d < h; ++d) {
+    ForceBlock z = ForceBlock::Zero();
+    for (int m = 0; m < h - d; ++m) {
+      z += gram_.block<kForceInputs, kForceInputs>(kForceInputs * (m + d), kForceInputs * m);
+      const int l = h - 1 - m;
+      const int j = l - d;
+      for (int a = 0; a < kNumLegs; ++a) {
+        const int row = var_index_[j][a];
+        if (row < 0) continue;
+        for (int b = d == 0 ? a : 0; b < kNumLegs; ++b) {
+          const int col = var_index_[l][b];
+          if (col < 0) continue;
+          const Eigen::Matrix<double, 3, kRays> zt = z.block<3, 3>(3 * a, 3 * b) * rays_;
+          Eigen::Matrix<double, kRays, kRays> block = two_rays_t * zt;
+          if (row == col) {
+            block += diag_term;
+            block.triangularView<Eigen::StrictlyUpper>() = block.transpose();
+          }
+          p->H.block<kRays, kRays>(row, col) = block;
+          p->H.block<kRays, kRays>(col, row) = block.transpose();
+        }
+      }
+    }
+  }
+  for (int j = h - 1; j >= 0; --j) {
+    costate_.col(j) = q_.cwiseProduct(x_free_.segment(j * nx, nx) - x_des_stack_.segment(j * nx, nx));
+    if (j + 1 < h) costate_.col(j).noalias() += Ad_.transpose() * costate_.col(j + 1);
+  }
+  force_gradient_.noalias() = Bd_.transpose() * costate_;
+  for (int j = 0; j < h; ++j) {
+    for (int a = 0; a < kNumLegs; ++a) {
+      const int col = var_index_[j][a];
+      if (col >= 0) p->g.segment<kRays>(col).noalias() = two_rays_t * force_gradient_.block<3, 1>(3 * a, j);
+    }
+  }
 }
 
 QpProblem UnifiedMpc::referenceProblem() const {
+  buildPrediction();
   const int nf = num_forces_;
   const int n = 3 * nf;
   const MatX weighted = sqrt_l_.asDiagonal() * Bqp_.leftCols(n);
@@ -227,35 +292,19 @@ MpcOutput UnifiedMpc::solve(const MpcInput& in) {
 
   // One ZOH model for the whole horizon (current yaw, given feet).
   srbContinuousDynamics(model_, in.x0[kYawState], in.foot_rel_world, nx, &A_, &B_);
-  discretize();
+  zohDiscretize(A_, B_, settings_.dt, &Ad_, &Bd_, &zoh_work_);
+  prediction_built_ = false;
 
-  // Aqp block k = Ad^{k+1}; ad_pow_bd_ block i = Ad^i Bd.
-  Aqp_.topRows(nx) = Ad_;
+  // ad_pow_bd_ block i = Ad^i Bd; x_free_ block k = Ad^{k+1} [x0; F_b/m].
   ad_pow_bd_.leftCols(kForceInputs) = Bd_;
   for (int k = 1; k < h; ++k) {
-    Aqp_.middleRows(k * nx, nx).noalias() = Ad_ * Aqp_.middleRows((k - 1) * nx, nx);
     ad_pow_bd_.middleCols(k * kForceInputs, kForceInputs).noalias() =
         Ad_ * ad_pow_bd_.middleCols((k - 1) * kForceInputs, kForceInputs);
   }
-  // Bqp: the column of the force of `leg` at step j affects x_{k+1} for k >= j through Ad^{k-j} Bd.
-  // weighted_bqp_ = sqrt(L) Bqp T, the same in ray weights.
-  for (int j = 0; j < h; ++j) {
-    for (int leg = 0; leg < kNumLegs; ++leg) {
-      const int col = var_index_[j][leg];
-      if (col < 0) continue;
-      const int fcol = 3 * (col / kRays);
-      Bqp_.block(0, fcol, nx * j, 3).setZero();
-      weighted_bqp_.block(0, col, nx * j, kRays).setZero();
-      for (int k = j; k < h; ++k) {
-        Bqp_.block(k * nx, fcol, nx, 3) = ad_pow_bd_.block(0, (k - j) * kForceInputs + 3 * leg, nx, 3);
-        ray_block_.noalias() = Bqp_.block(k * nx, fcol, nx, 3) * rays_;
-        weighted_bqp_.block(k * nx, col, nx, kRays) = sqrt_l_.segment(k * nx, nx).asDiagonal() * ray_block_;
-      }
-    }
-  }
-
   x0_aug_.head<kSrbStates>() = in.x0;
   if (nx == kUnifiedStates) x0_aug_.tail<3>() = in.F_b / model_.mass;
+  x_free_.head(nx).noalias() = Ad_ * x0_aug_;
+  for (int k = 1; k < h; ++k) x_free_.segment(k * nx, nx).noalias() = Ad_ * x_free_.segment((k - 1) * nx, nx);
   for (int k = 0; k < h; ++k) x_des_stack_.segment(k * nx, kSrbStates) = in.x_des[k];
   QpSlot& slot = slotFor(nforces);
   QpProblem& p = slot.problem;
@@ -266,19 +315,7 @@ MpcOutput UnifiedMpc::solve(const MpcInput& in) {
     return out;
   }
 
-  // In forces F: H = 2 (Bqp' L Bqp + R I), g = 2 Bqp' L (Aqp x0 - X_des); in ray weights u (F = T u):
-  // T' H T and T' g, built from sqrt(L) Bqp T so that H is exactly symmetric.
-  residual_.noalias() = Aqp_ * x0_aug_;
-  residual_ -= x_des_stack_;
-  residual_.array() *= sqrt_l_.array();
-  const auto W = weighted_bqp_.leftCols(nvar);
-  p.H.setZero();
-  p.H.selfadjointView<Eigen::Lower>().rankUpdate(W.transpose(), 2.0);
-  for (int f = 0; f < nforces; ++f) {
-    p.H.block<kRays, kRays>(kRays * f, kRays * f).triangularView<Eigen::Lower>() += 2.0 * settings_.R * rays_gram_;
-  }
-  p.H.triangularView<Eigen::StrictlyUpper>() = p.H.transpose();
-  p.g.noalias() = 2.0 * W.transpose() * residual_;
+  condense(&p);
 
   // Warm start: the previous solution and its multipliers shifted by one step where the leg was and is
   // in stance; elsewhere the weight shared evenly, straight up, with small bound multipliers.

@@ -193,3 +193,42 @@ TEST(SrbDynamicsTest, ManipulationForceEffectHandDerived) {
   EXPECT_LT((y.segment(6, 3) + fb / model.mass * dt).norm(), 1e-12);
   EXPECT_LT((y.head(3) + fb / model.mass * dt * dt / 2).norm(), 1e-12);
 }
+
+TEST(SrbDynamicsTest, ZohWithWorkspaceMatchesMatrixExponential) {
+  ZohWorkspace work;
+  MatX A, B, Ad, Bd, Ad_ref, Bd_ref;
+  // The SRB models (A nilpotent: the series ends by itself), with the workspace reused across sizes.
+  for (int nx : {kSrbStates, kUnifiedStates, kSrbStates}) {
+    for (double yaw : {0.0, 0.7, -2.9}) {
+      srbContinuousDynamics(a1Model(), yaw, feet(), nx, &A, &B);
+      for (double dt : {0.04, 0.5}) {
+        zohDiscretize(A, B, dt, &Ad_ref, &Bd_ref);
+        zohDiscretize(A, B, dt, &Ad, &Bd, &work);
+        EXPECT_LT((Ad - Ad_ref).norm(), 1e-13 * Ad_ref.norm()) << nx << " " << yaw << " " << dt;
+        EXPECT_LT((Bd - Bd_ref).norm(), 1e-13 * Bd_ref.norm()) << nx << " " << yaw << " " << dt;
+      }
+    }
+  }
+  // A general A (not nilpotent): scaling and squaring, with and without squarings.
+  A = MatX(3, 3);
+  A << -0.5, 1.0, 0.2,  //
+      -2.0, -0.3, 0.0,  //
+      0.4, 0.1, -1.0;
+  B = MatX(3, 2);
+  B << 1.0, 0.0,  //
+      0.5, -1.0,  //
+      0.0, 2.0;
+  for (double dt : {0.01, 0.3, 4.0}) {
+    zohDiscretize(A, B, dt, &Ad_ref, &Bd_ref);
+    zohDiscretize(A, B, dt, &Ad, &Bd, &work);
+    EXPECT_LT((Ad - Ad_ref).norm(), 1e-12 * Ad_ref.norm()) << dt;
+    EXPECT_LT((Bd - Bd_ref).norm(), 1e-12 * Bd_ref.norm()) << dt;
+  }
+  // x_dot = -a x + u.
+  MatX a(1, 1), b(1, 1);
+  a << -2.0;
+  b << 1.0;
+  zohDiscretize(a, b, 0.3, &Ad, &Bd, &work);
+  EXPECT_NEAR(Ad(0, 0), std::exp(-0.6), 1e-14);
+  EXPECT_NEAR(Bd(0, 0), (1 - std::exp(-0.6)) / 2.0, 1e-14);
+}

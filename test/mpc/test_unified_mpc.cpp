@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <random>
+#include <utility>
 #include <vector>
 
 #include "adaptive_locomanip/common/YamlLoad.h"
@@ -84,6 +86,60 @@ Vec3 sumForces(const MpcOutput& out) {
 }
 
 const PerLeg<bool> kAllStance = {true, true, true, true};
+
+// The QP of the MPC problem `in` built the straightforward way, from its definition: Ad, Bd by the matrix
+// exponential, the whole prediction matrices by powers of Ad, H and g by dense products, in forces F and then
+// in ray weights u (F = T u).
+QpProblem denseReferenceQp(const MpcSettings& s, const MpcInput& in) {
+  const int nx = s.manipulation_states ? kUnifiedStates : kSrbStates;
+  const int h = s.horizon;
+  MatX A, B, Ad, Bd;
+  srbContinuousDynamics(a1Model(), in.x0[5], in.foot_rel_world, nx, &A, &B);
+  zohDiscretize(A, B, s.dt, &Ad, &Bd);
+  std::vector<std::pair<int, int>> forces;  // (step, leg), step-major
+  for (int k = 0; k < h; ++k) {
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      if (in.contact[k][leg]) forces.emplace_back(k, leg);
+    }
+  }
+  const int nf = static_cast<int>(forces.size());
+  std::vector<MatX> ad_pow(h + 1, MatX::Identity(nx, nx));
+  for (int i = 1; i <= h; ++i) ad_pow[i] = Ad * ad_pow[i - 1];
+  MatX Aqp(nx * h, nx);
+  MatX Bqp = MatX::Zero(nx * h, 3 * nf);
+  for (int k = 0; k < h; ++k) Aqp.middleRows(k * nx, nx) = ad_pow[k + 1];
+  for (int f = 0; f < nf; ++f) {
+    const int j = forces[f].first;
+    for (int k = j; k < h; ++k) Bqp.block(k * nx, 3 * f, nx, 3) = ad_pow[k - j] * Bd.middleCols(3 * forces[f].second, 3);
+  }
+  VecX x0 = VecX::Zero(nx);
+  x0.head(kSrbStates) = in.x0;
+  if (nx == kUnifiedStates) x0.tail(3) = in.F_b / a1Model().mass;
+  VecX L = VecX::Zero(nx * h);
+  VecX x_des = VecX::Zero(nx * h);
+  for (int k = 0; k < h; ++k) {
+    L.segment(k * nx, kSrbStates) = s.Q;
+    x_des.segment(k * nx, kSrbStates) = in.x_des[k];
+  }
+  const MatX Hf = 2.0 * (Bqp.transpose() * L.asDiagonal() * Bqp + s.R * MatX::Identity(3 * nf, 3 * nf));
+  const VecX gf = 2.0 * Bqp.transpose() * L.asDiagonal() * (Aqp * x0 - x_des);
+  MatX T = MatX::Zero(3 * nf, 4 * nf);
+  for (int f = 0; f < nf; ++f) {
+    T.block<3, 4>(3 * f, 4 * f) << s.mu, s.mu, -s.mu, -s.mu,  //
+        s.mu, -s.mu, -s.mu, s.mu,                             //
+        1, 1, 1, 1;
+  }
+  QpProblem p;
+  p.H = T.transpose() * Hf * T;
+  p.g = T.transpose() * gf;
+  p.lb = VecX::Zero(4 * nf);
+  p.ub = VecX::Constant(4 * nf, 1e20);
+  p.A = MatX::Zero(nf, 4 * nf);
+  for (int f = 0; f < nf; ++f) p.A.row(f) = T.row(3 * f + 2);
+  p.lbA = VecX::Constant(nf, s.fz_min);
+  p.ubA = VecX::Constant(nf, s.fz_max);
+  return p;
+}
 
 }  // namespace
 
@@ -431,6 +487,72 @@ TEST(UnifiedMpcTest, PrimalDualWarmStartReachesTheColdOptimum) {
     for (int leg = 0; leg < kNumLegs; ++leg) {
       EXPECT_LT((a.force_world[leg] - b.force_world[leg]).norm(), 1e-3 * (1.0 + b.force_world[leg].norm()))
           << "step " << step << " leg " << leg;
+    }
+  }
+}
+
+TEST(UnifiedMpcTest, QpMatchesDenseReference) {
+  // The condensed QP (block recursions over the horizon) is the QP of the textbook dense construction, for
+  // contact tables of every kind, solve after solve (slots and warm starts change), and for other settings.
+  std::vector<MpcSettings> variants;
+  for (bool manipulation : {true, false}) variants.push_back(mpcSettings(manipulation));
+  MpcSettings other = mpcSettings();
+  other.horizon = 7;
+  other.dt = 0.03;
+  other.R = 1e-3;
+  other.mu = 0.3;
+  other.Q[0] = other.Q[4] = other.Q[10] = 0.0;
+  other.Q[12] = 0.5;
+  variants.push_back(other);
+  MpcSettings no_weight = mpcSettings();
+  no_weight.Q.setZero();
+  variants.push_back(no_weight);
+  std::mt19937 rng(7);
+  for (std::size_t v = 0; v < variants.size(); ++v) {
+    const MpcSettings& s = variants[v];
+    const int h = s.horizon;
+    UnifiedMpc mpc = makeMpc(s);
+    std::vector<std::vector<PerLeg<bool>>> tables;
+    tables.push_back(trotTable(h));
+    tables.push_back(std::vector<PerLeg<bool>>(h, kAllStance));
+    tables.push_back(trotTable(h));
+    tables.back()[2] = kAllStance;
+    tables.push_back(trotTable(h));
+    tables.back()[0] = tables.back()[h - 2] = {false, false, false, false};  // flight
+    tables.push_back(std::vector<PerLeg<bool>>(h, {false, false, false, false}));
+    tables.back()[h - 1][RL] = true;  // one force, at the last step
+    for (int r = 0; r < 4; ++r) {
+      tables.emplace_back(h);
+      for (PerLeg<bool>& c : tables.back()) {
+        for (bool& leg : c) leg = rng() % 3 != 0;
+      }
+    }
+    for (std::size_t t = 0; t < tables.size(); ++t) {
+      MpcInput in = constantVelocityInput(s, 0.3, kAllStance);
+      in.contact = tables[t];
+      in.x0[3] = 0.03 * std::sin(1.0 + t);
+      in.x0[4] = -0.02;
+      in.x0[5] = 0.4 + 0.3 * t;  // yaw
+      in.x0[6] = 0.25;
+      in.x0[9] = 0.1;
+      in.x0[11] = -0.2;
+      in.F_b = Vec3(25.0, -4.0, 2.0 * t);
+      in.foot_rel_world[FL] += Vec3(0.02, -0.01, 0.01 * t);
+      mpc.solve(in);
+      const QpProblem& p = mpc.lastProblem();
+      const QpProblem ref = denseReferenceQp(s, in);
+      const std::string what = "variant " + std::to_string(v) + " table " + std::to_string(t);
+      ASSERT_EQ(p.H.rows(), ref.H.rows()) << what;
+      ASSERT_EQ(p.H.cols(), ref.H.cols()) << what;
+      ASSERT_EQ(p.g.size(), ref.g.size()) << what;
+      EXPECT_LE((p.H - ref.H).norm(), 1e-9 * ref.H.norm()) << what;
+      EXPECT_TRUE(p.H == p.H.transpose()) << what;
+      EXPECT_LE((p.g - ref.g).norm(), 1e-9 * ref.g.norm()) << what;
+      EXPECT_TRUE(p.A == ref.A) << what;
+      EXPECT_TRUE(p.lb == ref.lb) << what;
+      EXPECT_TRUE(p.ub == ref.ub) << what;
+      EXPECT_TRUE(p.lbA == ref.lbA) << what;
+      EXPECT_TRUE(p.ubA == ref.ubA) << what;
     }
   }
 }

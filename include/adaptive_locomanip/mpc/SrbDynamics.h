@@ -24,4 +24,14 @@ void srbContinuousDynamics(const SrbModelParams& model, double yaw, const PerLeg
 // Zero-order hold: Ad = e^{A dt}, Bd = int_0^dt e^{A s} ds B.
 void zohDiscretize(const MatX& A, const MatX& B, double dt, MatX* Ad, MatX* Bd);
 
+struct ZohWorkspace {
+  MatX term, product, gamma;
+};
+// The same without allocating once `work`, Ad and Bd have held the sizes of an earlier call: the series of
+// e^{[[A, B], [0, 0]] dt} in blocks, Ad = sum_k (A dt)^k / k!, Bd = sum_k (A dt)^k / (k+1)! B dt. It ends by
+// itself, exactly, when A is nilpotent, as the models above are (A^3 = 0: p <- p_dot <- |g|, F_b/m and
+// Theta <- omega, and nothing but the forces drives omega); any other A is exponentiated by scaling and
+// squaring.
+void zohDiscretize(const MatX& A, const MatX& B, double dt, MatX* Ad, MatX* Bd, ZohWorkspace* work);
+
 }  // namespace adaptive_locomanip

@@ -74,10 +74,16 @@ class UnifiedMpc {
   void referenceForces(const VecX& f, std::vector<PerLeg<Vec3>>* forces) const;
   // The condensed prediction of the last solve(): X = [x_1; ...; x_h] = Aqp [x0; F_b/m] + Bqp F, where F
   // stacks only the stance forces, step-major, legs in order, (fx, fy, fz) each; F = T u for the QP's
-  // variables u (T block diagonal, one 3 x 4 block of the rays above per force).
-  const MatX& condensedA() const { return Aqp_; }
+  // variables u (T block diagonal, one 3 x 4 block of the rays above per force). solve() does not need
+  // them: they are built on the first call after a solve().
+  const MatX& condensedA() const {
+    buildPrediction();
+    return Aqp_;
+  }
   Eigen::Block<const MatX, Eigen::Dynamic, Eigen::Dynamic, true> condensedB() const {
-    return Bqp_.leftCols(3 * num_forces_);
+    buildPrediction();
+    const MatX& bqp = Bqp_;
+    return bqp.leftCols(3 * num_forces_);
   }
   // The ZOH model (Ad, Bd) of the last solve(), Bd with all 12 force columns.
   const MatX& discreteA() const { return Ad_; }
@@ -93,8 +99,10 @@ class UnifiedMpc {
     QpDuals duals;
   };
   QpSlot& slotFor(int num_forces);
-  // Ad_, Bd_ from A_, B_ (as zohDiscretize(), without allocating).
-  void discretize();
+  // Aqp_, Bqp_ from Ad_ and ad_pow_bd_, unless done since the last solve().
+  void buildPrediction() const;
+  // H and g of the QP of the current var_index_ from Ad_, Bd_, ad_pow_bd_, x_free_ and x_des_stack_.
+  void condense(QpProblem* p);
 
   MpcSettings settings_;
   SrbModelParams model_;
@@ -107,13 +115,24 @@ class UnifiedMpc {
   Eigen::Matrix<double, 3, kRays> rays_;           // the 3 x 4 block of T: the edge rays as columns
   Eigen::Matrix<double, kRays, kRays> rays_gram_;  // rays' rays
   // Preallocated work matrices (sized for every leg in stance at every step).
-  MatX A_, B_, Ad_, Bd_, Aqp_, Bqp_;
+  MatX A_, B_, Ad_, Bd_;
+  ZohWorkspace zoh_work_;
+  mutable MatX Aqp_, Bqp_;
+  mutable bool prediction_built_ = false;
   MatX ad_pow_bd_;              // [Bd, Ad Bd, ..., Ad^{h-1} Bd]
-  MatX weighted_bqp_;           // sqrt(L) Bqp T
-  MatX ray_block_;              // nx x 4: one force's block of Bqp T
-  MatX exp_m_, exp_sum_, exp_term_, exp_tmp_;  // (nx + 12)^2, for discretize()
+  // Bqp is block lower triangular and block Toeplitz (block (k, j) = Ad^{k-j} Bd, on the columns of the legs
+  // in stance at j), so Bqp' L Bqp is made of the products (Ad^i Bd)' Q (Ad^j Bd) only; the states with a
+  // nonzero weight in Q are enough for them.
+  std::vector<int> weighted_states_;
+  VecX sqrt_q_;                 // sqrt(Q) of the weighted states
+  MatX weighted_pow_bd_;        // E = [E_0, ..., E_{h-1}], E_i = sqrt(Q) Ad^i Bd on the weighted states
+  MatX gram_;                   // E' E (12 x 12 blocks (i, j) = E_i' E_j; lower triangle)
+  VecX q_;                      // diagonal of Q over the nx states (0 on F_b/m)
+  MatX costate_;                // column j: c_j of the gradient's recursion in condense()
+  MatX force_gradient_;         // column j: Bd' c_j
   VecX sqrt_l_;                 // sqrt of the diagonal of L over the horizon
-  VecX x0_aug_, x_des_stack_, residual_;
+  VecX x0_aug_, x_des_stack_;
+  VecX x_free_;                 // the prediction without forces, Aqp [x0; F_b/m]
   std::vector<PerLeg<int>> var_index_;  // per step and leg: first ray column, -1 in swing
   // Last successful solution per step (ray weights, their bound multipliers, the fz row's multiplier),
   // for the shifted primal-dual warm start.
