@@ -9,7 +9,7 @@ endif()
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
 find_package(catkin REQUIRED COMPONENTS roscpp std_msgs geometry_msgs sensor_msgs nav_msgs
-  visualization_msgs rosgraph_msgs tf2_ros nodelet message_generation)
+  visualization_msgs rosgraph_msgs tf2_ros nodelet pluginlib message_generation)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(mujoco REQUIRED)

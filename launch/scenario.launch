@@ -8,6 +8,7 @@
   <arg name="out" default=""/>
   <arg name="rviz" default="false"/>
   <arg name="nodelets" default="true"/>
+  <arg name="executor" default="single_thread"/>
   <arg name="real_time_factor" default="0.0"/>
   <include file="$(find adaptive_locomanip)/launch/sim.launch">
     <arg name="scenario" value="$(arg scenario)"/>
@@ -15,6 +16,7 @@
     <arg name="out" value="$(arg out)"/>
     <arg name="rviz" value="$(arg rviz)"/>
     <arg name="nodelets" value="$(arg nodelets)"/>
+    <arg name="executor" value="$(arg executor)"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
   </include>
 </launch>

@@ -10,6 +10,8 @@
   <arg name="out" default=""/>
   <arg name="rviz" default="true"/>
   <arg name="nodelets" default="true"/>
+  <!-- single_thread: all nodelets on one thread (lockstep sim: fastest); nodelet: nodelet's worker pool -->
+  <arg name="executor" default="single_thread"/>
   <arg name="real_time_factor" default="1.0"/>  <!-- 0 = as fast as possible -->
   <arg name="controller_config" default="$(find adaptive_locomanip)/config/controller.yaml"/>
   <arg name="robot_params" default="$(find adaptive_locomanip)/config/a1.yaml"/>
@@ -31,7 +33,8 @@
 
   <node if="$(arg nodelets)" pkg="adaptive_locomanip" type="graph_manager_node" name="graph_manager" output="screen"
         required="true">
-    <param name="num_worker_threads" value="2"/>
+    <param name="executor" value="$(arg executor)"/>
+    <param name="num_worker_threads" value="2"/>  <!-- executor nodelet only -->
     <rosparam param="nodelets">[sim_node/SimNodelet, gait_scheduler_node/GaitSchedulerNodelet,
       state_estimator_node/StateEstimatorNodelet, adaptive_force_node/AdaptiveForceNodelet, mpc_node/MpcNodelet,
       leg_controller_node/LegControllerNodelet, metrics_node/MetricsNodelet]</rosparam>

@@ -2,38 +2,104 @@
 // ~nodelets ["name/Class", ...] (adaptive_locomanip/<Class> under the node name /<name>). Unlike
 // `nodelet load` clients it never waits on a service: with /use_sim_time set and no /clock yet, those
 // clients can sleep forever in sim time before the sim nodelet that would publish /clock is loaded.
+//
+// ~executor:
+//   single_thread (default): every nodelet's callbacks run on this process's main thread, from one
+//     queue. In lockstep the graph is a chain (sim -> gait/estimator -> adaptive -> MPC -> leg -> sim)
+//     with nothing to overlap, and nodelet's worker pool costs two thread hand-offs per callback (its
+//     manager thread, then a worker) for ~35 callbacks a tick; here a tick costs two hand-offs in all
+//     (to and from the sim's own lockstep thread). Results are the same: nodes synchronise on stamps.
+//   nodelet: nodelet::Loader with ~num_worker_threads workers. Use it when the graph runs against
+//     hardware in real time, where a 2 ms MPC solve must not hold up the 1 kHz leg controller.
+#include <memory>
 #include <string>
 #include <vector>
 
 #include <nodelet/loader.h>
+#include <nodelet/nodelet.h>
+#include <pluginlib/class_loader.hpp>
+#include <ros/callback_queue.h>
 #include <ros/ros.h>
 
 #include "adaptive_locomanip/ros/GraphNodelet.h"
 
-int main(int argc, char** argv) {
-  ros::init(argc, argv, "graph_manager");
-  ros::NodeHandle pnh("~");
+namespace {
+
+struct Entry {
+  std::string name, type;
+};
+
+bool parseEntries(const ros::NodeHandle& pnh, std::vector<Entry>* entries) {
   std::vector<std::string> nodelets;
   if (!pnh.getParam("nodelets", nodelets) || nodelets.empty()) {
     ROS_FATAL("param %s: missing or not a list of \"name/Class\"", pnh.resolveName("nodelets").c_str());
-    return 1;
+    return false;
   }
-  nodelet::Loader loader(false);
-  const nodelet::M_string no_remappings;
-  const nodelet::V_string no_argv;
   for (const std::string& entry : nodelets) {
     const std::size_t slash = entry.find('/');
     if (slash == std::string::npos || slash == 0 || slash + 1 == entry.size()) {
       ROS_FATAL("param %s: entry '%s' is not \"name/Class\"", pnh.resolveName("nodelets").c_str(), entry.c_str());
-      return 1;
+      return false;
     }
-    const std::string name = "/" + entry.substr(0, slash);
-    const std::string type = "adaptive_locomanip/" + entry.substr(slash + 1);
-    if (!loader.load(name, type, no_remappings, no_argv) || adaptive_locomanip::ros_nodes::graphInitFailed()) {
-      ROS_FATAL("nodelet %s (%s) failed to load", name.c_str(), type.c_str());
+    entries->push_back({"/" + entry.substr(0, slash), "adaptive_locomanip/" + entry.substr(slash + 1)});
+  }
+  return true;
+}
+
+int runWithNodeletLoader(const std::vector<Entry>& entries) {
+  nodelet::Loader loader(false);
+  const nodelet::M_string no_remappings;
+  const nodelet::V_string no_argv;
+  for (const Entry& e : entries) {
+    if (!loader.load(e.name, e.type, no_remappings, no_argv) || adaptive_locomanip::ros_nodes::graphInitFailed()) {
+      ROS_FATAL("nodelet %s (%s) failed to load", e.name.c_str(), e.type.c_str());
       return 1;
     }
   }
   ros::spin();
   return adaptive_locomanip::ros_nodes::graphInitFailed() ? 1 : 0;
+}
+
+int runSingleThreaded(const std::vector<Entry>& entries) {
+  pluginlib::ClassLoader<nodelet::Nodelet> classes("nodelet", "nodelet::Nodelet");
+  ros::CallbackQueue queue;
+  std::vector<boost::shared_ptr<nodelet::Nodelet>> instances;  // destroyed before `classes`
+  const nodelet::M_string no_remappings;
+  const nodelet::V_string no_argv;
+  for (const Entry& e : entries) {
+    try {
+      instances.push_back(classes.createInstance(e.type));
+    } catch (const pluginlib::PluginlibException& ex) {
+      ROS_FATAL("nodelet %s (%s) failed to load: %s", e.name.c_str(), e.type.c_str(), ex.what());
+      return 1;
+    }
+    instances.back()->init(e.name, no_remappings, no_argv, &queue, &queue);
+    if (adaptive_locomanip::ros_nodes::graphInitFailed()) {
+      ROS_FATAL("nodelet %s (%s) failed to load", e.name.c_str(), e.type.c_str());
+      return 1;
+    }
+  }
+  constexpr double kIdleWait = 0.1;  // s (wall): how long one wait for callbacks may block
+  while (ros::ok()) queue.callAvailable(ros::WallDuration(kIdleWait));
+  instances.clear();
+  return adaptive_locomanip::ros_nodes::graphInitFailed() ? 1 : 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "graph_manager");
+  ros::NodeHandle pnh("~");
+  std::vector<Entry> entries;
+  if (!parseEntries(pnh, &entries)) return 1;
+  std::string executor = "single_thread";
+  if (pnh.hasParam("executor") && !pnh.getParam("executor", executor)) {
+    ROS_FATAL("param %s: not a string", pnh.resolveName("executor").c_str());
+    return 1;
+  }
+  if (executor == "single_thread") return runSingleThreaded(entries);
+  if (executor == "nodelet") return runWithNodeletLoader(entries);
+  ROS_FATAL("param %s: must be single_thread or nodelet, got '%s'", pnh.resolveName("executor").c_str(),
+            executor.c_str());
+  return 1;
 }

@@ -24,10 +24,11 @@ def scenario_path(name):
     return os.path.join(package_dir(), "config", "scenarios", name + ".yaml")
 
 
-def run_graph(scenario, controller, out_dir, nodelets=True):
+def run_graph(scenario, controller, out_dir, nodelets=True, executor="single_thread"):
     """roslaunch scenario.launch (on the test's ROS master); returns metrics.json as a dict."""
     cmd = ["roslaunch", "adaptive_locomanip", "scenario.launch", "scenario:=" + scenario,
-           "controller:=" + controller, "out:=" + out_dir, "nodelets:=" + ("true" if nodelets else "false")]
+           "controller:=" + controller, "out:=" + out_dir, "nodelets:=" + ("true" if nodelets else "false"),
+           "executor:=" + executor]
     os.makedirs(os.path.dirname(out_dir.rstrip("/")), exist_ok=True)
     with open(out_dir.rstrip("/") + ".launch.log", "w") as log:
         subprocess.run(cmd, stdout=log, stderr=subprocess.STDOUT, timeout=GRAPH_TIMEOUT_S, check=False)
