@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
@@ -85,7 +86,7 @@ Result factor(int n, int nz, const int* rows, const int* cols, int base, const d
   double* L = factor;
   double* D = factor + static_cast<std::size_t>(n) * n;
   auto column = [&](int k) { return L + static_cast<std::size_t>(k) * n; };
-  std::fill(L, L + static_cast<std::size_t>(n) * n, 0.0);
+  for (int j = 0; j < n; ++j) std::fill(column(j) + j, column(j) + n, 0.0);  // the lower triangle is all that is used
   // work[i]: the sum of magnitudes that formed diagonal i (for the cancellation test).
   double* magnitude = work;
   std::fill(magnitude, magnitude + n, 0.0);
@@ -218,7 +219,8 @@ Result KktLdltFactorization::analyse(int n, const std::vector<int>& rows, const 
   cols_ = cols;
   inverse_.assign(n, 0);
   invertPermutation(n, perm_.data(), inverse_.data());
-  factor_.assign(static_cast<std::size_t>(factorSize(n)), 0.0);
+  // NaN, not 0: factor() must never read the strict upper triangle (in Ipopt's workspace it is garbage).
+  factor_.assign(static_cast<std::size_t>(factorSize(n)), std::numeric_limits<double>::quiet_NaN());
   work_.assign(static_cast<std::size_t>(workSize(n, dense_from_)), 0.0);
   colptr_.assign(dense_from_ + 1, 0);
   rowidx_.assign(static_cast<std::size_t>(columnListSize(n, dense_from_)), 0);

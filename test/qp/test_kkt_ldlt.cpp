@@ -259,7 +259,7 @@ TEST(KktLdltMa27, ProtocolMatchesDenseSolve) {
   ASSERT_GE(info[4], nz);
   ipfint la = info[4];
   liw = info[5];
-  std::vector<double> a(la);
+  std::vector<double> a(la, std::nan(""));  // Ipopt's workspace is not initialised either
   iw.assign(liw, 0);
   ipfint maxfrt = 0;
 
