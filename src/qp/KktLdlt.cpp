@@ -4,20 +4,37 @@
 #include <cmath>
 #include <limits>
 
-#include <Eigen/Cholesky>
-#include <Eigen/Core>
-
 namespace adaptive_locomanip {
 namespace kkt_ldlt {
 
 namespace {
 
-// a[i] -= b[i] * f for i in [0, len): the whole cost of the trailing dense block.
-inline void axpyMinus(double* __restrict a, const double* __restrict b, double f, int len) {
+// The kernels below carry all of the dense block's cost. On x86-64 GCC builds them twice, for
+// AVX2 + FMA and for the baseline, and picks one when the library loads (same machine, same
+// results: deterministic as long as the run stays on one machine).
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+#define KKT_LDLT_KERNEL __attribute__((target_clones("arch=haswell", "default"), noinline))
+#else
+#define KKT_LDLT_KERNEL
+#endif
+
+// Width of the dense block's panels: the trailing update applies this many pivots in one pass.
+constexpr int kPanel = 4;
+
+// a[i] -= b[i] * f for i in [0, len).
+KKT_LDLT_KERNEL void axpyMinus(double* __restrict a, const double* __restrict b, double f, int len) {
   for (int i = 0; i < len; ++i) a[i] -= b[i] * f;
 }
 
-inline double dot(const double* __restrict a, const double* __restrict b, int len) {
+// a[i] -= sum_p b[p][i] * f[p] for i in [0, len), p < kPanel.
+KKT_LDLT_KERNEL void panelUpdate(double* __restrict a, const double* __restrict b0, const double* __restrict b1,
+                                 const double* __restrict b2, const double* __restrict b3, const double* f,
+                                 int len) {
+  const double f0 = f[0], f1 = f[1], f2 = f[2], f3 = f[3];
+  for (int i = 0; i < len; ++i) a[i] -= b0[i] * f0 + b1[i] * f1 + b2[i] * f2 + b3[i] * f3;
+}
+
+KKT_LDLT_KERNEL double dot(const double* __restrict a, const double* __restrict b, int len) {
   double s = 0.0;
   for (int i = 0; i < len; ++i) s += a[i] * b[i];
   return s;
@@ -81,8 +98,35 @@ void invertPermutation(int n, const int* perm, int* inverse) {
   for (int k = 0; k < n; ++k) inverse[perm[k]] = k;
 }
 
-Result factor(int n, int nz, const int* rows, const int* cols, int base, const double* values,
-              const int* inverse, int dense_from, double* factor, double* work, int* negative_pivots, int* rank) {
+void symbolicAnalysis(int n, int nz, const int* rows, const int* cols, int base, const int* inverse, int dense_from,
+                      int* offsets, int* colptr, int* rowidx) {
+  // offsets: where each entry lands in L's lower triangle (pivot order).
+  std::vector<char> nonzero(static_cast<std::size_t>(n) * dense_from, 0);  // column k < dense_from, row i
+  for (int k = 0; k < nz; ++k) {
+    const int pr = inverse[rows[k] - base], pc = inverse[cols[k] - base];
+    const int i = std::max(pr, pc), j = std::min(pr, pc);
+    offsets[k] = i == j ? -(i + j * n) - 1 : i + j * n;  // a diagonal entry as -(offset + 1)
+    if (j < dense_from && i > j) nonzero[static_cast<std::size_t>(j) * n + i] = 1;
+  }
+  // Structural fill of the sparse columns: eliminating k couples every pair of rows below it.
+  int count = 0;
+  colptr[0] = 0;
+  for (int k = 0; k < dense_from; ++k) {
+    const int first = count;
+    for (int i = k + 1; i < n; ++i) {
+      if (nonzero[static_cast<std::size_t>(k) * n + i]) rowidx[count++] = i;
+    }
+    colptr[k + 1] = count;
+    for (int a = first; a < count; ++a) {
+      const int j = rowidx[a];
+      if (j >= dense_from) break;  // rows are ascending; the dense block is dense anyway
+      for (int b = a + 1; b < count; ++b) nonzero[static_cast<std::size_t>(j) * n + rowidx[b]] = 1;
+    }
+  }
+}
+
+Result factor(int n, int nz, const int* offsets, const double* values, int dense_from, const int* colptr,
+              const int* rowidx, double* factor, double* work, int* negative_pivots, int* rank) {
   double* L = factor;
   double* D = factor + static_cast<std::size_t>(n) * n;
   auto column = [&](int k) { return L + static_cast<std::size_t>(k) * n; };
@@ -91,36 +135,15 @@ Result factor(int n, int nz, const int* rows, const int* cols, int base, const d
   double* magnitude = work;
   std::fill(magnitude, magnitude + n, 0.0);
   for (int k = 0; k < nz; ++k) {
-    const int pr = inverse[rows[k] - base], pc = inverse[cols[k] - base];
-    const int i = std::max(pr, pc), j = std::min(pr, pc);
-    column(j)[i] += values[k];
-    if (i == j) magnitude[i] += std::abs(values[k]);
+    const int o = offsets[k];
+    if (o >= 0) {
+      L[o] += values[k];
+    } else {
+      L[-o - 1] += values[k];
+      magnitude[(-o - 1) / (n + 1)] += std::abs(values[k]);
+    }
   }
   int negative = 0;
-  // Right-looking 1x1 LDL' of pivots [first, last), updating the whole trailing matrix; false at a
-  // zero pivot.
-  auto ldlt = [&](int first, int last) {
-    for (int k = first; k < last; ++k) {
-      double* colk = column(k);
-      const double d = colk[k];
-      if (!std::isfinite(d) || !(std::abs(d) > kCancellationTol * magnitude[k])) {
-        *rank = k;
-        return false;
-      }
-      D[k] = d;
-      if (d < 0.0) ++negative;
-      const double inv = 1.0 / d;
-      for (int j = k + 1; j < n; ++j) {
-        const double cj = colk[j];
-        if (cj == 0.0) continue;
-        const double f = cj * inv;
-        axpyMinus(column(j) + j, colk + j, f, n - j);
-        magnitude[j] += std::abs(cj * f);
-      }
-      for (int i = k + 1; i < n; ++i) colk[i] *= inv;
-    }
-    return true;
-  };
   auto finish = [&](bool ok) {
     *negative_pivots = negative;
     if (!ok) return Result::Singular;
@@ -128,54 +151,66 @@ Result factor(int n, int nz, const int* rows, const int* cols, int base, const d
     return Result::Ok;
   };
 
-  // The sparse pivots, then the dense block.
-  if (!ldlt(0, dense_from)) return finish(false);
-
-  // The dense block: blocked Cholesky if it is positive definite, else (restored) 1x1 LDL'.
-  const int m = n - dense_from;
-  if (m == 0) return finish(true);
-  double* backup = work + n;
-  for (int j = 0; j < m; ++j) {
-    const double* src = column(dense_from + j) + dense_from;
-    std::copy(src + j, src + m, backup + static_cast<std::size_t>(j) * m + j);
-  }
-  Eigen::Map<Eigen::MatrixXd, 0, Eigen::OuterStride<>> block(column(dense_from) + dense_from, m, m,
-                                                             Eigen::OuterStride<>(n));
-  Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(block);
-  bool positive = llt.info() == Eigen::Success;
-  for (int j = 0; positive && j < m; ++j) {
-    const double l = block(j, j);
-    positive = std::isfinite(l) && l * l > kCancellationTol * magnitude[dense_from + j];
-  }
-  if (positive) {
-    for (int j = 0; j < m; ++j) {
-      const double l = block(j, j);
-      D[dense_from + j] = l * l;
-      const double inv = 1.0 / l;
-      double* colj = column(dense_from + j) + dense_from;
-      colj[j] = 1.0;
-      for (int i = j + 1; i < m; ++i) colj[i] *= inv;
-    }
-    return finish(true);
-  }
-  for (int j = 0; j < m; ++j) {
-    double* dst = column(dense_from + j) + dense_from;
-    const double* src = backup + static_cast<std::size_t>(j) * m;
-    std::copy(src + j, src + m, dst + j);
-  }
-  return finish(ldlt(dense_from, n));
-}
-
-void sparseColumns(int n, int dense_from, const double* factor, int* colptr, int* rowidx) {
-  int count = 0;
-  colptr[0] = 0;
+  // The sparse pivots: right-looking 1x1 LDL' over each column's structural rows only.
   for (int k = 0; k < dense_from; ++k) {
-    const double* colk = factor + static_cast<std::size_t>(k) * n;
-    for (int i = k + 1; i < n; ++i) {
-      if (colk[i] != 0.0) rowidx[count++] = i;
+    double* colk = column(k);
+    const double d = colk[k];
+    if (!std::isfinite(d) || !(std::abs(d) > kCancellationTol * magnitude[k])) {
+      *rank = k;
+      return finish(false);
     }
-    colptr[k + 1] = count;
+    D[k] = d;
+    if (d < 0.0) ++negative;
+    const double inv = 1.0 / d;
+    const int begin = colptr[k], end = colptr[k + 1];
+    for (int a = begin; a < end; ++a) {
+      const int j = rowidx[a];
+      const double f = colk[j] * inv;
+      double* colj = column(j);
+      for (int b = a; b < end; ++b) colj[rowidx[b]] -= colk[rowidx[b]] * f;
+      magnitude[j] += std::abs(colk[j] * f);
+    }
+    for (int a = begin; a < end; ++a) colk[rowidx[a]] *= inv;
   }
+
+  // The dense block, in panels of kPanel pivots: each panel is factorised column by column (updated by
+  // the panel's earlier columns), then the whole trailing block is updated by the panel at once.
+  for (int k = dense_from; k < n; k += kPanel) {
+    const int width = std::min(kPanel, n - k);
+    for (int p = 0; p < width; ++p) {
+      const int c = k + p;
+      double* colc = column(c);
+      for (int q = 0; q < p; ++q) {
+        const double l = column(k + q)[c];
+        const double f = D[k + q] * l;
+        axpyMinus(colc + c, column(k + q) + c, f, n - c);
+        magnitude[c] += std::abs(l * f);
+      }
+      const double d = colc[c];
+      if (!std::isfinite(d) || !(std::abs(d) > kCancellationTol * magnitude[c])) {
+        *rank = c;
+        return finish(false);
+      }
+      D[c] = d;
+      if (d < 0.0) ++negative;
+      const double inv = 1.0 / d;
+      for (int i = c + 1; i < n; ++i) colc[i] *= inv;
+    }
+    double f[kPanel] = {0.0, 0.0, 0.0, 0.0};
+    const double* b[kPanel];
+    for (int p = 0; p < kPanel; ++p) b[p] = column(k + std::min(p, width - 1));  // f = 0 pads a short panel
+    for (int j = k + width; j < n; ++j) {
+      double mag = 0.0;
+      for (int p = 0; p < width; ++p) {
+        const double l = b[p][j];
+        f[p] = D[k + p] * l;
+        mag += std::abs(l * f[p]);
+      }
+      magnitude[j] += mag;
+      panelUpdate(column(j) + j, b[0] + j, b[1] + j, b[2] + j, b[3] + j, f, n - j);
+    }
+  }
+  return finish(true);
 }
 
 void solve(int n, const int* perm, int dense_from, const int* colptr, const int* rowidx, const double* factor,
@@ -215,24 +250,23 @@ Result KktLdltFactorization::analyse(int n, const std::vector<int>& rows, const 
       minimumDegreeOrder(n, static_cast<int>(rows.size()), rows.data(), cols.data(), 0, perm_.data(), &dense_from_);
   if (r != Result::Ok) return r;
   n_ = n;
-  rows_ = rows;
-  cols_ = cols;
-  inverse_.assign(n, 0);
-  invertPermutation(n, perm_.data(), inverse_.data());
+  std::vector<int> inverse(n, 0);
+  invertPermutation(n, perm_.data(), inverse.data());
   // NaN, not 0: factor() must never read the strict upper triangle (in Ipopt's workspace it is garbage).
   factor_.assign(static_cast<std::size_t>(factorSize(n)), std::numeric_limits<double>::quiet_NaN());
-  work_.assign(static_cast<std::size_t>(workSize(n, dense_from_)), 0.0);
+  work_.assign(static_cast<std::size_t>(workSize(n)), 0.0);
   colptr_.assign(dense_from_ + 1, 0);
   rowidx_.assign(static_cast<std::size_t>(columnListSize(n, dense_from_)), 0);
+  offsets_.assign(rows.size(), 0);
+  symbolicAnalysis(n, static_cast<int>(rows.size()), rows.data(), cols.data(), 0, inverse.data(), dense_from_,
+                   offsets_.data(), colptr_.data(), rowidx_.data());
   return Result::Ok;
 }
 
 Result KktLdltFactorization::factorize(const std::vector<double>& values) {
-  if (n_ == 0 || values.size() != rows_.size()) return Result::BadInput;
-  const Result r = factor(n_, static_cast<int>(values.size()), rows_.data(), cols_.data(), 0, values.data(),
-                          inverse_.data(), dense_from_, factor_.data(), work_.data(), &negative_pivots_, &rank_);
-  if (r == Result::Ok) sparseColumns(n_, dense_from_, factor_.data(), colptr_.data(), rowidx_.data());
-  return r;
+  if (n_ == 0 || values.size() != offsets_.size()) return Result::BadInput;
+  return factor(n_, static_cast<int>(values.size()), offsets_.data(), values.data(), dense_from_, colptr_.data(),
+                rowidx_.data(), factor_.data(), work_.data(), &negative_pivots_, &rank_);
 }
 
 void KktLdltFactorization::solve(double* rhs) {

@@ -14,20 +14,24 @@ namespace adaptive_locomanip {
 
 namespace {
 
-// IKEEP (3n) after the analysis: the pivot order, its inverse, dense_from.
-// IW of a factorisation: a tag, n, nz, dense_from; the pivot order (n); the sparse columns' lists.
-constexpr ipfint kTag = 0x4B4C4454;  // "KLDT"
-constexpr int kHeader = 4;
+// IKEEP (3n) after the analysis: the pivot order, its inverse, dense_from, and (n >= 2) whether IW
+// holds this analysis' symbolic data yet.
+// IW: a tag (factor valid), n, nz, dense_from, a tag (symbolic data valid); the pivot order (n); the
+// structural column lists (colptr, rowidx); the entries' offsets in L (nz). Ipopt keeps IW between
+// the factorisations of one analysis, so the symbolic data is computed by the first MA27BD only.
+constexpr ipfint kTag = 0x4B4C4454;          // "KLDT"
+constexpr ipfint kSymbolicTag = 0x4B4C5359;  // "KLSY"
+constexpr int kHeader = 5;
 // INFO indices (0-based) of the MA27 fields Ipopt reads.
 constexpr int kIflag = 0, kIerror = 1, kNrlnec = 4, kNirnec = 5, kNrladu = 8, kNiradu = 9, kNcmpbr = 11,
               kNcmpbi = 12, kNeig = 14;
 constexpr int kInfoSize = 20;
 
 // Reals: the values (NZ), the factor, the scratch of factor().
-std::int64_t realsNeeded(int n, int nz, int dense_from) {
-  return nz + kkt_ldlt::factorSize(n) + kkt_ldlt::workSize(n, dense_from);
+std::int64_t realsNeeded(int n, int nz) { return nz + kkt_ldlt::factorSize(n) + kkt_ldlt::workSize(n); }
+std::int64_t integersNeeded(int n, int nz, int dense_from) {
+  return kHeader + n + kkt_ldlt::columnListSize(n, dense_from) + nz;
 }
-std::int64_t integersNeeded(int n, int dense_from) { return kHeader + n + kkt_ldlt::columnListSize(n, dense_from); }
 
 // The last pattern analysed by this thread and its result: consecutive MPC QPs mostly share one.
 struct AnalysisCache {
@@ -56,8 +60,8 @@ void ma27ad(ipfint* N, ipfint* NZ, const ipfint* IRN, const ipfint* ICN, ipfint*
   const int n = *N, nz = *NZ;
   *NSTEPS = 1;
   *OPS = 0.0;
-  if (n < 1 || n > kkt_ldlt::kMaxOrder || nz < 0 || !fitsInt(realsNeeded(n, nz, 0)) ||
-      !fitsInt(integersNeeded(n, n))) {
+  if (n < 1 || n > kkt_ldlt::kMaxOrder || nz < 0 || !fitsInt(realsNeeded(n, nz)) ||
+      !fitsInt(integersNeeded(n, nz, n))) {
     INFO[kIflag] = -1;  // MA27: N out of range
     INFO[kIerror] = n;
     return;
@@ -79,8 +83,9 @@ void ma27ad(ipfint* N, ipfint* NZ, const ipfint* IRN, const ipfint* ICN, ipfint*
   }
   kkt_ldlt::invertPermutation(n, IKEEP, IKEEP + n);
   IKEEP[2 * n] = dense_from;
-  INFO[kNrlnec] = static_cast<ipfint>(realsNeeded(n, nz, dense_from));
-  INFO[kNirnec] = static_cast<ipfint>(integersNeeded(n, dense_from));
+  if (n >= 2) IKEEP[2 * n + 1] = 0;  // symbolic data not in IW yet
+  INFO[kNrlnec] = static_cast<ipfint>(realsNeeded(n, nz));
+  INFO[kNirnec] = static_cast<ipfint>(integersNeeded(n, nz, dense_from));
   *OPS = static_cast<double>(n) * n * n / 3.0;  // upper bound
 }
 
@@ -91,35 +96,40 @@ void ma27bd(ipfint* N, ipfint* NZ, const ipfint* IRN, const ipfint* ICN, double*
   const int n = *N, nz = *NZ;
   *MAXFRT = n;  // MA27CD's W: the solve's scratch
   const int dense_from = IKEEP[2 * n];
-  if (*LIW < integersNeeded(n, dense_from)) {
+  if (*LIW < integersNeeded(n, nz, dense_from)) {
     INFO[kIflag] = -3;
-    INFO[kIerror] = static_cast<ipfint>(integersNeeded(n, dense_from));
+    INFO[kIerror] = static_cast<ipfint>(integersNeeded(n, nz, dense_from));
     return;
   }
-  if (*LA < realsNeeded(n, nz, dense_from)) {
+  if (*LA < realsNeeded(n, nz)) {
     INFO[kIflag] = -4;
-    INFO[kIerror] = static_cast<ipfint>(realsNeeded(n, nz, dense_from));
+    INFO[kIerror] = static_cast<ipfint>(realsNeeded(n, nz));
     return;
   }
-  IW[0] = 0;  // valid only once the factorisation succeeded
-  IW[1] = n;
-  IW[2] = nz;
-  IW[3] = dense_from;
   ipfint* perm = IW + kHeader;
   ipfint* colptr = perm + n;
   ipfint* rowidx = colptr + dense_from + 1;
-  std::copy(IKEEP, IKEEP + n, perm);
+  ipfint* offsets = rowidx + kkt_ldlt::columnListSize(n, dense_from) - (dense_from + 1);
+  const bool have_symbolic = n >= 2 && IKEEP[2 * n + 1] == 1 && IW[1] == n && IW[2] == nz &&
+                             IW[3] == dense_from && IW[4] == kSymbolicTag;
+  IW[0] = 0;  // the factor is valid only once the factorisation succeeded
+  if (!have_symbolic) {
+    IW[1] = n;
+    IW[2] = nz;
+    IW[3] = dense_from;
+    std::copy(IKEEP, IKEEP + n, perm);
+    kkt_ldlt::symbolicAnalysis(n, nz, IRN, ICN, 1, IKEEP + n, dense_from, offsets, colptr, rowidx);
+    IW[4] = kSymbolicTag;
+    if (n >= 2) IKEEP[2 * n + 1] = 1;
+  }
   double* factor = A + nz;
   double* work = factor + kkt_ldlt::factorSize(n);
   int negative = 0, rank = 0;
   const kkt_ldlt::Result r =
-      kkt_ldlt::factor(n, nz, IRN, ICN, 1, A, IKEEP + n, dense_from, factor, work, &negative, &rank);
-  if (r == kkt_ldlt::Result::Ok) {
-    kkt_ldlt::sparseColumns(n, dense_from, factor, colptr, rowidx);
-    IW[0] = kTag;
-  }
+      kkt_ldlt::factor(n, nz, offsets, A, dense_from, colptr, rowidx, factor, work, &negative, &rank);
+  if (r == kkt_ldlt::Result::Ok) IW[0] = kTag;
   INFO[kNrladu] = static_cast<ipfint>(kkt_ldlt::factorSize(n));
-  INFO[kNiradu] = static_cast<ipfint>(integersNeeded(n, dense_from));
+  INFO[kNiradu] = static_cast<ipfint>(integersNeeded(n, nz, dense_from));
   INFO[kNcmpbr] = 0;
   INFO[kNcmpbi] = 0;
   INFO[kNeig] = negative;

@@ -12,9 +12,9 @@
 //   there. In general they are safe for quasi-definite matrices, which is what Ipopt's
 //   regularisation (delta_x, delta_c > 0) produces after a reported singularity.
 // * The ordering ends in a clique (every remaining node adjacent to every other): from `dense_from`
-//   on, the trailing block is dense. Pivots before it are sparse right-looking updates, O(n * degree)
-//   each; the dense block is factorised as a blocked Cholesky when it is positive definite (Ipopt's
-//   Hessian block at the right inertia) and by the same 1x1 LDL' otherwise, so its inertia is exact.
+//   on, the trailing block is dense. Pivots before it are sparse right-looking updates over their
+//   structural rows (symbolicAnalysis), O(degree^2) each; the dense block is factorised in panels of
+//   4 pivots (one pass over the trailing block per panel, AVX2/FMA kernels where the CPU has them).
 // * A pivot that is zero, or whose value is lost to cancellation (|d| <= kCancellationTol times
 //   the sum of magnitudes that formed it), stops the factorisation as "singular": Ipopt then
 //   perturbs the system and factorises again, exactly as it does with MA27 or MUMPS.
@@ -46,25 +46,23 @@ void invertPermutation(int n, const int* perm, int* inverse);
 
 // Doubles factor() needs in `factor` (L: n*n, then D: n) and in `work`.
 inline std::int64_t factorSize(int n) { return static_cast<std::int64_t>(n) * n + n; }
-inline std::int64_t workSize(int n, int dense_from) {
-  const std::int64_t m = n - dense_from;
-  return n + m * m;
-}
-// Integers the sparse column lists (sparseColumns) need at most.
+inline std::int64_t workSize(int n) { return n; }
+// Integers the structural column lists (symbolicAnalysis) need at most.
 inline std::int64_t columnListSize(int n, int dense_from) {
   return dense_from + 1 + static_cast<std::int64_t>(dense_from) * n;
 }
 
-// Factorises the matrix with entries values[k] at (rows[k], cols[k]) (duplicates are summed, either
-// triangle; indices already checked by minimumDegreeOrder) in the order perm (inverse: its inverse).
-// L is stored column-major in pivot order. On Ok, *negative_pivots is the number of negative
-// eigenvalues; on Singular, *rank is the number of pivots accepted before the failing one.
-Result factor(int n, int nz, const int* rows, const int* cols, int base, const double* values,
-              const int* inverse, int dense_from, double* factor, double* work, int* negative_pivots, int* rank);
+// Once per structure, after the ordering: offsets[k] = where entry k (rows[k], cols[k]; either triangle)
+// lands in L (nz entries; a diagonal entry's offset o stored as -o - 1), and the structural rows (pivot order, ascending, fill included) of L's
+// columns before dense_from as column pointers (dense_from + 1) and row indices (columnListSize).
+void symbolicAnalysis(int n, int nz, const int* rows, const int* cols, int base, const int* inverse, int dense_from,
+                      int* offsets, int* colptr, int* rowidx);
 
-// After factor(): the rows (pivot order) of the nonzeros of L's columns before dense_from, as
-// column pointers (dense_from + 1) and row indices (columnListSize in all), for solve().
-void sparseColumns(int n, int dense_from, const double* factor, int* colptr, int* rowidx);
+// Factorises the matrix with entries values[k] at offsets[k] (duplicates are summed). L is stored
+// column-major in pivot order, lower triangle only. On Ok, *negative_pivots is the number of negative
+// eigenvalues; on Singular, *rank is the number of pivots accepted before the failing one.
+Result factor(int n, int nz, const int* offsets, const double* values, int dense_from, const int* colptr,
+              const int* rowidx, double* factor, double* work, int* negative_pivots, int* rank);
 
 // Solves K x = b in place (rhs: n doubles); `work`: n doubles.
 void solve(int n, const int* perm, int dense_from, const int* colptr, const int* rowidx, const double* factor,
@@ -83,7 +81,7 @@ class KktLdltFactorization {
 
  private:
   int n_ = 0, dense_from_ = 0;
-  std::vector<int> rows_, cols_, perm_, inverse_, colptr_, rowidx_;
+  std::vector<int> perm_, offsets_, colptr_, rowidx_;
   std::vector<double> factor_, work_;
   int negative_pivots_ = 0;
   int rank_ = 0;
