@@ -151,17 +151,24 @@ Result factor(int n, int nz, const int* offsets, const double* values, int dense
     return Result::Ok;
   };
 
+  // Takes L(c, c) as pivot c; false (rank c) when it is zero or lost to cancellation.
+  double inv = 0.0;
+  auto takePivot = [&](int c) {
+    const double d = column(c)[c];
+    if (!std::isfinite(d) || !(std::abs(d) > kCancellationTol * magnitude[c])) {
+      *rank = c;
+      return false;
+    }
+    D[c] = d;
+    if (d < 0.0) ++negative;
+    inv = 1.0 / d;
+    return true;
+  };
+
   // The sparse pivots: right-looking 1x1 LDL' over each column's structural rows only.
   for (int k = 0; k < dense_from; ++k) {
+    if (!takePivot(k)) return finish(false);
     double* colk = column(k);
-    const double d = colk[k];
-    if (!std::isfinite(d) || !(std::abs(d) > kCancellationTol * magnitude[k])) {
-      *rank = k;
-      return finish(false);
-    }
-    D[k] = d;
-    if (d < 0.0) ++negative;
-    const double inv = 1.0 / d;
     const int begin = colptr[k], end = colptr[k + 1];
     for (int a = begin; a < end; ++a) {
       const int j = rowidx[a];
@@ -186,14 +193,7 @@ Result factor(int n, int nz, const int* offsets, const double* values, int dense
         axpyMinus(colc + c, column(k + q) + c, f, n - c);
         magnitude[c] += std::abs(l * f);
       }
-      const double d = colc[c];
-      if (!std::isfinite(d) || !(std::abs(d) > kCancellationTol * magnitude[c])) {
-        *rank = c;
-        return finish(false);
-      }
-      D[c] = d;
-      if (d < 0.0) ++negative;
-      const double inv = 1.0 / d;
+      if (!takePivot(c)) return finish(false);
       for (int i = c + 1; i < n; ++i) colc[i] *= inv;
     }
     double f[kPanel] = {0.0, 0.0, 0.0, 0.0};
