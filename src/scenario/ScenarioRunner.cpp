@@ -10,6 +10,7 @@
 
 #include "adaptive_locomanip/common/Rotation.h"
 #include "adaptive_locomanip/common/YamlLoad.h"
+#include "adaptive_locomanip/scenario/RunLog.h"
 #include "adaptive_locomanip/sim/MujocoSim.h"
 
 namespace adaptive_locomanip {
@@ -40,13 +41,6 @@ ControllerSettings ScenarioRunner::controllerSettings(const Scenario& scenario, 
 }
 
 namespace {
-
-void writeLogHeader(std::ostream& os) {
-  os << "t,x,y,z,roll,pitch,yaw,vx,vy,vz,v_fwd_mean,est_x,est_y,est_z,est_roll,est_pitch,est_yaw,est_vx,est_vy,est_vz,"
-        "des_x,des_y,des_yaw,des_vx,des_vy,cmd_vx,cmd_vy,cmd_yaw_rate,m_hat,theta_x,theta_y,theta_z,"
-        "F_b_x,F_b_y,F_b_z,s_x,s_y,s_z,grf_x,grf_y,grf_z,obj_x,obj_y,obj_z,contact_FR,contact_FL,contact_RR,"
-        "contact_RL,foot_force_FR,foot_force_FL,foot_force_RR,foot_force_RL,mode\n";
-}
 
 BodyState bodyStateFromTruth(const GroundTruth& g, const LowState& low, const LegKinematics& kin) {
   BodyState b;
@@ -92,7 +86,7 @@ Metrics ScenarioRunner::run(const Scenario& scenario, const RunOptions& options)
     fs::create_directories(options.out_dir);
     log.open(fs::path(options.out_dir) / "log.csv");
     log << std::setprecision(6);
-    writeLogHeader(log);
+    writeRunLogHeader(log);
   }
 
   Metrics m;
@@ -140,27 +134,22 @@ Metrics ScenarioRunner::run(const Scenario& scenario, const RunOptions& options)
       recorder.record(sample);
 
       if (log.is_open() && tick % options.log_every == 0) {
-        const GroundTruth& g = sample.truth;
-        const Vec3 rpy = rpyFromRotation(g.quat.toRotationMatrix());
-        const BodyState& e = sample.estimate;
-        const AdaptiveState& a = controller.adaptiveState();
-        const Vec3 F_b = controller.manipulationForceWorld();
-        Vec3 grf = Vec3::Zero();
-        for (const auto& f : controller.groundForces()) grf += f;
-        const Vec3 vd = controller.desired().velocity();
-        log << sample.t << ',' << g.pos.x() << ',' << g.pos.y() << ',' << g.pos.z() << ',' << rpy[0] << ','
-            << rpy[1] << ',' << rpy[2] << ',' << g.vel.x() << ',' << g.vel.y() << ',' << g.vel.z() << ','
-            << recorder.forwardVelocityMean() << ',' << e.pos.x() << ',' << e.pos.y() << ',' << e.pos.z() << ','
-            << e.rpy.x() << ',' << e.rpy.y() << ',' << e.rpy.z() << ',' << e.vel.x() << ',' << e.vel.y() << ',' << e.vel.z() << ',' << sample.desired_pos.x() << ','
-            << sample.desired_pos.y() << ',' << sample.desired_yaw << ',' << vd.x() << ',' << vd.y() << ','
-            << current.vx << ',' << current.vy << ',' << current.yaw_rate << ',' << a.m_hat << ','
-            << a.theta_hat.x() << ',' << a.theta_hat.y() << ',' << a.theta_hat.z() << ',' << F_b.x() << ','
-            << F_b.y() << ',' << F_b.z() << ',' << a.s.x() << ',' << a.s.y() << ',' << a.s.z() << ',' << grf.x()
-            << ',' << grf.y() << ',' << grf.z() << ',' << g.object_pos.x() << ',' << g.object_pos.y() << ','
-            << g.object_pos.z();
-        for (int leg = 0; leg < kNumLegs; ++leg) log << ',' << (controller.contact()[leg] ? 1 : 0);
-        for (int leg = 0; leg < kNumLegs; ++leg) log << ',' << low.foot_force[leg];
-        log << ',' << (controller.mode() == ControlMode::Walking ? "walking" : "safe_damping") << '\n';
+        RunLogRow row;
+        row.t = sample.t;
+        row.truth = sample.truth;
+        row.forward_velocity_mean = recorder.forwardVelocityMean();
+        row.estimate = sample.estimate;
+        row.desired.position = sample.desired_pos;
+        row.desired.yaw = sample.desired_yaw;
+        row.desired.velocity = controller.desired().velocity();
+        row.desired.command = current;
+        row.adaptive = controller.adaptiveState();
+        row.F_b_world = controller.manipulationForceWorld();
+        row.ground_forces = controller.groundForces();
+        row.contact = controller.contact();
+        row.foot_force = low.foot_force;
+        row.fallen = controller.mode() != ControlMode::Walking;
+        writeRunLogRow(log, row);
       }
     }
     m.completed = true;

@@ -16,7 +16,7 @@
 
 #include "adaptive_locomanip/ros/Conversions.h"
 #include "adaptive_locomanip/ros/GraphNodelet.h"
-#include "adaptive_locomanip/ros/RunLog.h"
+#include "adaptive_locomanip/scenario/RunLog.h"
 #include "adaptive_locomanip/ros/TickSync.h"
 #include "adaptive_locomanip/scenario/MetricsRecorder.h"
 

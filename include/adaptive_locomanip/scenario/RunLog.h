@@ -1,6 +1,6 @@
 #pragma once
-// log.csv of a graph run, with the in-process runner's columns and formatting (scripts/plot_run.py
-// reads either), one row per `log_every` ticks.
+// log.csv: one row per `log_every` ticks, written by the in-process runner and by the graph's metrics
+// node alike (scripts/plot_run.py reads either).
 #include <ostream>
 
 #include "adaptive_locomanip/common/Types.h"
@@ -8,7 +8,6 @@
 #include "adaptive_locomanip/control/StageTypes.h"
 
 namespace adaptive_locomanip {
-namespace ros_nodes {
 
 struct RunLogRow {
   double t = 0.0;  // s, after the step
@@ -27,5 +26,4 @@ struct RunLogRow {
 void writeRunLogHeader(std::ostream& os);
 void writeRunLogRow(std::ostream& os, const RunLogRow& row);
 
-}  // namespace ros_nodes
 }  // namespace adaptive_locomanip

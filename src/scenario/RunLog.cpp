@@ -1,9 +1,8 @@
-#include "adaptive_locomanip/ros/RunLog.h"
+#include "adaptive_locomanip/scenario/RunLog.h"
 
 #include "adaptive_locomanip/common/Rotation.h"
 
 namespace adaptive_locomanip {
-namespace ros_nodes {
 
 void writeRunLogHeader(std::ostream& os) {
   os << "t,x,y,z,roll,pitch,yaw,vx,vy,vz,v_fwd_mean,est_x,est_y,est_z,est_roll,est_pitch,est_yaw,est_vx,est_vy,est_vz,"
@@ -37,5 +36,4 @@ void writeRunLogRow(std::ostream& os, const RunLogRow& r) {
   os << ',' << (r.fallen ? "safe_damping" : "walking") << '\n';
 }
 
-}  // namespace ros_nodes
 }  // namespace adaptive_locomanip
