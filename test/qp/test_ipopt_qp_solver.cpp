@@ -45,6 +45,20 @@ MatX spdMatrix() {
 
 // "Production": config/controller.yaml as it is; "ProductionMumps" / "ProductionKktLdlt": with that
 // linear solver; "IpoptDefaults": Ipopt's own options (MUMPS).
+// Box -0.5 <= x <= 0.5 and x0 + x1 + x2 <= 0.2, with bounds and the row active at the optimum.
+QpProblem boxAndRowProblem() {
+  VecX g(3);
+  g << -3, 3, -0.5;
+  QpProblem p = boxProblem(spdMatrix(), g);
+  p.lb.setConstant(-0.5);
+  p.ub.setConstant(0.5);
+  p.A.resize(1, 3);
+  p.A << 1, 1, 1;
+  p.lbA = VecX::Constant(1, -kInf);
+  p.ubA = VecX::Constant(1, 0.2);
+  return p;
+}
+
 class IpoptQpSolverTest : public ::testing::TestWithParam<std::string> {
  protected:
   IpoptQpSettings settings() const {
@@ -237,15 +251,7 @@ TEST_P(IpoptQpSolverTest, InvalidInputIsRejected) {
 
 TEST_P(IpoptQpSolverTest, HotstartFromOptimumReturnsSameSolution) {
   IpoptQpSolver solver(settings());
-  VecX g(3);
-  g << -3, 3, -0.5;
-  QpProblem p = boxProblem(spdMatrix(), g);
-  p.lb.setConstant(-0.5);
-  p.ub.setConstant(0.5);
-  p.A.resize(1, 3);
-  p.A << 1, 1, 1;
-  p.lbA = VecX::Constant(1, -kInf);
-  p.ubA = VecX::Constant(1, 0.2);
+  const QpProblem p = boxAndRowProblem();
   ASSERT_EQ(solver.init(p), QpStatus::Success);
   const VecX x = solver.solution();
   const int cold_iterations = solver.iterations();
@@ -259,15 +265,7 @@ TEST_P(IpoptQpSolverTest, HotstartFromOptimumReturnsSameSolution) {
 
 TEST_P(IpoptQpSolverTest, PrimalDualHotstart) {
   IpoptQpSolver solver(settings());
-  VecX g(3);
-  g << -3, 3, -0.5;
-  QpProblem p = boxProblem(spdMatrix(), g);
-  p.lb.setConstant(-0.5);
-  p.ub.setConstant(0.5);
-  p.A.resize(1, 3);
-  p.A << 1, 1, 1;
-  p.lbA = VecX::Constant(1, -kInf);
-  p.ubA = VecX::Constant(1, 0.2);
+  const QpProblem p = boxAndRowProblem();
   ASSERT_EQ(solver.init(p), QpStatus::Success);
   const VecX x = solver.solution();
   const QpDuals duals = solver.duals();
