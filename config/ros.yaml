@@ -6,6 +6,9 @@ sim_node:
   startup_timeout: 60.0    # s (wall) for the graph to connect and answer the first state
   wait_for_metrics: true   # start only once metrics_node is connected (it must see every tick)
   resend_period: 0.5       # s (wall) between re-sends of the first state / a command while the graph connects
+  spin_wait: 0.0002        # s (wall) of polling for the LowCmd before sleeping (0: sleep at once)
+graph_manager:
+  spin_wait: 0.0002        # s (wall) of polling the callback queue before sleeping (single_thread executor)
 state_estimator_node:
   publish_tf: true         # odom -> trunk (REP-105)
 metrics_node:

@@ -9,6 +9,7 @@
 //     with nothing to overlap, and nodelet's worker pool costs two thread hand-offs per callback (its
 //     manager thread, then a worker) for ~35 callbacks a tick; here a tick costs two hand-offs in all
 //     (to and from the sim's own lockstep thread). Results are the same: nodes synchronise on stamps.
+//     ~spin_wait (s wall, default 0): poll the queue that long before sleeping on it.
 //   nodelet: nodelet::Loader with ~num_worker_threads workers. Use it when the graph runs against
 //     hardware in real time, where a 2 ms MPC solve must not hold up the 1 kHz leg controller.
 #include <memory>
@@ -60,7 +61,7 @@ int runWithNodeletLoader(const std::vector<Entry>& entries) {
   return adaptive_locomanip::ros_nodes::graphInitFailed() ? 1 : 0;
 }
 
-int runSingleThreaded(const std::vector<Entry>& entries) {
+int runSingleThreaded(const std::vector<Entry>& entries, double spin_wait) {
   pluginlib::ClassLoader<nodelet::Nodelet> classes("nodelet", "nodelet::Nodelet");
   ros::CallbackQueue queue;
   std::vector<boost::shared_ptr<nodelet::Nodelet>> instances;  // destroyed before `classes`
@@ -80,7 +81,14 @@ int runSingleThreaded(const std::vector<Entry>& entries) {
     }
   }
   constexpr double kIdleWait = 0.1;  // s (wall): how long one wait for callbacks may block
-  while (ros::ok()) queue.callAvailable(ros::WallDuration(kIdleWait));
+  while (ros::ok()) {
+    queue.callAvailable(ros::WallDuration(0));
+    // Poll for up to spin_wait before sleeping: in lockstep the next callback is one sim step away.
+    const ros::WallTime spin_until = ros::WallTime::now() + ros::WallDuration(spin_wait);
+    while (queue.isEmpty() && ros::ok() && ros::WallTime::now() < spin_until) {
+    }
+    if (queue.isEmpty()) queue.callAvailable(ros::WallDuration(kIdleWait));
+  }
   instances.clear();
   return adaptive_locomanip::ros_nodes::graphInitFailed() ? 1 : 0;
 }
@@ -97,7 +105,12 @@ int main(int argc, char** argv) {
     ROS_FATAL("param %s: not a string", pnh.resolveName("executor").c_str());
     return 1;
   }
-  if (executor == "single_thread") return runSingleThreaded(entries);
+  double spin_wait = 0.0;
+  if (pnh.hasParam("spin_wait") && (!pnh.getParam("spin_wait", spin_wait) || !(spin_wait >= 0.0 && spin_wait <= 0.01))) {
+    ROS_FATAL("param %s: must be a number of seconds in [0, 0.01]", pnh.resolveName("spin_wait").c_str());
+    return 1;
+  }
+  if (executor == "single_thread") return runSingleThreaded(entries, spin_wait);
   if (executor == "nodelet") return runWithNodeletLoader(entries);
   ROS_FATAL("param %s: must be single_thread or nodelet, got '%s'", pnh.resolveName("executor").c_str(),
             executor.c_str());

@@ -39,6 +39,7 @@ class SimNodelet : public GraphNodelet {
     command_timeout_ = requireDouble(pnh, "command_timeout", 1e-3, 3600.0);
     startup_timeout_ = requireDouble(pnh, "startup_timeout", 1e-3, 3600.0);
     resend_period_ = requireDouble(pnh, "resend_period", 1e-3, 60.0);
+    spin_wait_ = requireDouble(pnh, "spin_wait", 0.0, 0.01);
     if (!pnh.getParam("wait_for_metrics", wait_for_metrics_)) {
       throw ParamError("param " + pnh.resolveName("wait_for_metrics") + ": missing or not a bool");
     }
@@ -89,7 +90,14 @@ class SimNodelet : public GraphNodelet {
 
   template <class Done>
   bool waitFor(Done done, double timeout) {
-    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(timeout);
+    const ros::WallTime start = ros::WallTime::now();
+    const ros::WallTime deadline = start + ros::WallDuration(timeout);
+    // Poll first: the answer to a tick usually comes within spin_wait, and waking a sleeping thread
+    // costs more than that on an idle core.
+    const ros::WallTime spin_until = start + ros::WallDuration(std::min(spin_wait_, timeout));
+    while (ros::ok() && !stop_ && !done() && ros::WallTime::now() < spin_until) {
+      queue_.callAvailable(ros::WallDuration(0));
+    }
     while (ros::ok() && !stop_ && !done()) {
       const double left = (deadline - ros::WallTime::now()).toSec();
       if (left <= 0.0) return false;
@@ -224,6 +232,7 @@ class SimNodelet : public GraphNodelet {
 
   GraphConfig config_;
   double real_time_factor_ = 0.0, command_timeout_ = 0.0, startup_timeout_ = 0.0, resend_period_ = 0.0;
+  double spin_wait_ = 0.0;
   std::unique_ptr<MujocoSim> sim_;
   std::unique_ptr<LegController> damping_;
   ros::Publisher imu_pub_, joint_pub_, feet_pub_, truth_pub_, object_pub_, cmd_vel_pub_, status_pub_, clock_pub_;
