@@ -8,7 +8,8 @@
 // IKEEP) and returns the workspace it needs in INFO(5) (reals) and INFO(6) (integers); MA27BD
 // factorises the values Ipopt put in A(1..NZ) into the rest of A and IW and returns the number of
 // negative eigenvalues in INFO(15), IFLAG = 3 for a singular matrix, -3 / -4 for a too small IW / A;
-// MA27CD solves with A and IW. No state outside those arrays: instances do not share anything.
+// MA27CD solves with A and IW. The factors live in those arrays, so Ipopt instances share nothing
+// but a per-thread cache of the last ordering (a pattern seen again skips the minimum-degree pass).
 #include <HSLLoader.h>
 
 namespace adaptive_locomanip {
