@@ -4,8 +4,8 @@
 // during it, which is what makes hessian_constant / jac_c_constant / jac_d_constant safe.
 //
 // Not re-entrant: MUMPS (linear_solver mumps) is not thread-safe, so all IpoptQpSolver instances of
-// the process serialise their solves on one shared mutex (KktLdlt would not need it; Ipopt's
-// loader state is process-wide too, so the mutex stays for both).
+// the process serialise their solves on one shared mutex (KktLdlt is re-entrant, but one process may
+// hold solvers of both kinds).
 //
 // After a failed solve (status != Success) solution() and objective() keep the last *successful*
 // solution (possibly of another problem, or empty); status() and the returned QpStatus say that the
