@@ -2,7 +2,7 @@
 # Loaded at the global namespace by launch/sim.launch: each top-level key is a node's private namespace.
 sim_node:
   real_time_factor: 0.0    # 0 = as fast as lockstep allows; 1 = real time (for watching)
-  command_timeout: 1.0     # s (wall) without the LowCmd answering a state: one warning, damping-only command
+  command_timeout: 1.0     # s (wall) without the LowCmd answering a state: damping-only command, run ends with an error
   startup_timeout: 60.0    # s (wall) for the graph to connect and answer the first state
   wait_for_metrics: true   # start only once metrics_node is connected (it must see every tick)
   resend_period: 0.5       # s (wall) between re-sends of the first state / a command while the graph connects

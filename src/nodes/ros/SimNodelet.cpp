@@ -4,6 +4,7 @@
 // cmd_vel (waiting for the gait node's echo, so a command change reaches tick k deterministically).
 #include <atomic>
 #include <memory>
+#include <cstdio>
 #include <thread>
 
 #include <geometry_msgs/PoseStamped.h>
@@ -206,10 +207,19 @@ class SimNodelet : public GraphNodelet {
       if (!ros::ok() || stop_) return;
       LowCmd cmd = received_;
       if (!got) {
-        NODELET_WARN("no LowCmd for t=%.3f within command_timeout %.3f s (wall): applying damping only",
-                     stamp.toSec(), command_timeout_);
+        // The controller is stalled or gone: the robot gets a damping-only command, and the run ends
+        // (what follows would no longer be the lockstep result).
         cmd = LowCmd{};
         damping_->damping(&cmd);
+        sim_->write(cmd);
+        sim_->step();
+        NODELET_ERROR("no LowCmd for t=%.3f within command_timeout %.3f s (wall): damping applied, run stopped",
+                      stamp.toSec(), command_timeout_);
+        char status[160];
+        std::snprintf(status, sizeof(status), "error: no LowCmd for t=%.3f within command_timeout %.3f s (controller lost)",
+                      stamp.toSec(), command_timeout_);
+        finish(status);
+        return;
       }
       sim_->write(cmd);
       try {
