@@ -3,8 +3,8 @@
 // when the LowCmd stamped t_k has arrived. Also publishes the scenario's piecewise-constant command on
 // cmd_vel (waiting for the gait node's echo, so a command change reaches tick k deterministically).
 #include <atomic>
-#include <memory>
 #include <cstdio>
+#include <memory>
 #include <thread>
 
 #include <geometry_msgs/PoseStamped.h>
@@ -207,19 +207,10 @@ class SimNodelet : public GraphNodelet {
       if (!ros::ok() || stop_) return;
       LowCmd cmd = received_;
       if (!got) {
-        // The controller is stalled or gone: the robot gets a damping-only command, and the run ends
-        // (what follows would no longer be the lockstep result).
+        // The controller is stalled or gone: the robot gets a damping-only command, and after this step
+        // the run ends (what would follow is no longer the lockstep result).
         cmd = LowCmd{};
         damping_->damping(&cmd);
-        sim_->write(cmd);
-        sim_->step();
-        NODELET_ERROR("no LowCmd for t=%.3f within command_timeout %.3f s (wall): damping applied, run stopped",
-                      stamp.toSec(), command_timeout_);
-        char status[160];
-        std::snprintf(status, sizeof(status), "error: no LowCmd for t=%.3f within command_timeout %.3f s (controller lost)",
-                      stamp.toSec(), command_timeout_);
-        finish(status);
-        return;
       }
       sim_->write(cmd);
       try {
@@ -227,6 +218,15 @@ class SimNodelet : public GraphNodelet {
       } catch (const std::runtime_error& e) {
         NODELET_ERROR("simulation failed at t=%.3f: %s", stamp.toSec(), e.what());
         finish(std::string("error: ") + e.what());
+        return;
+      }
+      if (!got) {
+        NODELET_ERROR("no LowCmd for t=%.3f within command_timeout %.3f s (wall): damping applied, run stopped",
+                      stamp.toSec(), command_timeout_);
+        char status[160];
+        std::snprintf(status, sizeof(status), "error: no LowCmd for t=%.3f within command_timeout %.3f s (controller lost)",
+                      stamp.toSec(), command_timeout_);
+        finish(status);
         return;
       }
       if (real_time_factor_ > 0.0) {
