@@ -21,6 +21,8 @@ namespace {
 constexpr double kBoundInf = 1e19;
 // What an absent bound is handed to Ipopt as.
 constexpr double kIpoptInf = 1e20;
+// Ipopt's default ma27_pivtol, also used as ma27_pivtolmax with kkt_ldlt (which ignores it).
+constexpr double kMa27PivotTolerance = 1e-8;
 // H must be symmetric to this relative tolerance (only its lower triangle reaches Ipopt).
 constexpr double kSymmetryTol = 1e-9;
 
@@ -338,8 +340,8 @@ Ipopt::SmartPtr<Ipopt::IpoptApplication> makeApplication(const IpoptQpSettings& 
     o->SetStringValue("linear_system_scaling", "none");
     o->SetNumericValue("ma27_la_init_factor", 1.0);
     o->SetNumericValue("ma27_liw_init_factor", 1.0);
-    o->SetNumericValue("ma27_pivtolmax", 1e-8);
-    o->SetNumericValue("ma27_pivtol", 1e-8);
+    o->SetNumericValue("ma27_pivtolmax", kMa27PivotTolerance);
+    o->SetNumericValue("ma27_pivtol", kMa27PivotTolerance);
   } else {
     o->SetStringValue("linear_solver", s.linear_solver);
   }

@@ -109,7 +109,7 @@ void ma27bd(ipfint* N, ipfint* NZ, const ipfint* IRN, const ipfint* ICN, double*
   ipfint* perm = IW + kHeader;
   ipfint* colptr = perm + n;
   ipfint* rowidx = colptr + dense_from + 1;
-  ipfint* offsets = rowidx + kkt_ldlt::columnListSize(n, dense_from) - (dense_from + 1);
+  ipfint* offsets = colptr + kkt_ldlt::columnListSize(n, dense_from);
   const bool have_symbolic = n >= 2 && IKEEP[2 * n + 1] == 1 && IW[1] == n && IW[2] == nz &&
                              IW[3] == dense_from && IW[4] == kSymbolicTag;
   IW[0] = 0;  // the factor is valid only once the factorisation succeeded
