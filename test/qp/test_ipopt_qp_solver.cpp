@@ -5,12 +5,16 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <fstream>
 #include <limits>
 #include <string>
 
 #include "adaptive_locomanip/common/YamlLoad.h"
+#include "adaptive_locomanip/qp/IpoptClock.h"
 #include "adaptive_locomanip/qp/IpoptQpSolver.h"
+
+#include <IpUtils.hpp>
 
 using namespace adaptive_locomanip;
 
@@ -393,6 +397,23 @@ TEST(IpoptQpSolverLinearSolvers, KktLdltMatchesMumps) {
     EXPECT_NEAR(a.objective(), b.objective(), 1e-6 * std::max(1.0, std::abs(a.objective()))) << trial;
   }
   EXPECT_GE(compared, 25);
+}
+
+// Ipopt's timing calls land in IpoptClock.cpp, not in getrusage (IpoptClock.h): a solve reads that
+// clock for every timed task of every iteration, and it is the monotonic clock.
+TEST(IpoptClockTest, IpoptTimesWithTheOverride) {
+  IpoptQpSolver solver(productionSettings());
+  const std::uint64_t before = ipoptClockReads();
+  ASSERT_EQ(solver.init(boxAndRowProblem()), QpStatus::Success);
+  EXPECT_GT(ipoptClockReads(), before + 20 * static_cast<std::uint64_t>(std::max(1, solver.iterations())));
+
+  const double t0 = Ipopt::CpuTime();
+  timespec pause{0, 20000000};
+  nanosleep(&pause, nullptr);  // a sleep uses no CPU: only an elapsed-time clock moves
+  const double t1 = Ipopt::CpuTime();
+  EXPECT_GE(t1 - t0, 0.019);
+  EXPECT_LT(t1 - t0, 5.0);
+  EXPECT_EQ(Ipopt::SysTime(), 0.0);
 }
 
 INSTANTIATE_TEST_SUITE_P(ProductionAndDefaults, IpoptQpSolverTest,
