@@ -16,6 +16,14 @@ find_package(mujoco REQUIRED)
 find_package(urdfdom REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED ipopt)
+# tcmalloc for the executables that run the MPC: Ipopt allocates and frees ~9000 small vectors per QP,
+# and tcmalloc's per-thread caches take ~13 % off a solve against glibc's malloc (docs/PERFORMANCE.md).
+# Only executables link it (an allocator must be in place before the first allocation: never through
+# a dlopen'ed library such as a nodelet plugin).
+pkg_check_modules(TCMALLOC REQUIRED libtcmalloc_minimal)
+function(adaptive_locomanip_use_tcmalloc target)
+  target_link_libraries(${target} "-Wl,--push-state,--no-as-needed" ${TCMALLOC_LINK_LIBRARIES} "-Wl,--pop-state")
+endfunction()
 
 add_message_files(DIRECTORY msg)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
@@ -44,6 +52,7 @@ foreach(src ${TOOL_SOURCES})
   string(REGEX REPLACE "_main$" "" name ${name})
   add_executable(${name} ${src})
   target_link_libraries(${name} adaptive_locomanip_core)
+  adaptive_locomanip_use_tcmalloc(${name})
 endforeach()
 
 # ---- ROS nodes: thin wrappers over the core ----
@@ -69,6 +78,7 @@ foreach(src ${NODE_SOURCES})
     target_link_libraries(${name} adaptive_locomanip_ros)
   endif()
   add_dependencies(${name} ${PROJECT_NAME}_generate_messages_cpp)
+  adaptive_locomanip_use_tcmalloc(${name})
 endforeach()
 
 # ---- Tests: every test/<area>/test_*.cpp is one gtest binary; test/*.test are rostests ----

@@ -12,7 +12,7 @@ DEBS := catkin ros-core-dev ros-message-generation ros-message-runtime libroscpp
   libnodeletlib-dev libnodelet-dev pluginlib-dev ros-robot-state-publisher \
   python3-rospy python3-std-msgs python3-geometry-msgs python3-sensor-msgs python3-nav-msgs python3-rosgraph-msgs \
   libmujoco-dev libqhull-dev coinor-libipopt-dev libeigen3-dev libyaml-cpp-dev libgtest-dev \
-  python3-yaml python3-numpy python3-matplotlib g++ cmake make
+  libgoogle-perftools-dev python3-yaml python3-numpy python3-matplotlib g++ cmake make
 # Only for looking at the robot: `make deps-viz` (rviz under Xvfb and screenshots).
 VIZ_DEBS := rviz xvfb xauth imagemagick
 
