@@ -90,6 +90,8 @@ class QpTnlp : public Ipopt::TNLP {
       }
     }
     x_.resize(n);
+    hx_.resize(n);
+    hx_valid_ = false;
     z_l_.resize(n);
     z_u_.resize(n);
     lambda_.resize(m);
@@ -150,29 +152,33 @@ class QpTnlp : public Ipopt::TNLP {
     return true;
   }
 
-  bool eval_f(Ipopt::Index n, const Ipopt::Number* x, bool, Ipopt::Number& obj_value) override {
+  // f and its gradient share H x: Ipopt asks for both at each point. new_x is true when x differs from
+  // the last call of any eval_*, so every one of them invalidates the cached product on a new x.
+  bool eval_f(Ipopt::Index n, const Ipopt::Number* x, bool new_x, Ipopt::Number& obj_value) override {
     const Eigen::Map<const VecX> xv(x, n);
-    obj_value = 0.5 * xv.dot(problem_->H * xv) + problem_->g.dot(xv);
+    updateHx(xv, new_x);
+    obj_value = xv.dot(0.5 * hx_ + problem_->g);
     return true;
   }
 
-  bool eval_grad_f(Ipopt::Index n, const Ipopt::Number* x, bool, Ipopt::Number* grad_f) override {
+  bool eval_grad_f(Ipopt::Index n, const Ipopt::Number* x, bool new_x, Ipopt::Number* grad_f) override {
     const Eigen::Map<const VecX> xv(x, n);
-    Eigen::Map<VecX> gv(grad_f, n);
-    gv.noalias() = problem_->H * xv;
-    gv += problem_->g;
+    updateHx(xv, new_x);
+    Eigen::Map<VecX>(grad_f, n) = hx_ + problem_->g;
     return true;
   }
 
-  bool eval_g(Ipopt::Index n, const Ipopt::Number* x, bool, Ipopt::Index m, Ipopt::Number* g) override {
+  bool eval_g(Ipopt::Index n, const Ipopt::Number* x, bool new_x, Ipopt::Index m, Ipopt::Number* g) override {
+    if (new_x) hx_valid_ = false;
     const Eigen::Map<const VecX> xv(x, n);
     Eigen::Map<VecX> gv(g, m);
     gv.noalias() = problem_->A * xv;
     return true;
   }
 
-  bool eval_jac_g(Ipopt::Index, const Ipopt::Number*, bool, Ipopt::Index, Ipopt::Index nele_jac,
+  bool eval_jac_g(Ipopt::Index, const Ipopt::Number*, bool new_x, Ipopt::Index, Ipopt::Index nele_jac,
                   Ipopt::Index* iRow, Ipopt::Index* jCol, Ipopt::Number* values) override {
+    if (new_x) hx_valid_ = false;
     if (values == nullptr) {
       for (Ipopt::Index k = 0; k < nele_jac; ++k) {
         iRow[k] = a_row_[k];
@@ -185,9 +191,10 @@ class QpTnlp : public Ipopt::TNLP {
   }
 
   // Constraints are linear, so the Lagrangian's Hessian is obj_factor * H.
-  bool eval_h(Ipopt::Index, const Ipopt::Number*, bool, Ipopt::Number obj_factor, Ipopt::Index,
+  bool eval_h(Ipopt::Index, const Ipopt::Number*, bool new_x, Ipopt::Number obj_factor, Ipopt::Index,
               const Ipopt::Number*, bool, Ipopt::Index nele_hess, Ipopt::Index* iRow, Ipopt::Index* jCol,
               Ipopt::Number* values) override {
+    if (new_x) hx_valid_ = false;
     if (values == nullptr) {
       for (Ipopt::Index k = 0; k < nele_hess; ++k) {
         iRow[k] = h_row_[k];
@@ -219,6 +226,13 @@ class QpTnlp : public Ipopt::TNLP {
   bool finalized() const { return finalized_; }
 
  private:
+  void updateHx(const Eigen::Map<const VecX>& x, bool new_x) {
+    if (new_x || !hx_valid_) {
+      hx_.noalias() = problem_->H * x;
+      hx_valid_ = true;
+    }
+  }
+
   const QpProblem* problem_ = nullptr;
   const VecX* x0_ = nullptr;
   const VecX* z_l0_ = nullptr;
@@ -226,6 +240,8 @@ class QpTnlp : public Ipopt::TNLP {
   const VecX* lambda0_ = nullptr;
   std::vector<Ipopt::Index> h_row_, h_col_, a_row_, a_col_;
   VecX x_, z_l_, z_u_, lambda_;
+  VecX hx_;  // H x at the last point Ipopt evaluated (valid once hx_valid_)
+  bool hx_valid_ = false;
   double objective_ = 0.0;
   bool finalized_ = false;
 };
@@ -427,12 +443,20 @@ QpStatus IpoptQpSolver::validate(const QpProblem& p) {
   if (p.lb.size() != n || p.ub.size() != n) return QpStatus::InvalidInput;
   if (m > 0 && p.A.cols() != n) return QpStatus::InvalidInput;
   if (p.lbA.size() != m || p.ubA.size() != m) return QpStatus::InvalidInput;
-  if (!p.H.allFinite() || !p.g.allFinite() || !p.A.allFinite()) return QpStatus::InvalidInput;
+  if (!p.g.allFinite() || !p.A.allFinite()) return QpStatus::InvalidInput;
   if (!boundsValid(p.lb, p.ub) || !boundsValid(p.lbA, p.ubA)) return QpStatus::InvalidInput;
-  if (n > 0) {
-    const double h_scale = std::max(1.0, p.H.cwiseAbs().maxCoeff());
-    if ((p.H - p.H.transpose()).cwiseAbs().maxCoeff() > kSymmetryTol * h_scale) return QpStatus::InvalidInput;
+  // H: finite and symmetric (to kSymmetryTol of its largest entry), in one pass over the lower triangle.
+  double h_max = 1.0, asymmetry = 0.0;
+  bool finite = true;
+  for (Eigen::Index j = 0; j < n; ++j) {
+    for (Eigen::Index i = j; i < n; ++i) {
+      const double a = p.H(i, j), b = p.H(j, i);
+      finite = finite && std::isfinite(a) && std::isfinite(b);
+      h_max = std::max(h_max, std::max(std::abs(a), std::abs(b)));
+      asymmetry = std::max(asymmetry, std::abs(a - b));
+    }
   }
+  if (!finite || asymmetry > kSymmetryTol * h_max) return QpStatus::InvalidInput;
   return QpStatus::Success;
 }
 
