@@ -179,7 +179,8 @@ TEST_F(MujocoSimTest, ObjectGroundFrictionIsTheObjectsAndFootFrictionIsTheTerrai
     const Vec3 p0 = sim.groundTruth().object_pos;
     sim.applyObjectForce(Vec3(0.8 * mumg, 0, 0));
     run(sim, 1.0);
-    // MuJoCo's soft friction lets a stuck box creep (about 1.5 mm/s here); sliding would be metres.
+    // MuJoCo's soft friction lets a stuck box creep: 0.05 mm in this second with impratio 100 (0.7 mm at
+    // impratio 1); sliding would be metres.
     EXPECT_LT((sim.groundTruth().object_pos - p0).head<2>().norm(), 5e-3) << "below mu m g the box must stay";
     for (int leg = 0; leg < kNumLegs; ++leg) {
       const auto mus = sim.footContactFrictions(leg);
