@@ -90,9 +90,10 @@ if(CATKIN_ENABLE_TESTING)
     catkin_add_gtest(${name} ${src} WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
     target_link_libraries(${name} adaptive_locomanip_core gtest_main)
   endforeach()
-  # The tools' tests run the tools themselves.
-  target_compile_definitions(test_bench_mpc PRIVATE BENCH_MPC_BINARY="$<TARGET_FILE:bench_mpc>")
-  add_dependencies(test_bench_mpc bench_mpc)
+  # The tools' tests run the tools themselves (test/common/RunCommand.h).
+  if(TARGET test_bench_mpc)
+    add_dependencies(test_bench_mpc bench_mpc)
+  endif()
   file(GLOB ROSTESTS CONFIGURE_DEPENDS test/rostest/*.test)
   foreach(t ${ROSTESTS})
     add_rostest(${t})

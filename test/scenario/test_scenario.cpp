@@ -9,6 +9,7 @@
 #include <fstream>
 #include <string>
 
+#include "../common/RunCommand.h"
 #include "../common/TestPaths.h"
 #include "adaptive_locomanip/common/ConfigError.h"
 #include "adaptive_locomanip/scenario/ScenarioRunner.h"
@@ -158,17 +159,12 @@ TEST(Scenario, BadControllerOverridesAndCommandsAreRefusedBeforeRunning) {
 }
 
 TEST(ScenarioCli, ExitsTwoWithOneLineOnABadScenario) {
-  const fs::path exe = fs::read_symlink("/proc/self/exe").parent_path() / "run_scenario";
+  const fs::path exe = test::toolPath("run_scenario");
   if (!fs::exists(exe)) GTEST_SKIP() << "run_scenario not built next to the test";
   const std::string bad = writeScenario("duration: 5\nobject: {mass: -5}\n");
-  const std::string cmd = exe.string() + " " + bad + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  ASSERT_NE(p, nullptr);
-  std::string out;
-  char buf[512];
-  while (fgets(buf, sizeof buf, p)) out += buf;
-  const int status = pclose(p);
-  EXPECT_EQ(WEXITSTATUS(status), 2);
+  const test::CommandResult r = test::runCommand(exe.string() + " " + bad + " 2>&1");
+  const std::string& out = r.output;
+  EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(out.find("object.mass"), std::string::npos) << out;
   EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 1) << out;
   const std::string opt = exe.string() + " " + bad + " --controller fancy > /dev/null 2>&1";

@@ -3,15 +3,14 @@
 // option. Nothing here times anything: the numbers are checked for shape and consistency only.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-
-#include <cstdio>
+#include <filesystem>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include <yaml-cpp/yaml.h>
 
+#include "../common/RunCommand.h"
 #include "../common/TestPaths.h"
 
 using namespace adaptive_locomanip;
@@ -24,16 +23,10 @@ struct RunResult {
 };
 
 RunResult runBench(const std::string& args) {
-  const std::string cmd = std::string(BENCH_MPC_BINARY) + " " + args + " 2>&1";
+  const test::CommandResult c = test::runCommand(test::toolPath("bench_mpc").string() + " " + args + " 2>&1");
   RunResult r;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return r;
-  std::string out;
-  char buf[4096];
-  while (std::fgets(buf, sizeof(buf), pipe)) out += buf;
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::istringstream is(out);
+  r.exit_code = c.exit_code;
+  std::istringstream is(c.output);
   for (std::string line; std::getline(is, line);) r.lines.push_back(line);
   return r;
 }
@@ -55,6 +48,7 @@ void expectStats(const YAML::Node& s, const char* name) {
 }  // namespace
 
 TEST(BenchMpcTest, JsonLineHasBothPathsAndAgreeingForces) {
+  ASSERT_TRUE(std::filesystem::exists(test::toolPath("bench_mpc"))) << test::toolPath("bench_mpc");
   const RunResult r = runBench("--problems " + kProblems + " --solves 12 --json");
   ASSERT_EQ(r.exit_code, 0) << (r.lines.empty() ? "" : r.lines.back());
   ASSERT_FALSE(r.lines.empty());
