@@ -19,7 +19,7 @@ VIZ_DEBS := rviz xvfb xauth imagemagick
 CATKIN := /usr/bin/python3 /usr/bin/catkin_make -C $(WS) -DPYTHON_EXECUTABLE=/usr/bin/python3 -DPython3_EXECUTABLE=/usr/bin/python3 \
   -DCMAKE_BUILD_TYPE=Release -DCATKIN_ENABLE_TESTING=ON
 
-.PHONY: deps deps-viz build test demo clean
+.PHONY: deps deps-viz build test demo results clean
 
 deps:
 	@missing=$$(for p in $(DEBS); do dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | grep -q '^install ok installed' || echo $$p; done); \
@@ -51,6 +51,11 @@ test: build
 
 demo: build
 	@$(ROOT)/scripts/demo
+
+# docs/RESULTS.md and docs/results/*.png from config/results.yaml (every scenario, adaptive vs baseline,
+# and the ablations); ~10 min on 2 cores.
+results: build
+	@/usr/bin/python3 $(ROOT)/scripts/results
 
 clean:
 	rm -rf $(WS)

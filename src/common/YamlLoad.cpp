@@ -2,21 +2,47 @@
 
 #include <cmath>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 namespace adaptive_locomanip {
 namespace yaml {
 
+namespace {
+// yaml-cpp keeps duplicate mapping keys and `node[key]` returns the first: a second value written
+// further down a file would be silently ignored. Walk the whole tree and refuse them.
+void checkNoDuplicateKeys(const YAML::Node& node, const std::string& prefix) {
+  if (node.IsMap()) {
+    std::set<std::string> seen;
+    for (const auto& kv : node) {
+      const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : std::string("<complex key>");
+      const std::string name = join(prefix, key);
+      if (!seen.insert(key).second) {
+        throw ConfigError(name, "duplicate key (again at line " + std::to_string(kv.first.Mark().line + 1) + ")");
+      }
+      checkNoDuplicateKeys(kv.second, name);
+    }
+  } else if (node.IsSequence()) {
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      checkNoDuplicateKeys(node[i], (prefix.empty() ? std::string("<root>") : prefix) + "[" + std::to_string(i) + "]");
+    }
+  }
+}
+}  // namespace
+
 YAML::Node loadFile(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw ConfigError(path, "cannot open file");
+  YAML::Node root;
   try {
-    return YAML::LoadFile(path);
+    root = YAML::LoadFile(path);
   } catch (const YAML::Exception& e) {
     std::ostringstream os;
     os << "malformed YAML at line " << (e.mark.line + 1) << ": " << e.msg;
     throw ConfigError(path, os.str());
   }
+  checkNoDuplicateKeys(root, "");
+  return root;
 }
 
 YAML::Node child(const YAML::Node& node, const std::string& prefix, const std::string& key) {

@@ -6,6 +6,7 @@
 #include "adaptive_locomanip/common/Rotation.h"
 #include "adaptive_locomanip/control/FootholdPlanner.h"
 #include "adaptive_locomanip/qp/IpoptQpSolver.h"
+#include "adaptive_locomanip/qp/IpoptRuntime.h"
 
 namespace adaptive_locomanip {
 
@@ -25,11 +26,10 @@ MpcStage::MpcStage(const RobotParams& params, const ControllerSettings& settings
   model.inertia_body = params.srb_inertia.asDiagonal();
   MpcSettings mpc = settings.mpc;
   mpc.manipulation_states = settings.adaptive_enabled;
+  requireIpoptRuntime(settings.qp);  // refuses to build a controller on a wrong factorisation or clock
   mpc_ = std::make_unique<UnifiedMpc>(mpc, model, std::make_unique<IpoptQpSolver>(settings.qp));
   input_.x_des.resize(mpc.horizon);
   input_.contact.resize(mpc.horizon);
-  stats_.solve_ms.reserve(100000);
-  stats_.iterations.reserve(100000);
   reset();
 }
 
@@ -92,8 +92,8 @@ void MpcStage::solve(const BodyState& body, const TerrainEstimator& terrain, con
   const double ms_elapsed =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   ++stats_.solves;
-  stats_.solve_ms.push_back(ms_elapsed);
-  stats_.iterations.push_back(out.iterations);
+  stats_.solve_ms.add(ms_elapsed);
+  stats_.iterations_total += out.iterations;
   last_mpc_time_ = gait.t;
   out_.contact = gait.contact;
   out_.fresh = true;

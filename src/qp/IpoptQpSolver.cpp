@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <initializer_list>
 #include <mutex>
 #include <vector>
@@ -26,8 +27,10 @@ constexpr double kMa27PivotTolerance = 1e-8;
 // H must be symmetric to this relative tolerance (only its lower triangle reaches Ipopt).
 constexpr double kSymmetryTol = 1e-9;
 
-// MUMPS is not thread-safe: one solve at a time in the whole process.
-std::mutex& ipoptMutex() {
+// MUMPS is not thread-safe (its sequential build keeps global state): one MUMPS solve at a time in the
+// whole process. KktLdlt shares nothing between Ipopt instances (Ma27Interface.h), so solvers using it
+// never take this lock: two robots' MPCs in one process solve in parallel (tested).
+std::mutex& mumpsMutex() {
   static std::mutex m;
   return m;
 }
@@ -103,6 +106,14 @@ class QpTnlp : public Ipopt::TNLP {
     finalized_ = false;
   }
   void clearProblem() { problem_ = nullptr; }
+  void setIterationCallback(std::function<void(int)> cb) { iteration_callback_ = std::move(cb); }
+
+  bool intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index iter, Ipopt::Number, Ipopt::Number, Ipopt::Number,
+                             Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Index,
+                             const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
+    if (iteration_callback_) iteration_callback_(static_cast<int>(iter));
+    return true;
+  }
 
   bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g, Ipopt::Index& nnz_h_lag,
                     IndexStyleEnum& index_style) override {
@@ -233,6 +244,7 @@ class QpTnlp : public Ipopt::TNLP {
     }
   }
 
+  std::function<void(int)> iteration_callback_;
   const QpProblem* problem_ = nullptr;
   const VecX* x0_ = nullptr;
   const VecX* z_l0_ = nullptr;
@@ -351,7 +363,7 @@ Ipopt::SmartPtr<Ipopt::IpoptApplication> makeApplication(const IpoptQpSettings& 
     // KktLdlt fills Ipopt's MA27 slot (Ma27Interface.h). It pivots statically, so MA27's pivot
     // tolerance means nothing to it (pivtolmax = pivtol: no "quality increase" to ask for), it needs
     // exactly the workspace it asks for, and it is not combined with MC19 scaling.
-    if (!registerKktLdltAsMa27()) return nullptr;
+    if (!registerKktLdltAsMa27().empty()) return nullptr;
     o->SetStringValue("linear_solver", "ma27");
     o->SetStringValue("linear_system_scaling", "none");
     o->SetNumericValue("ma27_la_init_factor", 1.0);
@@ -435,6 +447,10 @@ IpoptQpSolver::IpoptQpSolver(const IpoptQpSettings& settings) : settings_(settin
 }
 
 IpoptQpSolver::~IpoptQpSolver() = default;
+
+void IpoptQpSolver::setIterationCallback(std::function<void(int)> callback) {
+  impl_->tnlp_raw->setIterationCallback(std::move(callback));
+}
 
 QpStatus IpoptQpSolver::validate(const QpProblem& p) {
   const Eigen::Index n = p.g.size();
@@ -526,7 +542,8 @@ QpStatus IpoptQpSolver::solve(const QpProblem& problem, const VecX* warm_start, 
 
   Ipopt::ApplicationReturnStatus rc;
   {
-    std::lock_guard<std::mutex> lock(ipoptMutex());
+    std::unique_lock<std::mutex> lock(mumpsMutex(), std::defer_lock);
+    if (settings_.linear_solver == "mumps") lock.lock();
     rc = d.run(*d.app, problem, warm_start, start_duals);
     const QpStatus first = mapStatus(rc);
     if (Ipopt::IsValid(d.fallback_app) && (first == QpStatus::MaxIterations || first == QpStatus::NumericalError)) {

@@ -1,9 +1,11 @@
 #include "adaptive_locomanip/qp/Ma27Interface.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cstdint>
 #include <limits>
 #include <mutex>
+#include <string>
 #include <vector>
 
 #include <HSLLoader.h>
@@ -45,7 +47,11 @@ struct AnalysisCache {
 
 bool fitsInt(std::int64_t v) { return v <= std::numeric_limits<ipfint>::max(); }
 
+std::atomic<std::uint64_t> factorizations{0};
+
 }  // namespace
+
+std::uint64_t kktLdltFactorizations() { return factorizations.load(std::memory_order_relaxed); }
 
 namespace kkt_ldlt_ma27 {
 
@@ -92,6 +98,7 @@ void ma27ad(ipfint* N, ipfint* NZ, const ipfint* IRN, const ipfint* ICN, ipfint*
 void ma27bd(ipfint* N, ipfint* NZ, const ipfint* IRN, const ipfint* ICN, double* A, ipfint* LA, ipfint* IW,
             ipfint* LIW, ipfint* IKEEP, ipfint* NSTEPS, ipfint* MAXFRT, ipfint* IW1, ipfint* ICNTL, double* CNTL,
             ipfint* INFO) {
+  factorizations.fetch_add(1, std::memory_order_relaxed);
   std::fill(INFO, INFO + kInfoSize, 0);
   const int n = *N, nz = *NZ;
   *MAXFRT = n;  // MA27CD's W: the solve's scratch
@@ -156,12 +163,19 @@ void ma27cd(ipfint* N, double* A, ipfint* LA, ipfint* IW, ipfint* LIW, double* W
 
 }  // namespace kkt_ldlt_ma27
 
-bool registerKktLdltAsMa27() {
+std::string registerKktLdltAsMa27() {
+  // Ipopt's HSL slot is process-wide: filled once, here, and never by anything else of ours.
   static std::once_flag once;
+  static std::string problem;
   std::call_once(once, [] {
+    if (LSL_isMA27available() != 0) {
+      problem = "Ipopt's MA27 slot already holds another MA27 (an HSL library?): refusing to replace it";
+      return;
+    }
     LSL_setMA27(&kkt_ldlt_ma27::ma27ad, &kkt_ldlt_ma27::ma27bd, &kkt_ldlt_ma27::ma27cd, &kkt_ldlt_ma27::ma27id);
+    if (LSL_isMA27available() == 0) problem = "Ipopt does not report MA27 available after registering KktLdlt";
   });
-  return LSL_isMA27available() != 0;
+  return problem;
 }
 
 }  // namespace adaptive_locomanip

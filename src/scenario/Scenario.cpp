@@ -177,6 +177,23 @@ Scenario Scenario::load(const std::string& path, const std::string& default_robo
     if (!root["sim"].IsMap()) throw ConfigError("sim", "expected a mapping");
     s.sim = root["sim"];
   }
+  if (root["command"] && s.command.empty()) {
+    s.warnings.push_back("command: empty list: the robot only stands");
+  }
+  for (std::size_t i = 0; i < s.command.size(); ++i) {
+    if (s.command[i].t >= s.duration) {
+      s.warnings.push_back("command[" + std::to_string(i) + "].t: " + std::to_string(s.command[i].t) +
+                           " s is not before the end of the run (duration " + std::to_string(s.duration) +
+                           " s): never applied");
+    }
+  }
+  for (std::size_t i = 0; i < s.object.events.size(); ++i) {
+    if (s.object.events[i].t >= s.duration) {
+      s.warnings.push_back("object.events: an event at t = " + std::to_string(s.object.events[i].t) +
+                           " s is not before the end of the run (duration " + std::to_string(s.duration) +
+                           " s): never applied");
+    }
+  }
   s.window_start = 0.5 * s.duration;
   s.window_end = s.duration;
   if (root["metrics"]) {

@@ -40,6 +40,11 @@ ControllerSettings ScenarioRunner::controllerSettings(const Scenario& scenario, 
   ControllerSettings s = ControllerSettings::load(root, scenario.gait);
   if (options.controller == "baseline") s.adaptive_enabled = false;
   s.mpc.manipulation_states = s.adaptive_enabled;
+  // A run shorter than one control tick never produces the tick that ends it.
+  if (scenario.duration < s.dt) {
+    throw ConfigError("duration", "must be at least one control tick (control.dt = " + std::to_string(s.dt) +
+                                      " s), got " + std::to_string(scenario.duration));
+  }
   return s;
 }
 
@@ -124,7 +129,7 @@ Metrics ScenarioRunner::run(const Scenario& scenario, const RunOptions& options)
         controller.setCommand(c);
         current = c;
       }
-      const int solves_before = controller.mpcStats().solves;
+      const long solves_before = controller.mpcStats().solves;
       const LowState low = sim.read();
       BodyState truth_state;
       if (use_truth) truth_state = bodyStateFromTruth(sim.groundTruth(), low, kinematics);
@@ -182,12 +187,10 @@ Metrics ScenarioRunner::run(const Scenario& scenario, const RunOptions& options)
   const MpcStats& st = controller.mpcStats();
   m.mpc_solves = st.solves;
   m.mpc_failures = st.failures;
-  m.mpc_solve_ms_p50 = percentile(st.solve_ms, 0.5);
-  m.mpc_solve_ms_p99 = percentile(st.solve_ms, 0.99);
-  m.mpc_solve_ms_max = st.solve_ms.empty() ? 0.0 : *std::max_element(st.solve_ms.begin(), st.solve_ms.end());
-  double iters = 0;
-  for (int it : st.iterations) iters += it;
-  m.mpc_iters_mean = st.iterations.empty() ? 0.0 : iters / st.iterations.size();
+  m.mpc_solve_ms_p50 = st.solve_ms.percentile(0.5);
+  m.mpc_solve_ms_p99 = st.solve_ms.percentile(0.99);
+  m.mpc_solve_ms_max = st.solve_ms.max();
+  m.mpc_iters_mean = st.itersMean();
 
   if (!options.out_dir.empty()) {
     std::ofstream(fs::path(options.out_dir) / "metrics.json") << m.toJson();

@@ -67,6 +67,7 @@ int main(int argc, char** argv) {
   }
   try {
     const Scenario scenario = Scenario::load(scenario_path, ScenarioRunner::defaultRobotModelPath());
+    for (const auto& w : scenario.warnings) std::cerr << "run_scenario: " << scenario_path << ": warning: " << w << "\n";
     options.out_dir = out_dir.empty() ? "results/" + scenario.name : out_dir;
     const Metrics m = ScenarioRunner::run(scenario, options);
     if (!options.quiet) std::cout << m.toJson();

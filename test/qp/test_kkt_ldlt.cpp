@@ -302,4 +302,4 @@ TEST(KktLdltMa27, ProtocolMatchesDenseSolve) {
   EXPECT_EQ(info[0], 1);
 }
 
-TEST(KktLdltMa27, RegistersWithIpopt) { EXPECT_TRUE(registerKktLdltAsMa27()); }
+TEST(KktLdltMa27, RegistersWithIpopt) { EXPECT_EQ(registerKktLdltAsMa27(), ""); }

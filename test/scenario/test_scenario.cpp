@@ -139,6 +139,45 @@ TEST(Scenario, BadFieldsAreRefusedNamingTheField) {
   expectRefused("duration: 5\ncommand: [{t: 0, vx: 0.3}\n", "");  // malformed YAML names the file
 }
 
+TEST(Scenario, DuplicateKeysAreRefusedNamingTheKey) {
+  // yaml-cpp would keep the first of two equal keys and silently drop the second.
+  expectRefused("duration: 5\nduration: 8\n", "duration");
+  EXPECT_NE(loadError("duration: 5\nduration: 8\n").find("duplicate key (again at line 2)"), std::string::npos);
+  expectRefused("duration: 5\nobject: {mass: 5, mass: 3}\n", "object.mass");
+  expectRefused("duration: 5\ncommand: [{t: 0.0, vx: 0.3, vx: 0.5}]\n", "command[0].vx");
+  expectRefused("duration: 5\ncontroller:\n  adaptive: {lambda: 2.0}\n  adaptive: {K_D: 100.0}\n",
+                "controller.adaptive");
+}
+
+TEST(Scenario, SuspiciousButLegalInputsAreWarnedAbout) {
+  const auto load = [](const std::string& text) {
+    return Scenario::load(writeScenario(text), ScenarioRunner::defaultRobotModelPath());
+  };
+  EXPECT_TRUE(load("duration: 5\ncommand: [{t: 0.0, vx: 0.3}]\n").warnings.empty());
+  const Scenario empty = load("duration: 5\ncommand: []\n");
+  ASSERT_EQ(empty.warnings.size(), 1u);
+  EXPECT_EQ(empty.warnings[0].rfind("command:", 0), 0u) << empty.warnings[0];
+  const Scenario late = load("duration: 5\ncommand: [{t: 0.0, vx: 0.3}, {t: 5.0, vx: 0.0}]\n");
+  ASSERT_EQ(late.warnings.size(), 1u);
+  EXPECT_EQ(late.warnings[0].rfind("command[1].t", 0), 0u) << late.warnings[0];
+  const Scenario event = load("duration: 5\nobject: {events: [{t: 6.0, remove: true}]}\n");
+  ASSERT_EQ(event.warnings.size(), 1u);
+  EXPECT_EQ(event.warnings[0].rfind("object.events", 0), 0u) << event.warnings[0];
+}
+
+TEST(Scenario, ADurationUnderOneControlTickIsRefused) {
+  // Loading alone cannot know the tick (control.dt lives in config/controller.yaml): the settings check it.
+  const Scenario s = Scenario::load(writeScenario("duration: 0.0005\n"), ScenarioRunner::defaultRobotModelPath());
+  try {
+    ScenarioRunner::controllerSettings(s, RunOptions{});
+    ADD_FAILURE() << "a 0.5 ms run accepted with a 1 ms tick";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("duration: must be at least one control tick", 0), 0u) << e.what();
+  }
+  const Scenario one = Scenario::load(writeScenario("duration: 0.001\n"), ScenarioRunner::defaultRobotModelPath());
+  EXPECT_NO_THROW(ScenarioRunner::controllerSettings(one, RunOptions{}));
+}
+
 TEST(Scenario, BadControllerOverridesAndCommandsAreRefusedBeforeRunning) {
   const std::string over = writeScenario("duration: 1\ncontroller: {adaptive: {lamda: 2.0}}\n");
   const Scenario s1 = Scenario::load(over, ScenarioRunner::defaultRobotModelPath());

@@ -4,6 +4,7 @@
 // solve keeps the last good stance forces for a bounded time, then shares the weight over the stance legs.
 #include <memory>
 
+#include "adaptive_locomanip/common/LogHistogram.h"
 #include "adaptive_locomanip/control/ControllerSettings.h"
 #include "adaptive_locomanip/control/DesiredTrajectory.h"
 #include "adaptive_locomanip/control/StageTypes.h"
@@ -12,11 +13,17 @@
 
 namespace adaptive_locomanip {
 
+// Fixed memory however long the robot runs: the tick never allocates for statistics.
 struct MpcStats {
-  int solves = 0;
-  int failures = 0;
-  std::vector<double> solve_ms;  // wall-clock per solve
-  std::vector<int> iterations;
+  long solves = 0;
+  long failures = 0;
+  LogHistogram solve_ms{kSolveMsMin, kSolveMsMax, kSolveMsResolution};  // wall-clock per solve
+  long iterations_total = 0;
+  double itersMean() const { return solves ? static_cast<double>(iterations_total) / solves : 0.0; }
+
+  static constexpr double kSolveMsMin = 1e-3;          // ms
+  static constexpr double kSolveMsMax = 1e4;           // ms
+  static constexpr double kSolveMsResolution = 0.01;   // percentiles to 0.5 %
 };
 
 class MpcStage {

@@ -3,13 +3,13 @@
 // reused for every solve; each solve is a fresh OptimizeTNLP on a problem whose matrices are fixed
 // during it, which is what makes hessian_constant / jac_c_constant / jac_d_constant safe.
 //
-// Not re-entrant: MUMPS (linear_solver mumps) is not thread-safe, so all IpoptQpSolver instances of
-// the process serialise their solves on one shared mutex (KktLdlt is re-entrant, but one process may
-// hold solvers of both kinds).
+// One instance is used by one thread at a time. Instances are independent: those with linear_solver
+// kkt_ldlt solve in parallel; those with mumps (not thread-safe) serialise on one process-wide mutex.
 //
 // After a failed solve (status != Success) solution() and objective() keep the last *successful*
 // solution (possibly of another problem, or empty); status() and the returned QpStatus say that the
 // last solve failed. The rejected Ipopt iterate is available through lastIterate() for diagnostics.
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -95,6 +95,8 @@ class IpoptQpSolver : public QpSolver {
   const VecX& lastIterate() const;   // Ipopt's final x of the last solve, whatever its status
   int ipoptStatus() const;           // Ipopt's ApplicationReturnStatus of the last solve (0 if none)
   const IpoptQpSettings& settings() const { return settings_; }
+  // Called with Ipopt's iteration count at every iteration of later solves (diagnostics, tests).
+  void setIterationCallback(std::function<void(int)> callback);
 
   // Validation applied before any solve; InvalidInput on dimension mismatch, NaN/Inf in H, g, A or a
   // finite bound, lb > ub, or a lower bound at +inf / upper bound at -inf. |bound| >= 1e19 = none.

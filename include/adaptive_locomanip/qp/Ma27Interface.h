@@ -10,6 +10,9 @@
 // negative eigenvalues in INFO(15), IFLAG = 3 for a singular matrix, -3 / -4 for a too small IW / A;
 // MA27CD solves with A and IW. The factors live in those arrays, so Ipopt instances share nothing
 // but a per-thread cache of the last ordering (a pattern seen again skips the minimum-degree pass).
+#include <cstdint>
+#include <string>
+
 #include <HSLLoader.h>
 
 namespace adaptive_locomanip {
@@ -26,8 +29,13 @@ void ma27cd(ipfint* N, double* A, ipfint* LA, ipfint* IW, ipfint* LIW, double* W
             ipfint* IW1, ipfint* NSTEPS, ipfint* ICNTL, double* CNTL);
 }  // namespace kkt_ldlt_ma27
 
-// Registers the entry points with Ipopt (once per process; later calls do nothing). Returns whether
-// Ipopt now reports MA27 as available.
-bool registerKktLdltAsMa27();
+// Registers the entry points with Ipopt (once per process; later calls return the first result).
+// Returns "" when Ipopt's MA27 slot holds KktLdlt, else one line saying why not (another MA27 was there
+// first, or Ipopt does not see it). qp/IpoptRuntime.h checks the result at start-up.
+std::string registerKktLdltAsMa27();
+
+// How many factorisations (MA27BD calls) KktLdlt has done in this process: proof that Ipopt's MA27
+// calls reach it.
+std::uint64_t kktLdltFactorizations();
 
 }  // namespace adaptive_locomanip

@@ -30,6 +30,9 @@ struct Scenario {
   YAML::Node sim;              // overrides of config/sim.yaml's `sim` (may be null)
   double window_start = 0.0;   // s
   double window_end = 0.0;
+  // Legal but probably not what the author meant (an empty command list, a command or an object
+  // event after the end): the runner prints them, the graph logs them with ROS_WARN.
+  std::vector<std::string> warnings;
 
   VelocityCommand commandAt(double t) const;
 

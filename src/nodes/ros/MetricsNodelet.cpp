@@ -14,11 +14,12 @@
 #include <std_msgs/Empty.h>
 #include <std_msgs/String.h>
 
+#include "adaptive_locomanip/control/MpcStage.h"
 #include "adaptive_locomanip/ros/Conversions.h"
 #include "adaptive_locomanip/ros/GraphNodelet.h"
-#include "adaptive_locomanip/scenario/RunLog.h"
 #include "adaptive_locomanip/ros/TickSync.h"
 #include "adaptive_locomanip/scenario/MetricsRecorder.h"
+#include "adaptive_locomanip/scenario/RunLog.h"
 
 namespace adaptive_locomanip {
 namespace ros_nodes {
@@ -106,10 +107,10 @@ class MetricsNodelet : public GraphNodelet {
     row.ground_forces = mpc.force_world;
     for (int leg = 0; leg < kNumLegs; ++leg) row.foot_force[leg] = feet->force[leg];
     if (mpc.fresh) {
-      ++mpc_solves_;
-      if (mpc.status != QpStatus::Success) ++mpc_failures_;
-      solve_ms_.push_back(mpc.solve_ms);
-      iterations_.push_back(mpc.iterations);
+      ++mpc_stats_.solves;
+      if (mpc.status != QpStatus::Success) ++mpc_stats_.failures;
+      mpc_stats_.solve_ms.add(mpc.solve_ms);
+      mpc_stats_.iterations_total += mpc.iterations;
     }
     pending_[tickOf(body->header.stamp)] = row;
     process();
@@ -169,14 +170,12 @@ class MetricsNodelet : public GraphNodelet {
     for (int i = 0; i < 3; ++i) {
       if (config_.settings.adaptive.active_axes[i] > 0.5) m.theta_hat_final.push_back(last_adaptive_.theta_hat[i]);
     }
-    m.mpc_solves = mpc_solves_;
-    m.mpc_failures = mpc_failures_;
-    m.mpc_solve_ms_p50 = percentile(solve_ms_, 0.5);
-    m.mpc_solve_ms_p99 = percentile(solve_ms_, 0.99);
-    m.mpc_solve_ms_max = solve_ms_.empty() ? 0.0 : *std::max_element(solve_ms_.begin(), solve_ms_.end());
-    double iters = 0;
-    for (int it : iterations_) iters += it;
-    m.mpc_iters_mean = iterations_.empty() ? 0.0 : iters / iterations_.size();
+    m.mpc_solves = mpc_stats_.solves;
+    m.mpc_failures = mpc_stats_.failures;
+    m.mpc_solve_ms_p50 = mpc_stats_.solve_ms.percentile(0.5);
+    m.mpc_solve_ms_p99 = mpc_stats_.solve_ms.percentile(0.99);
+    m.mpc_solve_ms_max = mpc_stats_.solve_ms.max();
+    m.mpc_iters_mean = mpc_stats_.itersMean();
     log_.close();
     std::ofstream(fs::path(out_dir_) / "metrics.json") << m.toJson();
     NODELET_INFO("wrote %s/metrics.json (%s, realtime factor %.2f): shutting the graph down", out_dir_.c_str(),
@@ -199,9 +198,7 @@ class MetricsNodelet : public GraphNodelet {
   std::map<long, RunLogRow> pending_;
   std::map<long, GroundTruth> truths_;
   AdaptiveState last_adaptive_;
-  int mpc_solves_ = 0, mpc_failures_ = 0;
-  std::vector<double> solve_ms_;
-  std::vector<int> iterations_;
+  MpcStats mpc_stats_;
   bool wall_started_ = false;
   std::chrono::steady_clock::time_point wall_start_;
   std::vector<ros::Subscriber> subs_;

@@ -45,6 +45,7 @@ class SimNodelet : public GraphNodelet {
       throw ParamError("param " + pnh.resolveName("wait_for_metrics") + ": missing or not a bool");
     }
     const Scenario& sc = config_.scenario;
+    for (const auto& w : sc.warnings) NODELET_WARN("%s: warning: %s", sc.path.c_str(), w.c_str());
     for (std::size_t i = 0; i < sc.command.size(); ++i) {
       try {
         GaitStage::validateCommand(config_.settings.safety, sc.command[i].cmd);

@@ -1,0 +1,38 @@
+# What `make results` runs to regenerate docs/RESULTS.md and its plots (scripts/results). Every run goes
+# through scripts/run_scenario (in-process, lockstep, the sim's default noise, latency and motor limits
+# unless the scenario sets its own `sim:`), so every number in RESULTS.md can be reproduced with one command.
+
+# Each scenario of config/scenarios/ run with the adaptive controller and the baseline.
+scenarios:
+  - stand
+  - trot
+  - trot_turn
+  - push_3kg
+  - push_5kg
+  - friction_transition
+  - mixed_friction
+  - load_unload
+  - time_varying_load
+  - heavy_10kg
+  - push_fast
+  - push_arc
+  - slope
+
+# Which part of the method buys what, on one scenario: every run differs from the first only in the
+# controller keys it overrides (the same keys as config/controller.yaml).
+ablations:
+  scenario: push_5kg
+  runs:
+    - {label: "adaptive (as configured)", controller: adaptive}
+    - {label: "no adaptation: Gamma_m = Gamma_f = 0 (F_b = -K_D s only)", controller: adaptive,
+       overrides: {adaptive: {Gamma_m: 0.0, Gamma_f: 0.0}}}
+    - {label: "no mass estimate: Gamma_m = 0", controller: adaptive, overrides: {adaptive: {Gamma_m: 0.0}}}
+    - {label: "push axis only: active_axes [1, 0, 0]", controller: adaptive,
+       overrides: {adaptive: {active_axes: [1.0, 0.0, 0.0]}}}
+    # theta in N instead of kg: its bound scales by the same g (force_max / Y_f).
+    - {label: "paper's Y_f = 1 (theta in N)", controller: adaptive,
+       overrides: {adaptive: {Y_f: 1.0, theta_hat_max: 150.0}}}
+    - {label: "baseline, reference clamp 0.05 m", controller: baseline, overrides: {control: {max_position_error: 0.05}}}
+    - {label: "baseline, reference clamp 0.1 m (Cheetah-Software)", controller: baseline,
+       overrides: {control: {max_position_error: 0.1}}}
+    - {label: "baseline, reference clamp 0.2 m", controller: baseline, overrides: {control: {max_position_error: 0.2}}}
