@@ -7,6 +7,9 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+# __FILE__ (in ROS_* log macros) relative to the package, not the build machine's source path.
+get_filename_component(ADAPTIVE_LOCOMANIP_REAL_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR} REALPATH)
+add_compile_options(-fmacro-prefix-map=${CMAKE_CURRENT_SOURCE_DIR}/= -fmacro-prefix-map=${ADAPTIVE_LOCOMANIP_REAL_SOURCE_DIR}/=)
 
 find_package(catkin REQUIRED COMPONENTS roscpp std_msgs geometry_msgs sensor_msgs nav_msgs
   visualization_msgs rosgraph_msgs tf2_ros nodelet pluginlib message_generation)
@@ -39,8 +42,13 @@ file(GLOB_RECURSE CORE_SOURCES CONFIGURE_DEPENDS
   src/mpc/*.cpp src/qp/*.cpp src/control/*.cpp src/sim/*.cpp src/scenario/*.cpp)
 add_library(adaptive_locomanip_core ${CORE_SOURCES})
 target_include_directories(adaptive_locomanip_core PUBLIC include ${EIGEN3_INCLUDE_DIR} ${IPOPT_INCLUDE_DIRS})
-target_compile_definitions(adaptive_locomanip_core PUBLIC HAVE_CSTDDEF
-  ADAPTIVE_LOCOMANIP_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+target_compile_definitions(adaptive_locomanip_core PUBLIC HAVE_CSTDDEF)
+# No source path is compiled into anything but the tests: the core finds its data next to itself
+# (common/PackagePaths.h), so the devel space's share folder links to the data in the source tree.
+foreach(dir config mjcf urdf)
+  file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/${dir} ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_SHARE_DESTINATION}/${dir}
+    SYMBOLIC)
+endforeach()
 target_include_directories(adaptive_locomanip_core PUBLIC ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(adaptive_locomanip_core PUBLIC yaml-cpp mujoco::mujoco ${urdfdom_LIBRARIES} ${IPOPT_LINK_LIBRARIES} ${IPOPT_LIBRARIES})
 target_link_directories(adaptive_locomanip_core PUBLIC ${IPOPT_LIBRARY_DIRS})
@@ -53,6 +61,7 @@ foreach(src ${TOOL_SOURCES})
   add_executable(${name} ${src})
   target_link_libraries(${name} adaptive_locomanip_core)
   adaptive_locomanip_use_tcmalloc(${name})
+  list(APPEND INSTALLED_EXECUTABLES ${name})
 endforeach()
 
 # ---- ROS nodes: thin wrappers over the core ----
@@ -65,8 +74,7 @@ if(NODE_LIB_SOURCES)
   target_include_directories(adaptive_locomanip_ros PUBLIC ${catkin_INCLUDE_DIRS})
   target_link_libraries(adaptive_locomanip_ros adaptive_locomanip_core ${catkin_LIBRARIES})
   add_dependencies(adaptive_locomanip_ros ${PROJECT_NAME}_generate_messages_cpp)
-  install(TARGETS adaptive_locomanip_ros adaptive_locomanip_core
-    LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION} ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+  install(TARGETS adaptive_locomanip_ros LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
   install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 endif()
 foreach(src ${NODE_SOURCES})
@@ -79,6 +87,7 @@ foreach(src ${NODE_SOURCES})
   endif()
   add_dependencies(${name} ${PROJECT_NAME}_generate_messages_cpp)
   adaptive_locomanip_use_tcmalloc(${name})
+  list(APPEND INSTALLED_EXECUTABLES ${name})
 endforeach()
 
 # ---- Tests: every test/<area>/test_*.cpp is one gtest binary; test/*.test are rostests ----
@@ -89,6 +98,8 @@ if(CATKIN_ENABLE_TESTING)
     get_filename_component(name ${src} NAME_WE)
     catkin_add_gtest(${name} ${src} WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
     target_link_libraries(${name} adaptive_locomanip_core gtest_main)
+    target_compile_definitions(${name} PRIVATE ADAPTIVE_LOCOMANIP_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+      ADAPTIVE_LOCOMANIP_INSTALL_DIR="${CMAKE_INSTALL_PREFIX}")
   endforeach()
   # The tools' tests run the tools themselves (test/common/RunCommand.h).
   if(TARGET test_bench_mpc)
@@ -99,3 +110,13 @@ if(CATKIN_ENABLE_TESTING)
     add_rostest(${t})
   endforeach()
 endif()
+
+# ---- Install space: `catkin_make install` gives a package that runs without the source tree ----
+install(TARGETS adaptive_locomanip_core LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+foreach(t ${INSTALLED_EXECUTABLES})
+  install(TARGETS ${t} RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+endforeach()
+install(DIRECTORY config mjcf urdf launch rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY test/models DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/test)
+install(PROGRAMS scripts/plot_scenario scripts/plot_run.py scripts/compare_metrics.py
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

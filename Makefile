@@ -42,7 +42,8 @@ build: deps
 	@ln -sfn $(ROOT) $(WS)/src/adaptive_locomanip
 	@$(CATKIN) -j$(JOBS) > $(WS)/build.log 2>&1 || (tail -50 $(WS)/build.log; exit 1)
 	@$(CATKIN) -j$(JOBS) tests >> $(WS)/build.log 2>&1 || (tail -50 $(WS)/build.log; exit 1)
-	@echo "built: $(WS)/devel (source scripts/env.sh)"
+	@$(CATKIN) -j$(JOBS) install >> $(WS)/build.log 2>&1 || (tail -50 $(WS)/build.log; exit 1)
+	@echo "built: $(WS)/devel (source scripts/env.sh); installed: $(WS)/install"
 
 test: build
 	@rm -rf $(WS)/build/test_results

@@ -19,10 +19,21 @@
   <depend>nodelet</depend>
   <depend>pluginlib</depend>
   <exec_depend>robot_state_publisher</exec_depend>
+  <exec_depend>rviz</exec_depend>
+  <exec_depend>roslaunch</exec_depend>
+  <!-- System libraries, by their rosdep keys (rosdep's base.yaml); on Debian 12 `make deps` installs the
+       same packages by their Debian names. MuJoCo 2.2 has no rosdep key yet: libmujoco-dev is Debian's. -->
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
+  <depend>liburdfdom-dev</depend>
+  <depend>coinor-libipopt-dev</depend>
+  <depend>libmujoco-dev</depend>
+  <build_depend>libqhull</build_depend>
+  <depend>libgoogle-perftools-dev</depend>
   <build_depend>message_generation</build_depend>
   <exec_depend>message_runtime</exec_depend>
+  <exec_depend>python3-yaml</exec_depend>
+  <exec_depend>python3-matplotlib</exec_depend>
   <test_depend>rostest</test_depend>
   <test_depend>gtest</test_depend>
   <export>

@@ -8,6 +8,7 @@
 #include <iomanip>
 #include <iostream>
 
+#include "adaptive_locomanip/common/PackagePaths.h"
 #include "adaptive_locomanip/common/Rotation.h"
 #include "adaptive_locomanip/common/YamlLoad.h"
 #include "adaptive_locomanip/scenario/RunLog.h"
@@ -18,16 +19,16 @@ namespace adaptive_locomanip {
 namespace fs = std::filesystem;
 
 std::string ScenarioRunner::defaultConfigPath() {
-  return std::string(ADAPTIVE_LOCOMANIP_SOURCE_DIR) + "/config/controller.yaml";
+  return packageFile("config/controller.yaml");
 }
 std::string ScenarioRunner::defaultRobotParamsPath() {
-  return std::string(ADAPTIVE_LOCOMANIP_SOURCE_DIR) + "/config/a1.yaml";
+  return packageFile("config/a1.yaml");
 }
 std::string ScenarioRunner::defaultRobotModelPath() {
-  return std::string(ADAPTIVE_LOCOMANIP_SOURCE_DIR) + "/mjcf/a1.xml";
+  return packageFile("mjcf/a1.xml");
 }
 std::string ScenarioRunner::defaultSimConfigPath() {
-  return std::string(ADAPTIVE_LOCOMANIP_SOURCE_DIR) + "/config/sim.yaml";
+  return packageFile("config/sim.yaml");
 }
 
 ControllerSettings ScenarioRunner::controllerSettings(const Scenario& scenario, const RunOptions& options) {

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "adaptive_locomanip/common/ConfigError.h"
+#include "adaptive_locomanip/common/PackagePaths.h"
 #include "adaptive_locomanip/model/RobotParams.h"
 #include "adaptive_locomanip/mpc/UnifiedMpc.h"
 #include "adaptive_locomanip/qp/IpoptQpSolver.h"
@@ -197,7 +198,7 @@ int main(int argc, char** argv) {
   bool json = false;
   bool production_only = false;  // skips the Ipopt-defaults solves (for profiling the production path)
   std::string problems_path, save_path, config_path;
-  const std::string scenario_path = std::string(ADAPTIVE_LOCOMANIP_SOURCE_DIR) + "/config/scenarios/push_5kg.yaml";
+  const std::string scenario_path = packageFile("config/scenarios/push_5kg.yaml");
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     const bool has_value = i + 1 < argc;
