@@ -36,7 +36,7 @@ catkin_package(
 # ---- ROS-free core library: all the math, used by the nodes and by the in-process scenario runner ----
 file(GLOB_RECURSE CORE_SOURCES CONFIGURE_DEPENDS
   src/common/*.cpp src/model/*.cpp src/gait/*.cpp src/estimation/*.cpp src/adaptive/*.cpp
-  src/mpc/*.cpp src/qp/*.cpp src/control/*.cpp src/sim/*.cpp src/scenario/*.cpp)
+  src/mpc/*.cpp src/qp/*.cpp src/control/*.cpp src/sim/*.cpp src/scenario/*.cpp src/hardware/*.cpp)
 add_library(adaptive_locomanip_core ${CORE_SOURCES})
 target_include_directories(adaptive_locomanip_core PUBLIC include ${EIGEN3_INCLUDE_DIR} ${IPOPT_INCLUDE_DIRS})
 target_compile_definitions(adaptive_locomanip_core PUBLIC HAVE_CSTDDEF
@@ -44,6 +44,51 @@ target_compile_definitions(adaptive_locomanip_core PUBLIC HAVE_CSTDDEF
 target_include_directories(adaptive_locomanip_core PUBLIC ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(adaptive_locomanip_core PUBLIC yaml-cpp mujoco::mujoco ${urdfdom_LIBRARIES} ${IPOPT_LINK_LIBRARIES} ${IPOPT_LIBRARIES})
 target_link_directories(adaptive_locomanip_core PUBLIC ${IPOPT_LIBRARY_DIRS})
+
+# ---- unitree_legged_sdk 3.3.x link (the A1's SDK, LOWLEVEL UDP): only against a checkout named by the
+# CMake variable or environment variable UNITREE_SDK_DIR. The SDK is never downloaded or committed here.
+if(NOT UNITREE_SDK_DIR AND DEFINED ENV{UNITREE_SDK_DIR})
+  set(UNITREE_SDK_DIR "$ENV{UNITREE_SDK_DIR}")
+endif()
+if(UNITREE_SDK_DIR)
+  set(_sdk_header "${UNITREE_SDK_DIR}/include/unitree_legged_sdk/unitree_legged_sdk.h")
+  if(NOT EXISTS "${_sdk_header}")
+    message(FATAL_ERROR "unitree_bridge: UNITREE_SDK_DIR=${UNITREE_SDK_DIR} has no include/unitree_legged_sdk/unitree_legged_sdk.h")
+  endif()
+  # 3.3.x is the A1's: it has a1_const.h, and its comm.h has no battery (BmsCmd, Go1's 3.4+).
+  file(READ "${UNITREE_SDK_DIR}/include/unitree_legged_sdk/comm.h" _sdk_comm)
+  if(NOT EXISTS "${UNITREE_SDK_DIR}/include/unitree_legged_sdk/a1_const.h" OR _sdk_comm MATCHES "BmsCmd")
+    message(FATAL_ERROR "unitree_bridge: UNITREE_SDK_DIR=${UNITREE_SDK_DIR} is not unitree_legged_sdk 3.3.x (the A1's)")
+  endif()
+  if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+    set(_sdk_arch amd64)
+  elseif(CMAKE_SYSTEM_PROCESSOR MATCHES "aarch64|arm64")
+    set(_sdk_arch arm64)
+  else()
+    set(_sdk_arch arm32)
+  endif()
+  find_library(UNITREE_SDK_LIBRARY unitree_legged_sdk_${_sdk_arch} PATHS "${UNITREE_SDK_DIR}/lib" NO_DEFAULT_PATH)
+  find_library(LCM_LIBRARY lcm)  # the SDK library calls LCM (its own CMakeLists links lcm)
+  if(NOT UNITREE_SDK_LIBRARY OR NOT LCM_LIBRARY)
+    message(FATAL_ERROR "unitree_bridge: UNITREE_SDK_DIR=${UNITREE_SDK_DIR}: need lib/libunitree_legged_sdk_${_sdk_arch}.so "
+      "(found: ${UNITREE_SDK_LIBRARY}) and liblcm (found: ${LCM_LIBRARY}; Debian: liblcm-dev)")
+  endif()
+  find_package(Threads REQUIRED)
+  add_library(adaptive_locomanip_unitree_sdk src/sdk/UnitreeSdkLink.cpp)
+  target_include_directories(adaptive_locomanip_unitree_sdk SYSTEM PRIVATE "${UNITREE_SDK_DIR}/include")
+  target_link_libraries(adaptive_locomanip_unitree_sdk PUBLIC adaptive_locomanip_core
+    PRIVATE ${UNITREE_SDK_LIBRARY} ${LCM_LIBRARY} Threads::Threads)
+  target_compile_definitions(adaptive_locomanip_unitree_sdk PUBLIC ADAPTIVE_LOCOMANIP_HAVE_UNITREE_SDK)
+  if(CATKIN_ENABLE_TESTING)
+    # Loopback only (127.0.0.1): a socket plays the robot. Not named test_*.cpp: built only here.
+    catkin_add_gtest(sdk_link_loopback test/sdk/sdk_link_loopback.cpp WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+    target_include_directories(sdk_link_loopback SYSTEM PRIVATE "${UNITREE_SDK_DIR}/include")
+    target_link_libraries(sdk_link_loopback adaptive_locomanip_unitree_sdk ${UNITREE_SDK_LIBRARY} ${LCM_LIBRARY} gtest_main)
+  endif()
+  message(STATUS "unitree_bridge: SDK link enabled (UNITREE_SDK_DIR=${UNITREE_SDK_DIR})")
+else()
+  message(STATUS "unitree_bridge: SDK link disabled: set UNITREE_SDK_DIR to an unitree_legged_sdk 3.3.x checkout")
+endif()
 
 # ---- Command-line tools (ROS-free) ----
 file(GLOB TOOL_SOURCES CONFIGURE_DEPENDS src/tools/*_main.cpp)
@@ -90,6 +135,12 @@ if(CATKIN_ENABLE_TESTING)
     catkin_add_gtest(${name} ${src} WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
     target_link_libraries(${name} adaptive_locomanip_core gtest_main)
   endforeach()
+  # The layout test also fills the generated Unitree* messages (header-only, no ROS library needed).
+  if(TARGET test_unitree_layout)
+    target_include_directories(test_unitree_layout PRIVATE ${CATKIN_DEVEL_PREFIX}/${CATKIN_GLOBAL_INCLUDE_DESTINATION}
+      ${catkin_INCLUDE_DIRS})
+    add_dependencies(test_unitree_layout ${PROJECT_NAME}_generate_messages_cpp)
+  endif()
   # The tools' tests run the tools themselves (test/common/RunCommand.h).
   if(TARGET test_bench_mpc)
     add_dependencies(test_bench_mpc bench_mpc)
