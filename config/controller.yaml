@@ -92,8 +92,19 @@ adaptive:                   # paper Sec. IV: lambda = 2, K_D = 200, Gamma_m = Ga
   force_max: 150.0          # N, bound on each component of F_b handed to the MPC
 
 safety:
-  max_abs_vx: 1.5           # m/s, commands outside are refused
-  max_abs_vy: 1.0
-  max_abs_yaw_rate: 2.0     # rad/s
+  # cmd_vel limits (commands outside are refused), measured in closed loop: a step from standing, trot,
+  # adaptive controller, sim noise and latency on, the bridge's safety layer in the loop
+  # (test/closed_loop/test_command_limits.cpp, DISABLED_Sweep and DISABLED_SweepBeyond). One axis at a
+  # time the controller follows vx 1.0 (mean 1.023, knee 0.016 rad from its stop; from 1.1 on the knee
+  # goes 0.07-0.08 rad past it and the torque saturates; 1.4, inside the old 1.5, reached only 1.21 and
+  # fell in issue 11), vx -1.0 (torque-limited 343 ticks), vy 0.9, yaw 3.0. Combined,
+  # the corner (0.6, 0.4, 1.0) is the last followed (lateral rmse 0.044 m/s, knee 0.20 rad clear);
+  # (0.7, 0.4, 1.0), (0.6, 0.5, 1.0) and (0.6, 0.4, 1.5) are not (lateral rmse 0.09-0.31, knee past its
+  # stop). The limits are that corner less a margin, so that every command inside the box is followed:
+  # at (0.5, 0.3, 0.8) vx_mean 0.592 of 0.583, lateral 0.027, no torque clamp, knee 0.34 rad clear.
+  # The command's rate of change is limited by control.max_accel and control.max_yaw_accel.
+  max_abs_vx: 0.5           # m/s
+  max_abs_vy: 0.3           # m/s
+  max_abs_yaw_rate: 0.8     # rad/s
   max_tilt: 0.8             # rad; beyond it the robot is considered fallen and goes to damping mode
   damping_kd: 3.0           # N m s/rad, joint damping in the safe mode

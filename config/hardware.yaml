@@ -12,6 +12,11 @@ hardware:
   limits:
     joint_margin: 0.087       # rad; position targets are kept this far inside a1.joints' ranges. The
                               # SDK's Safety::PositionProtect default limit (5 degrees, safety.h)
+    joint_overrun: 0.2        # rad; in Walk, a measured joint this far beyond its range -> Damping: more
+                              # than the stop gives (encoder or calibration fault). Not at the range itself:
+                              # a fast trot straightens the knee onto its stop (calf -0.916 rad) and
+                              # stepping to a 1.1 m/s command the sim read it up to 0.009 rad beyond
+                              # (test_command_limits DISABLED_SweepBeyond); damping there made it fall
     power_limit: 1000.0       # W, sum over the 12 motors of |tau dq| (tau: the command's torque at the
                               # measured state). See power_trip_time; measured in the sim, see
                               # docs/HARDWARE.md "Safety"

@@ -57,10 +57,11 @@ LowCmd BridgeCore::tick(double now, const LowState& state, const LowCmd* latest_
     if (reason.empty() && walk) reason = nonFiniteField(*latest_cmd);
     if (reason.empty() && walk) {
       for (int i = 0; i < kNumJoints && reason.empty(); ++i) {
-        if (state.q[i] < settings_.limits.joint_min[i] || state.q[i] > settings_.limits.joint_max[i]) {
+        const double over = settings_.limits.joint_overrun;
+        if (state.q[i] < settings_.limits.joint_min[i] - over || state.q[i] > settings_.limits.joint_max[i] + over) {
           std::ostringstream os;
-          os << "joint " << i << " at " << state.q[i] << " rad, outside its range [" << settings_.limits.joint_min[i]
-             << ", " << settings_.limits.joint_max[i] << "]";
+          os << "joint " << i << " reads " << state.q[i] << " rad, more than joint_overrun " << over
+             << " beyond its range [" << settings_.limits.joint_min[i] << ", " << settings_.limits.joint_max[i] << "]";
           reason = os.str();
         }
       }

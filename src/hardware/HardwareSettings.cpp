@@ -64,7 +64,7 @@ HardwareSettings HardwareSettings::load(const YAML::Node& root, const RobotParam
 
   const std::string lp = p + ".limits";
   const YAML::Node lim = yaml::child(hw, p, "limits");
-  checkKeys(lim, lp, {"joint_margin", "power_limit", "power_trip_time"});
+  checkKeys(lim, lp, {"joint_margin", "joint_overrun", "power_limit", "power_trip_time"});
   double narrowest = yaml::kInf;
   for (int leg = 0; leg < kNumLegs; ++leg) {
     s.limits.joint_min.segment<3>(3 * leg) = params.joint_min;
@@ -72,6 +72,7 @@ HardwareSettings HardwareSettings::load(const YAML::Node& root, const RobotParam
   }
   for (int j = 0; j < kJointsPerLeg; ++j) narrowest = std::min(narrowest, params.joint_max[j] - params.joint_min[j]);
   s.limits.joint_margin = yaml::getDouble(lim, lp, "joint_margin", 0.0, 0.25 * narrowest);
+  s.limits.joint_overrun = yaml::getDouble(lim, lp, "joint_overrun", 0.0, 0.25 * narrowest);
   s.limits.torque_limit = params.torque_limit;
   s.limits.power_limit = yaml::getDouble(lim, lp, "power_limit", 1.0, kMaxPower);
   s.limits.power_trip_time = yaml::getDouble(lim, lp, "power_trip_time", 0.0, kMaxTimeout);

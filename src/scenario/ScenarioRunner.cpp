@@ -132,7 +132,7 @@ Metrics ScenarioRunner::run(const Scenario& scenario, const RunOptions& options)
       if (options.on_mpc_problem && controller.mpcStats().solves != solves_before) {
         options.on_mpc_problem(controller.mpc());
       }
-      sim.write(cmd);
+      sim.write(options.command_filter ? options.command_filter(t, low, cmd) : cmd);
       sim.step();
 
       MetricsSample sample;

@@ -252,13 +252,18 @@ TEST_F(BridgeSafety, NonFiniteCommandOrStateDamps) {
   }
 }
 
-TEST_F(BridgeSafety, MeasuredJointOutsideItsRangeInWalkDamps) {
+TEST_F(BridgeSafety, MeasuredJointBeyondItsRangeByTheOverrunInWalkDamps) {
   BridgeCore core(settings_);
   const LowCmd cmd = torqueCommand(0.0);
   const double t0 = walk(&core, 0.0, cmd);
+  const double over = settings_.limits.joint_overrun;
   LowState s = standing(t0 + kDt);
-  s.q[5] = settings_.limits.joint_min[5] - 0.01;  // FL calf past its stop
+  s.q[5] = settings_.limits.joint_max[5] + over - 1e-6;  // FL calf on its stop (knee straight): fine
   core.tick(t0 + kDt, s, &cmd, t0 + kDt);
+  EXPECT_EQ(core.mode(), BridgeMode::Walk);
+  s = standing(t0 + 2 * kDt);
+  s.q[5] = settings_.limits.joint_min[5] - over - 1e-6;  // beyond what the stop allows
+  core.tick(t0 + 2 * kDt, s, &cmd, t0 + 2 * kDt);
   EXPECT_EQ(core.mode(), BridgeMode::Damping);
   EXPECT_NE(core.status().last_reason.find("joint 5"), std::string::npos) << core.status().last_reason;
 }

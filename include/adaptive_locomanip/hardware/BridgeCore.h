@@ -31,7 +31,7 @@ class BridgeCore {
   // One control tick at time `now` (s, the caller's monotonic clock): the robot's latest state, the
   // controller's latest command (nullptr: none yet) and the time it was stamped on the same clock.
   // Returns the command to send to the robot. In Walk a fault (watchdog, non-finite command or state,
-  // a measured joint outside its range, power) switches to Damping and this tick already damps.
+  // a measured joint more than joint_overrun beyond its range, power) switches to Damping and this tick already damps.
   LowCmd tick(double now, const LowState& state, const LowCmd* latest_cmd, double cmd_stamp);
 
   // A user's mode request (ModeMachine::request), judged on the state and command of the last tick.

@@ -20,6 +20,7 @@ struct LimitSettings {
   Vec12 joint_min = Vec12::Zero();  // rad, a1.joints ranges per motor (SDK order)
   Vec12 joint_max = Vec12::Zero();
   double joint_margin = 0.087;      // rad
+  double joint_overrun = 0.05;      // rad
   double torque_limit = 33.5;       // N m, a1.joints.torque_limit
   double power_limit = 1000.0;      // W
   double power_trip_time = 0.005;   // s

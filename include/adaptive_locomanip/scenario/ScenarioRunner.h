@@ -25,6 +25,10 @@ struct RunOptions {
   // Called once per MPC solve with the MPC just solved (its lastInput(), lastProblem(): benchmark
   // recording); may be empty.
   std::function<void(const UnifiedMpc&)> on_mpc_problem;
+  // Called every tick between the controller and the sim with the time, the robot state the controller
+  // saw and its command; what it returns is what the sim gets (a safety layer in the loop, e.g.
+  // BridgeCore, or a recorder that returns the command unchanged). May be empty.
+  std::function<LowCmd(double t, const LowState& state, const LowCmd& cmd)> command_filter;
 };
 
 class ScenarioRunner {

@@ -30,18 +30,23 @@ class GaitSchedulerNodelet : public GraphNodelet {
         nh, topic(pnh, "joint_state"), [this](const sensor_msgs::JointStateConstPtr& m) { sync_.add<1>(m); });
   }
 
+  // A NaN, infinite or out-of-limits cmd_vel is refused: the previous command stays, a warning at most once
+  // per kRefusedWarningPeriod, and no echo (cmd_vel_ack carries only the commands the gait node took).
   void onCommand(const geometry_msgs::Twist& twist) {
     const VelocityCommand cmd = fromTwist(twist);
     try {
       GaitStage::validateCommand(config_.settings.safety, cmd);
-      command_ = cmd;
-      have_command_ = true;
-      if (started_) stage_->setCommand(cmd);
     } catch (const ConfigError& e) {
-      NODELET_ERROR("cmd_vel refused, keeping the previous command: %s", e.what());
+      NODELET_WARN_THROTTLE(kRefusedWarningPeriod, "cmd_vel refused, keeping the previous command: %s", e.what());
+      return;
     }
+    command_ = cmd;
+    have_command_ = true;
+    if (started_) stage_->setCommand(cmd);
     ack_pub_.publish(twist);
   }
+
+  static constexpr double kRefusedWarningPeriod = 1.0;  // s
 
   void onTick(const sensor_msgs::ImuConstPtr& imu, const sensor_msgs::JointStateConstPtr& joints, bool repeat) {
     if (!repeat) {

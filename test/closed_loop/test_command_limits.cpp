@@ -1,0 +1,177 @@
+// The cmd_vel limits of config/controller.yaml `safety:` are ones the controller can follow: a step to
+// each limit, trotting with the sim's noise and latency on, is tracked without a fall, with the
+// bridge's safety layer (BridgeCore, config/hardware.yaml) in the loop in Walk and never tripping.
+// DISABLED_Sweep is the measurement the limits came from (run it with --gtest_also_run_disabled_tests).
+#include <algorithm>
+#include <cmath>
+
+#include "ClosedLoop.h"
+#include "adaptive_locomanip/common/YamlLoad.h"
+#include "adaptive_locomanip/hardware/BridgeCore.h"
+
+using namespace adaptive_locomanip;
+
+namespace {
+
+constexpr double kStepTime = 1.0;  // s, the command steps here from standing
+constexpr double kHoldTime = 4.0;  // s at the command after the acceleration ramp (window)
+
+struct LoopStats {
+  double max_power = 0.0;          // W, sum |tau dq| of the command at the measured state
+  double min_joint_margin = 1e9;   // rad, closest any measured joint came to its range's end
+  double max_torque = 0.0;         // N m, predicted, after the bridge's limits
+  long torque_clamps = 0;
+  std::string bridge_fault;        // the BridgeCore's reason if it left Walk
+};
+
+ControllerSettings controllerSettings() {
+  return ControllerSettings::load(yaml::loadFile(test::sourcePath("config/controller.yaml")), "trot");
+}
+
+// Trot from standing, step to `cmd` at kStepTime, hold it for kHoldTime after the ramp.
+Scenario stepScenario(const VelocityCommand& cmd, const ControllerSettings& cs) {
+  Scenario s = test::loadScenario("trot");
+  const double ramp = std::max(std::max(std::abs(cmd.vx), std::abs(cmd.vy)) / cs.trajectory.max_accel,
+                               std::abs(cmd.yaw_rate) / cs.trajectory.max_yaw_accel);
+  s.command = {{0.0, {}}, {kStepTime, cmd}};
+  s.window_start = kStepTime + ramp + 0.5;
+  s.window_end = s.window_start + kHoldTime;
+  s.duration = s.window_end;
+  char name[96];
+  std::snprintf(name, sizeof(name), "step_vx%.2f_vy%.2f_yaw%.2f", cmd.vx, cmd.vy, cmd.yaw_rate);
+  s.name = name;
+  return s;
+}
+
+// Runs the scenario with the BridgeCore between controller and sim: stand-up requested at t = 0 from
+// the sim's standing start (its duration shortened to one tick: the sim starts in the stand pose),
+// Walk on the next tick; from then on every controller command goes through it.
+Metrics runThroughBridge(const Scenario& s, const std::string& controller, LoopStats* stats) {
+  const RobotParams params = RobotParams::load(test::sourcePath("config/a1.yaml"));
+  HardwareSettings hw = HardwareSettings::loadFile(test::sourcePath("config/hardware.yaml"), params);
+  hw.stand_up.duration = 0.001;
+  BridgeCore bridge(hw);
+  bool walking = false;
+  RunOptions options;
+  options.controller = controller;
+  options.quiet = true;
+  options.command_filter = [&](double t, const LowState& state, const LowCmd& cmd) {
+    if (!walking && bridge.mode() == BridgeMode::Passive) {
+      bridge.tick(t, state, &cmd, t);
+      bridge.request(BridgeMode::StandUp, t);
+      return cmd;  // the controller's own first tick
+    }
+    if (!walking && bridge.mode() == BridgeMode::StandUp) {
+      bridge.tick(t, state, &cmd, t);
+      walking = bridge.request(BridgeMode::Walk, t).accepted;
+      return cmd;
+    }
+    const LowCmd out = bridge.tick(t, state, &cmd, t);
+    if (bridge.mode() != BridgeMode::Walk && stats->bridge_fault.empty()) {
+      stats->bridge_fault = bridge.status().last_reason;
+    }
+    stats->max_power = std::max(stats->max_power, bridge.status().limits.power);
+    stats->torque_clamps = bridge.status().torque_clamps;
+    for (int i = 0; i < kNumJoints; ++i) {
+      stats->max_torque = std::max(stats->max_torque, std::abs(predictedTorque(out.motor[i], state.q[i], state.dq[i])));
+      stats->min_joint_margin = std::min({stats->min_joint_margin, state.q[i] - hw.limits.joint_min[i],
+                                          hw.limits.joint_max[i] - state.q[i]});
+    }
+    return out;
+  };
+  const Metrics m = ScenarioRunner::run(s, options);
+  std::printf("[limits] %s/%s: fell=%d vx_des=%.3f vx_mean=%.3f vx_rmse=%.3f lateral=%.3f yaw_rmse=%.3f "
+              "max_power=%.0f W max_torque=%.1f clamps=%ld joint_margin=%.3f bridge=%s\n",
+              s.name.c_str(), controller.c_str(), m.fell, m.vx_des, m.vx_mean, m.vx_rmse, m.lateral_vel_rmse,
+              m.yaw_rate_rmse, stats->max_power, stats->max_torque, stats->torque_clamps, stats->min_joint_margin,
+              stats->bridge_fault.empty() ? "walk" : stats->bridge_fault.c_str());
+  return m;
+}
+
+}  // namespace
+
+// The same without the bridge (the controller alone against the sim).
+Metrics runAlone(const Scenario& s, const std::string& controller) {
+  RunOptions options;
+  options.controller = controller;
+  options.quiet = true;
+  const Metrics m = ScenarioRunner::run(s, options);
+  std::printf("[alone]  %s/%s: fell=%d vx_des=%.3f vx_mean=%.3f vx_rmse=%.3f lateral=%.3f yaw_rmse=%.3f\n",
+              s.name.c_str(), controller.c_str(), m.fell, m.vx_des, m.vx_mean, m.vx_rmse, m.lateral_vel_rmse,
+              m.yaw_rate_rmse);
+  return m;
+}
+
+// Lets the sweep go past the shipped limits.
+Scenario unlimited(Scenario s) {
+  s.controller["safety"]["max_abs_vx"] = 5.0;
+  s.controller["safety"]["max_abs_vy"] = 5.0;
+  s.controller["safety"]["max_abs_yaw_rate"] = 5.0;
+  return s;
+}
+
+TEST(CommandLimits, DISABLED_SweepBeyond) {
+  const ControllerSettings cs = controllerSettings();
+  std::vector<VelocityCommand> cmds = {{1.1, 0.0, 0.0}, {1.2, 0.0, 0.0}, {1.4, 0.0, 0.0}, {0.0, 1.1, 0.0},
+                                       {0.0, 0.0, 3.0}, {0.8, 0.4, 1.0}, {0.7, 0.4, 1.0}, {0.6, 0.5, 1.0},
+                                       {0.6, 0.4, 1.5}, {0.6, 0.4, 1.0}};
+  for (const VelocityCommand& c : cmds) {
+    const Scenario s = unlimited(stepScenario(c, cs));
+    LoopStats stats;
+    runThroughBridge(s, "adaptive", &stats);
+  }
+}
+
+TEST(CommandLimits, DISABLED_Sweep) {
+  const ControllerSettings cs = controllerSettings();
+  std::vector<VelocityCommand> cmds;
+  for (double v : {0.6, 0.8, 1.0, 1.2, 1.4}) cmds.push_back({v, 0.0, 0.0});
+  for (double v : {-0.4, -0.6, -0.8, -1.0}) cmds.push_back({v, 0.0, 0.0});
+  for (double v : {0.3, 0.5, 0.7, 0.9}) cmds.push_back({0.0, v, 0.0});
+  for (double w : {1.0, 1.5, 2.0}) cmds.push_back({0.0, 0.0, w});
+  for (const VelocityCommand& c : cmds) {
+    LoopStats stats;
+    runThroughBridge(unlimited(stepScenario(c, cs)), "adaptive", &stats);
+  }
+}
+
+// The shipped limits, all three axes at once: the box's corners (the hardest commands it admits) are
+// followed without a fall and without the bridge stepping in. Measured (adaptive, noise on, seed 1):
+//   ( 0.5,  0.3,  0.8): speed 0.592 of 0.583, lateral 0.027, yaw 0.025, 0 clamps, 274 W, knee 0.34 clear
+//   (-0.5, -0.3, -0.8): speed 0.591,          lateral 0.009, yaw 0.054, 0 clamps, 247 W, knee 0.35
+//   ( 0.5, -0.3,  0.8): speed 0.606,          lateral 0.006, yaw 0.027, 2 clamps, 382 W, knee 0.41
+TEST(CommandLimits, CornersOfTheLimitsAreFollowedWithoutAFallThroughTheBridge) {
+  const ControllerSettings cs = controllerSettings();
+  const SafetySettings& lim = cs.safety;
+  const RobotParams params = RobotParams::load(test::sourcePath("config/a1.yaml"));
+  const HardwareSettings hw = HardwareSettings::loadFile(test::sourcePath("config/hardware.yaml"), params);
+  for (const VelocityCommand& c : {VelocityCommand{lim.max_abs_vx, lim.max_abs_vy, lim.max_abs_yaw_rate},
+                                   VelocityCommand{-lim.max_abs_vx, -lim.max_abs_vy, -lim.max_abs_yaw_rate},
+                                   VelocityCommand{lim.max_abs_vx, -lim.max_abs_vy, lim.max_abs_yaw_rate}}) {
+    LoopStats stats;
+    const Metrics m = runThroughBridge(stepScenario(c, cs), "adaptive", &stats);
+    EXPECT_TRUE(m.completed) << m.error;
+    EXPECT_FALSE(m.fell);
+    EXPECT_NEAR(m.vx_mean, m.vx_des, 0.05 * m.vx_des);  // along the commanded direction
+    EXPECT_LE(m.lateral_vel_rmse, 0.1);                 // 0.7 corner: 0.31 (not followed)
+    EXPECT_LE(m.yaw_rate_rmse, 0.1);
+    EXPECT_EQ(stats.bridge_fault, "");
+    EXPECT_LT(stats.max_power, hw.limits.power_limit);
+    EXPECT_GT(stats.min_joint_margin, 0.15);            // the knee clear of its stop
+  }
+}
+
+TEST(CommandLimits, TheCommandThatUsedToFallIsRefused) {
+  // Issue 11: vx = 1.4 m/s was inside the old limit (1.5) and fell.
+  const ControllerSettings cs = controllerSettings();
+  const RobotParams params = RobotParams::load(test::sourcePath("config/a1.yaml"));
+  LocomotionController c(params, cs);
+  try {
+    c.setCommand({1.4, 0.0, 0.0});
+    ADD_FAILURE() << "vx 1.4 accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.field(), "command.vx");
+  }
+  // Accepted up to the limits (their sign both ways).
+  c.setCommand({-cs.safety.max_abs_vx, cs.safety.max_abs_vy, -cs.safety.max_abs_yaw_rate});
+}
