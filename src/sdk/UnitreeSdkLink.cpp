@@ -16,9 +16,13 @@ struct UnitreeSdkLink::Impl {
       : udp(static_cast<uint16_t>(s.local_port), s.robot_ip.c_str(), static_cast<uint16_t>(s.robot_port),
             sizeof(sdk::LowCmd), sizeof(sdk::LowState)),
         feet(f) {
+    // The address-taking constructor knows no level: SwitchLevel(LOWLEVEL) gives it the SDK's own
+    // low-level datagram sizes, as UDP(LOWLEVEL) has them (the library's wire format is not comm.h's
+    // structs: with their sizeof, GetRecv overflows; test/sdk/sdk_link_loopback.cpp). It sleeps 1 s.
+    udp.SwitchLevel(sdk::LOWLEVEL);
     udp.InitCmdData(cmd);
-    // This constructor leaves the UDP object at HIGHLEVEL, and InitCmdData copies that level into the
-    // command: set the low level explicitly (unitree::toLayout does it on every write as well).
+    // InitCmdData copies the UDP object's level, which this constructor leaves at HIGHLEVEL: set the low
+    // level explicitly (unitree::toLayout does it on every write as well).
     cmd.levelFlag = sdk::LOWLEVEL;
   }
 
