@@ -18,8 +18,10 @@ hardware:
                               # stepping to a 1.1 m/s command the sim read it up to 0.009 rad beyond
                               # (test_command_limits DISABLED_SweepBeyond); damping there made it fall
     power_limit: 1000.0       # W, sum over the 12 motors of |tau dq| (tau: the command's torque at the
-                              # measured state). See power_trip_time; measured in the sim, see
-                              # docs/HARDWARE.md "Safety"
+                              # measured state). Peaks measured in the sim through the bridge
+                              # (test_command_limits): 397 W pushing 5 kg, 382 W at the cmd_vel limits'
+                              # corners, 840 W at commands beyond them (not followed). Above all of those
+                              # with a margin: a trip means something is wrong, not a fast walk
     power_trip_time: 0.005    # s the power may stay above power_limit before Damping
 
   passive:                    # unitree_guide State_Passive on the real robot: Kp 0, Kd 3, tau 0

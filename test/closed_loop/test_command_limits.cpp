@@ -161,6 +161,25 @@ TEST(CommandLimits, CornersOfTheLimitsAreFollowedWithoutAFallThroughTheBridge) {
   }
 }
 
+// The paper's push through the bridge: the safety layer lets the whole run through (no fault, power
+// and knee well inside their limits) and the push is as good as without it (test_pushing's bounds).
+// Measured: vx_rmse 0.006, max power 397 W, knee 0.44 rad clear; 412 motor-ticks torque-clamped (the
+// stance legs ask for more than 33.5 N m while pushing; without the bridge the sim's motors saturate).
+TEST(CommandLimits, PushFiveKilogramsThroughTheBridge) {
+  const RobotParams params = RobotParams::load(test::sourcePath("config/a1.yaml"));
+  const HardwareSettings hw = HardwareSettings::loadFile(test::sourcePath("config/hardware.yaml"), params);
+  LoopStats stats;
+  const Metrics m = runThroughBridge(test::loadScenario("push_5kg"), "adaptive", &stats);
+  EXPECT_TRUE(m.completed) << m.error;
+  EXPECT_FALSE(m.fell);
+  EXPECT_LE(m.vx_rmse, 0.05);
+  EXPECT_LE(m.pos_err_rmse, 0.10);
+  EXPECT_GT(m.object_displacement_m, 0.8 * 0.3 * (m.sim_time_s - 2.0));
+  EXPECT_EQ(stats.bridge_fault, "");
+  EXPECT_LT(stats.max_power, 0.5 * hw.limits.power_limit);
+  EXPECT_GT(stats.min_joint_margin, 0.15);
+}
+
 TEST(CommandLimits, TheCommandThatUsedToFallIsRefused) {
   // Issue 11: vx = 1.4 m/s was inside the old limit (1.5) and fell.
   const ControllerSettings cs = controllerSettings();
