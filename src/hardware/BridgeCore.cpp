@@ -99,12 +99,13 @@ Transition BridgeCore::request(BridgeMode target, double now) {
   return t;
 }
 
-void BridgeCore::estop(double now) {
+LowCmd BridgeCore::estop(double now) {
   machine_.estop();
   power_.reset();
   note(now, "e-stop");
   status_.mode = machine_.mode();
   status_.estop_latched = true;
+  return damping(settings_.damping_kd);
 }
 
 }  // namespace adaptive_locomanip

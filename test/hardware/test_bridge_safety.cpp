@@ -272,7 +272,7 @@ TEST_F(BridgeSafety, EstopDampsAtOnceAndLatchesUntilPassive) {
   BridgeCore core(settings_);
   const LowCmd cmd = torqueCommand(3.0);
   const double t0 = walk(&core, 0.0, cmd);
-  core.estop(t0 + 0.0005);
+  expectDamping(core.estop(t0 + 0.0005), settings_.damping_kd);  // to send at once
   EXPECT_EQ(core.mode(), BridgeMode::Damping);
   EXPECT_TRUE(core.status().estop_latched);
   EXPECT_EQ(core.status().last_reason, "e-stop");

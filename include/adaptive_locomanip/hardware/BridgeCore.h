@@ -36,8 +36,9 @@ class BridgeCore {
 
   // A user's mode request (ModeMachine::request), judged on the state and command of the last tick.
   Transition request(BridgeMode target, double now);
-  // The e-stop: Damping at once (the next tick's command), latched until request(Passive).
-  void estop(double now);
+  // The e-stop: Damping at once, latched until request(Passive). Returns the damping command, for the
+  // caller to send now rather than at its next tick.
+  LowCmd estop(double now);
 
   const BridgeStatus& status() const { return status_; }
   BridgeMode mode() const { return machine_.mode(); }
