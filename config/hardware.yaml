@@ -14,9 +14,10 @@ hardware:
                               # SDK's Safety::PositionProtect default limit (5 degrees, safety.h)
     joint_overrun: 0.2        # rad; in Walk, a measured joint this far beyond its range -> Damping: more
                               # than the stop gives (encoder or calibration fault). Not at the range itself:
-                              # a fast trot straightens the knee onto its stop (calf -0.916 rad) and
-                              # stepping to a 1.1 m/s command the sim read it up to 0.009 rad beyond
-                              # (test_command_limits DISABLED_SweepBeyond); damping there made it fall
+                              # a fast trot straightens the knee onto its stop (calf -0.916 rad); with
+                              # commands beyond the cmd_vel limits the sim's soft stop let it read up to
+                              # 0.106 rad past (test_command_limits DISABLED_SweepBeyond), and damping at
+                              # the range itself made a 1.1 m/s trot fall that survives without it
     power_limit: 1000.0       # W, sum over the 12 motors of |tau dq| (tau: the command's torque at the
                               # measured state). Peaks measured in the sim through the bridge
                               # (test_command_limits): 397 W pushing 5 kg, 382 W at the cmd_vel limits'
