@@ -4,6 +4,22 @@
 
 namespace adaptive_locomanip {
 
+namespace {
+// The first measured joint more than joint_overrun beyond its range, or "".
+std::string jointOverrun(const LimitSettings& limits, const LowState& state) {
+  for (int i = 0; i < kNumJoints; ++i) {
+    const double over = limits.joint_overrun;
+    if (state.q[i] < limits.joint_min[i] - over || state.q[i] > limits.joint_max[i] + over) {
+      std::ostringstream os;
+      os << "joint " << i << " reads " << state.q[i] << " rad, more than joint_overrun " << over
+         << " beyond its range [" << limits.joint_min[i] << ", " << limits.joint_max[i] << "]";
+      return os.str();
+    }
+  }
+  return "";
+}
+}  // namespace
+
 BridgeCore::BridgeCore(const HardwareSettings& settings)
     : settings_(settings),
       machine_(settings.stand_up),
@@ -55,17 +71,7 @@ LowCmd BridgeCore::tick(double now, const LowState& state, const LowCmd* latest_
     std::string reason = nonFiniteField(state);
     if (reason.empty()) reason = watchdogs_.check(now, state, latest_cmd, cmd_stamp, walk);
     if (reason.empty() && walk) reason = nonFiniteField(*latest_cmd);
-    if (reason.empty() && walk) {
-      for (int i = 0; i < kNumJoints && reason.empty(); ++i) {
-        const double over = settings_.limits.joint_overrun;
-        if (state.q[i] < settings_.limits.joint_min[i] - over || state.q[i] > settings_.limits.joint_max[i] + over) {
-          std::ostringstream os;
-          os << "joint " << i << " reads " << state.q[i] << " rad, more than joint_overrun " << over
-             << " beyond its range [" << settings_.limits.joint_min[i] << ", " << settings_.limits.joint_max[i] << "]";
-          reason = os.str();
-        }
-      }
-    }
+    if (reason.empty() && walk) reason = jointOverrun(settings_.limits, state);
     if (reason.empty()) {
       LimitReport report;
       const LowCmd out = limiter_.apply(walk ? *latest_cmd : standUp(now), state, &report);
