@@ -1,7 +1,10 @@
 #pragma once
 // The safety layer between the controller and the robot, ROS-free: the mode machine, the watchdogs and
 // the command limits composed into one call per control tick. Not thread-safe: tick(), request() and
-// estop() must come from one thread (or be serialised by the caller).
+// estop() must come from one thread (or be serialised by the caller). In the bridge's 1 kHz loop:
+//   const LowState s = link.read();
+//   link.write(core.tick(now, s, have_cmd ? &cmd : nullptr, cmd_stamp));
+// and on the mode service / e-stop topic: core.request(mode, now); link.write(core.estop(now)).
 #include <string>
 
 #include "adaptive_locomanip/common/Types.h"
