@@ -7,7 +7,9 @@ control:
                             # while standing, in a growing roll oscillation; at 0.01 s it stands and trots
   body_height: 0.3          # m, desired trunk height (paper Sec. II)
   startup_time: 0.5         # s standing in place (four-leg stance) before the gait starts
-  max_position_error: 0.05  # m; the MPC reference starts at most this far from the robot (Cheetah-Software)
+  max_position_error: 0.1   # m; the MPC's reference anchor is re-set to at most this far from the robot and
+                            # moves on with the desired velocity from there (Cheetah-Software,
+                            # user/MIT_Controller/Controllers/convexMPC/ConvexMPCLocomotion.cpp: max_pos_error = .1)
   max_accel: 1.0            # m/s^2, the desired velocity approaches the command at most this fast
   max_yaw_accel: 2.0        # rad/s^2
 

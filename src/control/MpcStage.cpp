@@ -34,6 +34,7 @@ MpcStage::MpcStage(const RobotParams& params, const ControllerSettings& settings
 }
 
 void MpcStage::reset() {
+  anchor_offset_.setZero();
   last_mpc_time_ = last_good_mpc_time_ = kLongAgo;
   for (int leg = 0; leg < kNumLegs; ++leg) {
     out_.contact[leg] = true;
@@ -64,15 +65,19 @@ void MpcStage::solve(const BodyState& body, const TerrainEstimator& terrain, con
   const double yaw = desired.yaw + wrapAngle(body.rpy.z() - desired.yaw);
   x0 << body.pos, body.rpy.x(), body.rpy.y(), yaw, body.vel, body.omega_world, params_.gravity;
   const double pitch_ground = terrain.bodyPitch(desired.yaw);
-  // As in Cheetah-Software's convex MPC, the MPC's reference starts at most max_position_error from
-  // the robot (per horizontal axis): the locomotion MPC tracks velocity and recovers position gently.
-  // The adaptive layer (F_b) tracks the unclamped desired trajectory.
-  const Vec3 p_des = desired.position;
-  Vec3 shift = Vec3::Zero();
+  // The MPC's own desired position, as Cheetah-Software's ConvexMPCLocomotion keeps it
+  // (world_position_desired): an anchor that moves with the desired velocity and is re-set to at most
+  // max_position_error from the robot (per horizontal axis) whenever it falls further behind or ahead,
+  // so the locomotion MPC tracks velocity and recovers position gently instead of winding up a position
+  // error. The anchor is kept as an offset from the integrated command, which the adaptive layer (F_b)
+  // tracks unclamped.
   for (int i = 0; i < 2; ++i) {
-    const double err = p_des[i] - body.pos[i];
-    shift[i] = std::clamp(err, -settings_.max_position_error, settings_.max_position_error) - err;
+    const double anchor = desired.position[i] + anchor_offset_[i];
+    const double clamped =
+        body.pos[i] + std::clamp(anchor - body.pos[i], -settings_.max_position_error, settings_.max_position_error);
+    anchor_offset_[i] = clamped - desired.position[i];
   }
+  const Vec3 shift(anchor_offset_[0], anchor_offset_[1], 0.0);
   for (int k = 0; k < ms.horizon; ++k) {
     SrbState xd = desired_.reference(k + 1, ms.dt, 0.0, pitch_ground, params_.gravity);
     xd.head<3>() += shift;

@@ -35,7 +35,7 @@ struct ControllerSettings {
   double dt = 0.001;
   double mpc_period = 0.03;
   double startup_time = 0.5;
-  double max_position_error = 0.05;  // m, clamp of the MPC reference's start around the robot
+  double max_position_error = 0.1;  // m, the MPC reference anchor's largest distance from the robot
   TrajectorySettings trajectory;
   GaitSettings gait;
   SwingSettings swing;

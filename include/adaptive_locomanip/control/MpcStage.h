@@ -1,6 +1,7 @@
 #pragma once
 // Stage 4 of the control tick: the unified 16-state MPC (13-state baseline when adaptation is off),
-// solved every control.mpc_period and at every contact change, its forces held in between. A failed
+// solved every control.mpc_period and at every contact change, its forces held in between. Its reference
+// starts from an anchor kept within control.max_position_error of the robot (Cheetah-Software). A failed
 // solve keeps the last good stance forces for a bounded time, then shares the weight over the stance legs.
 #include <memory>
 
@@ -42,6 +43,7 @@ class MpcStage {
   ControllerSettings settings_;
   std::unique_ptr<UnifiedMpc> mpc_;
   DesiredTrajectory desired_;  // restored from the gait stage's sample for the horizon reference
+  Eigen::Vector2d anchor_offset_ = Eigen::Vector2d::Zero();  // MPC reference anchor minus the desired position, m
   double last_mpc_time_ = 0.0;
   double last_good_mpc_time_ = 0.0;
   MpcInput input_;
