@@ -55,6 +55,13 @@ std::string Metrics::toJson() const {
   os << "  \"theta_hat_final\": [";
   for (std::size_t i = 0; i < theta_hat_final.size(); ++i) os << (i ? ", " : "") << num(theta_hat_final[i]);
   os << "],\n";
+  os << "  \"events\": [";
+  for (std::size_t i = 0; i < events.size(); ++i) {
+    const EventMetric& e = events[i];
+    os << (i ? ",\n    " : "\n    ") << "{\"t\": " << num(e.t) << ", \"kind\": \"" << e.kind << "\", \"vx_min\": " << num(e.vx_min)
+       << ", \"vx_max\": " << num(e.vx_max) << ", \"recovery_time_s\": " << num(e.recovery_time_s) << "}";
+  }
+  os << (events.empty() ? "],\n" : "\n  ],\n");
   os << "  \"mpc_solves\": " << mpc_solves << ",\n";
   os << "  \"mpc_solve_ms_p50\": " << num(mpc_solve_ms_p50) << ",\n";
   os << "  \"mpc_solve_ms_p99\": " << num(mpc_solve_ms_p99) << ",\n";
@@ -67,11 +74,14 @@ std::string Metrics::toJson() const {
   return os.str();
 }
 
-MetricsRecorder::MetricsRecorder(const TerrainSpec& terrain, double window_start, double window_end, double dt)
+MetricsRecorder::MetricsRecorder(const TerrainSpec& terrain, double window_start, double window_end, double dt,
+                                 const ObjectSpec& object)
     : terrain_(terrain),
       window_start_(window_start),
       window_end_(window_end),
       dt_(dt),
+      events_(terrain, object.enabled ? object.events : std::vector<ObjectEvent>{},
+              object.enabled && !object.friction_given),
       window_len_(static_cast<std::size_t>(std::lround(kMovingMeanWindow / dt))) {}
 
 Vec3 MetricsRecorder::forwardDirection(double yaw, const VelocityCommand& cmd, double x, double y,
@@ -122,6 +132,8 @@ void MetricsRecorder::record(const MetricsSample& s) {
   const double yaw_rate = (s.truth.quat.toRotationMatrix() * s.truth.omega_body).z();
   const double yaw_rate_mean = yaw_rate_.add(yaw_rate, window_len_);
 
+  events_.record(s.t, fwd_mean_, v_cmd, s.truth.pos, s.truth.has_object, s.truth.object_pos);
+
   if (!fell_ && isFallen(s.truth)) {
     fell_ = true;
     fell_time_ = s.t;
@@ -156,6 +168,7 @@ void MetricsRecorder::finish(Metrics* m) const {
   m->fell = fell_;
   m->fell_time = fell_time_;
   m->object_displacement_m = object_path_;
+  m->events = events_.finish();
   if (n_ > 0) {
     m->vx_rmse = std::sqrt(sum_v_err2_ / n_);
     m->vx_mean = sum_v_ / n_;

@@ -7,7 +7,7 @@ namespace adaptive_locomanip {
 void writeRunLogHeader(std::ostream& os) {
   os << "t,x,y,z,roll,pitch,yaw,vx,vy,vz,v_fwd_mean,est_x,est_y,est_z,est_roll,est_pitch,est_yaw,est_vx,est_vy,est_vz,"
         "des_x,des_y,des_yaw,des_vx,des_vy,cmd_vx,cmd_vy,cmd_yaw_rate,m_hat,theta_x,theta_y,theta_z,"
-        "F_b_x,F_b_y,F_b_z,s_x,s_y,s_z,grf_x,grf_y,grf_z,obj_x,obj_y,obj_z,contact_FR,contact_FL,contact_RR,"
+        "F_b_x,F_b_y,F_b_z,s_x,s_y,s_z,grf_x,grf_y,grf_z,obj_x,obj_y,obj_z,obj_contact,contact_FR,contact_FL,contact_RR,"
         "contact_RL,foot_force_FR,foot_force_FL,foot_force_RR,foot_force_RL,mode\n";
 }
 
@@ -30,7 +30,7 @@ void writeRunLogRow(std::ostream& os, const RunLogRow& r) {
      << a.m_hat << ',' << a.theta_hat.x() << ',' << a.theta_hat.y() << ',' << a.theta_hat.z() << ',' << F_b.x()
      << ',' << F_b.y() << ',' << F_b.z() << ',' << a.s.x() << ',' << a.s.y() << ',' << a.s.z() << ',' << grf.x()
      << ',' << grf.y() << ',' << grf.z() << ',' << g.object_pos.x() << ',' << g.object_pos.y() << ','
-     << g.object_pos.z();
+     << g.object_pos.z() << ',' << (g.object_contact ? 1 : 0);
   for (int leg = 0; leg < kNumLegs; ++leg) os << ',' << (r.contact[leg] ? 1 : 0);
   for (int leg = 0; leg < kNumLegs; ++leg) os << ',' << r.foot_force[leg];
   os << ',' << (r.fallen ? "safe_damping" : "walking") << '\n';

@@ -105,7 +105,7 @@ Metrics ScenarioRunner::run(const Scenario& scenario, const RunOptions& options)
   m.controller = options.controller;
   m.has_object = scenario.object.enabled;
   m.robot_mass_sim_kg = sim.totalRobotMass();
-  MetricsRecorder recorder(scenario.terrain, scenario.window_start, scenario.window_end, settings.dt);
+  MetricsRecorder recorder(scenario.terrain, scenario.window_start, scenario.window_end, settings.dt, scenario.object);
 
   if (options.state_source != "estimator" && options.state_source != "ground_truth") {
     throw ConfigError("--state-source", "must be estimator or ground_truth");

@@ -40,6 +40,12 @@ constexpr int kObjectPriority = 2;  // object friction wins against ground, patc
 // patch changes the object's sliding friction where it lies. Against the robot's geoms (priority 0 too)
 // MuJoCo mixes by taking the larger friction.
 constexpr int kGroundFrictionObjectPriority = 0;
+// The object's contacts are detected this far out (margin) but enter the solver only when touching
+// (gap = margin): no change to the physics. The head "touches" the object within it, so the sub-mm
+// chatter of a stiff box against the trotting robot's head (0.4206-0.4214 m trunk-to-box centre in
+// heavy_10kg, the contact lost for single 1-10 ms ticks: 88 % "touching" without it) is not counted as
+// losing the box.
+constexpr double kObjectTouchDistance = 0.002;  // m
 constexpr int kMinNconmax = 200;
 constexpr int kMinNjmax = 1000;
 // The IMU: a site of this name on the trunk (added at the trunk origin if the robot file has none) and
@@ -274,7 +280,8 @@ struct MujocoSim::Impl {
         << vec3(inertia.x(), inertia.y(), inertia.z()) << "\"/>\n";
       s << "      <geom name=\"object\" type=\"box\" size=\"" << vec3(0.5 * sz.x(), 0.5 * sz.y(), 0.5 * sz.z())
         << "\" friction=\"" << fr(object.friction) << "\" priority=\""
-        << (object.friction_given ? kObjectPriority : kGroundFrictionObjectPriority)
+        << (object.friction_given ? kObjectPriority : kGroundFrictionObjectPriority) << "\" margin=\""
+        << num(kObjectTouchDistance) << "\" gap=\"" << num(kObjectTouchDistance)
         << "\" condim=\"3\" rgba=\"0.2 0.4 0.8 1\"/>\n";
       s << "    </body>\n";
     }
@@ -417,8 +424,8 @@ struct MujocoSim::Impl {
     return -1;
   }
 
-  // True when a contact of the current state joins the object and a geom welded to the trunk (the trunk
-  // box, the head: every body rigidly attached to it, not the legs).
+  // True when a contact of the current state (within kObjectTouchDistance) joins the object and a geom
+  // welded to the trunk (the trunk box, the head: every body rigidly attached to it, not the legs).
   bool trunkTouchesObject() const {
     const int trunk_weld = m->body_weldid[trunk_body];
     for (int c = 0; c < d->ncon; ++c) {
@@ -685,7 +692,8 @@ std::vector<double> MujocoSim::objectGroundFrictions() const {
   for (int c = 0; c < s.d->ncon; ++c) {
     const mjContact& con = s.d->contact[c];
     const int other = con.geom1 == s.object_geom ? con.geom2 : con.geom2 == s.object_geom ? con.geom1 : -1;
-    if (other >= 0 && s.m->geom_bodyid[other] == 0) out.push_back(con.friction[0]);
+    // Only contacts in the solver (not those merely within the object's detection margin).
+    if (other >= 0 && s.m->geom_bodyid[other] == 0 && con.exclude == 0) out.push_back(con.friction[0]);
   }
   return out;
 }

@@ -1,5 +1,8 @@
-// MetricsRecorder against hand-computed cases: the share of the window the head touches the object.
+// MetricsRecorder and EventMetrics against hand-computed cases: the share of the window the head touches
+// the object, the velocity dip and recovery time after an event.
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "adaptive_locomanip/scenario/MetricsRecorder.h"
 
@@ -40,4 +43,62 @@ TEST(MetricsRecorder, ObjectContactFractionIsTheShareOfTheWindowInContact) {
   EXPECT_NE(m.toJson().find("\"object_contact_fraction\": "), std::string::npos);
   Metrics no_object;
   EXPECT_EQ(no_object.toJson().find("object_contact_fraction"), std::string::npos) << "only with an object";
+}
+
+namespace {
+// A dip of the moving-mean velocity: v_cmd until t0, down linearly to v_low at t0 + 0.5, back up to v_cmd
+// at t0 + 1, then v_cmd.
+double dip(double t, double t0, double v_cmd, double v_low) {
+  if (t <= t0 || t >= t0 + 1.0) return v_cmd;
+  const double u = t < t0 + 0.5 ? (t - t0) / 0.5 : (t0 + 1.0 - t) / 0.5;
+  return v_cmd + u * (v_low - v_cmd);
+}
+}  // namespace
+
+TEST(EventMetrics, DipAndRecoveryOfAnObjectEvent) {
+  ObjectEvent add{2.0, ObjectEvent::Type::AddMass, 1.0};
+  EventMetrics em(TerrainSpec{}, {add}, false);
+  for (long k = 1; k <= 6000; ++k) {
+    const double t = k * kDt;
+    em.record(t, dip(t, 2.0, 0.3, 0.2), 0.3, Vec3(0.3 * t, 0, 0.3), true, Vec3(0.3 * t + 0.5, 0, 0.2));
+  }
+  const auto ev = em.finish();
+  ASSERT_EQ(ev.size(), 1u);
+  EXPECT_EQ(ev[0].kind, "add_mass");
+  EXPECT_DOUBLE_EQ(ev[0].t, 2.0);
+  EXPECT_NEAR(ev[0].vx_min, 0.2, 1e-3);
+  EXPECT_NEAR(ev[0].vx_max, 0.3, 1e-12);
+  // Outside the 0.03 m/s band while v < 0.27: from 2.15 s to 2.85 s; recovered at 2.85 s (held until 3.85 s).
+  EXPECT_NEAR(ev[0].recovery_time_s, 0.85, 2 * kDt);
+}
+
+TEST(EventMetrics, TerrainChangesUnderRobotAndObjectAreEventsAndNoRecoveryIsNaN) {
+  TerrainSpec t;
+  t.friction = 0.3;
+  t.patches.push_back(FrictionPatch{2.0, 10.0, -1.0, 1.0, 0.8});
+  // The object slides with the ground's friction: crossing x = 2 is an event for it, 0.5 m before the trunk.
+  EventMetrics em(t, {}, true);
+  for (long k = 1; k <= 8000; ++k) {
+    const double tk = k * kDt;
+    const double v = tk < 5.0 ? 0.3 : 0.1;  // slows down for good at 5 s
+    em.record(tk, v, 0.3, Vec3(0.5 * tk, 0, 0.3), true, Vec3(0.5 * tk + 0.5, 0, 0.2));
+  }
+  const auto ev = em.finish();
+  ASSERT_EQ(ev.size(), 2u);
+  EXPECT_EQ(ev[0].kind, "friction_under_object");
+  EXPECT_NEAR(ev[0].t, 3.0, 2 * kDt);
+  EXPECT_EQ(ev[1].kind, "friction_under_robot");
+  EXPECT_NEAR(ev[1].t, 4.0, 2 * kDt);
+  EXPECT_TRUE(std::isnan(ev[1].recovery_time_s)) << "it never returns to the command";
+  EXPECT_NEAR(ev[1].vx_min, 0.1, 1e-12);
+  // An object with its own friction: the ground under it is no event.
+  EventMetrics own(t, {}, false);
+  for (long k = 1; k <= 8000; ++k) {
+    const double x = 0.5 * k * kDt;
+    own.record(k * kDt, 0.3, 0.3, Vec3(x, 0, 0.3), true, Vec3(x + 0.5, 0, 0.2));
+  }
+  const auto own_ev = own.finish();
+  ASSERT_EQ(own_ev.size(), 1u);
+  EXPECT_EQ(own_ev[0].kind, "friction_under_robot");
+  EXPECT_EQ(own_ev[0].recovery_time_s, 0.0) << "never left the band";
 }

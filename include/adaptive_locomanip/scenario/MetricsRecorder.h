@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "adaptive_locomanip/common/Types.h"
+#include "adaptive_locomanip/scenario/EventMetrics.h"
 #include "adaptive_locomanip/scenario/ScenarioTypes.h"
 
 namespace adaptive_locomanip {
@@ -26,6 +27,7 @@ struct Metrics {
   double object_contact_fraction = 0.0;  // share of the window with the trunk's geoms touching the object
   double mass_hat_final = 0.0;
   std::vector<double> theta_hat_final;
+  std::vector<EventMetric> events;  // velocity dip and recovery per scenario event (EventMetrics.h)
   int mpc_solves = 0, mpc_failures = 0;
   double mpc_solve_ms_p50 = 0.0, mpc_solve_ms_p99 = 0.0, mpc_solve_ms_max = 0.0, mpc_iters_mean = 0.0;
   double robot_mass_sim_kg = 0.0;
@@ -48,7 +50,9 @@ struct MetricsSample {
 
 class MetricsRecorder {
  public:
-  MetricsRecorder(const TerrainSpec& terrain, double window_start, double window_end, double dt);
+  // object: its events (and whether it slides with the ground's friction) become `events` entries.
+  MetricsRecorder(const TerrainSpec& terrain, double window_start, double window_end, double dt,
+                  const ObjectSpec& object = ObjectSpec());
   void record(const MetricsSample& s);
   // Fills the tracking / estimation / fall fields of `m`.
   void finish(Metrics* m) const;
@@ -70,6 +74,7 @@ class MetricsRecorder {
     double add(double v, std::size_t len);
   };
   MovingMean fwd_, lat_, yaw_rate_;
+  EventMetrics events_;
   double fwd_mean_ = 0.0;
   std::size_t window_len_;
   // Accumulators over the metrics window.

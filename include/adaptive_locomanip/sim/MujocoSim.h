@@ -56,7 +56,8 @@ class MujocoSim : public RobotIo {
   void step();
 
   double time() const;
-  // object_contact: a contact of the current state between the object and a geom welded to the trunk.
+  // object_contact: a geom welded to the trunk is within 2 mm of the object in the current state (the
+  // object's contact margin, outside the solver: the physics is that of touching only).
   GroundTruth groundTruth() const;
   double totalRobotMass() const;  // from the loaded model (for reports, never for control)
   const TerrainSpec& terrain() const;
@@ -65,7 +66,8 @@ class MujocoSim : public RobotIo {
   double objectMass() const;
   // Sliding friction coefficient of every active contact of `leg`'s foot, as MuJoCo mixed it.
   std::vector<double> footContactFrictions(int leg) const;
-  // Sliding friction coefficient of every active contact between the object and the terrain, as MuJoCo mixed it.
+  // Sliding friction coefficient of every contact between the object and the terrain in the solver, as
+  // MuJoCo mixed it.
   std::vector<double> objectGroundFrictions() const;
   // Physics steps taken since the last reset.
   long stepCount() const;

@@ -34,7 +34,8 @@ class MetricsNodelet : public GraphNodelet {
     out_dir_ = requireString(pnh, "out_dir");
     log_every_ = requireInt(pnh, "log_every", 1, 1000000);
     const Scenario& sc = config_.scenario;
-    recorder_ = std::make_unique<MetricsRecorder>(sc.terrain, sc.window_start, sc.window_end, config_.settings.dt);
+    recorder_ = std::make_unique<MetricsRecorder>(sc.terrain, sc.window_start, sc.window_end, config_.settings.dt,
+                                                  sc.object);
     ticks_ = std::lround(sc.duration / config_.settings.dt);
     fs::create_directories(out_dir_);
     log_.open(fs::path(out_dir_) / "log.csv");

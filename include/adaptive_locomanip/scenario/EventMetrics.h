@@ -1,0 +1,49 @@
+#pragma once
+// The velocity dip and recovery after each scenario event (an object event, or the terrain under the
+// robot or under the object changing friction or slope). Per event at t_e:
+//   recovery_time_s: the first t_r >= t_e from which the 0.5 s moving mean of the forward velocity stays
+//     within kRecoveryTolerance of the command for kRecoveryHold, minus t_e; absent (NaN) when the run
+//     ends before that;
+//   vx_min / vx_max: extremes of that moving mean from t_e to t_r + kRecoveryHold (the run's end without
+//     recovery).
+#include <string>
+#include <vector>
+
+#include "adaptive_locomanip/common/Types.h"
+#include "adaptive_locomanip/scenario/ScenarioTypes.h"
+
+namespace adaptive_locomanip {
+
+struct EventMetric {
+  double t = 0.0;
+  std::string kind;  // add_mass | remove | place_ahead | friction_under_robot | friction_under_object | slope_under_robot
+  double vx_min = 0.0, vx_max = 0.0;
+  double recovery_time_s = 0.0;  // NaN: not recovered before the run ended
+};
+
+class EventMetrics {
+ public:
+  static constexpr double kRecoveryTolerance = 0.03;  // m/s around the command
+  static constexpr double kRecoveryHold = 1.0;        // s the moving mean must stay within it
+
+  // The object's scheduled events; object_follows_ground: the object has no friction of its own, so a
+  // friction change under it is an event too.
+  EventMetrics(const TerrainSpec& terrain, const std::vector<ObjectEvent>& object_events, bool object_follows_ground);
+  // One tick: time after the step, the forward velocity's moving mean, the commanded speed along it, the
+  // trunk's and (if any) the object's position.
+  void record(double t, double v_mean, double v_cmd, const Vec3& trunk, bool has_object, const Vec3& object);
+  std::vector<EventMetric> finish() const;
+
+ private:
+  struct Sample {
+    double t, v_mean, v_cmd;
+  };
+  TerrainSpec terrain_;
+  bool object_follows_ground_;
+  std::vector<EventMetric> events_;  // t and kind; the rest filled by finish()
+  std::vector<Sample> samples_;
+  bool have_prev_ = false;
+  double robot_mu_ = 0.0, robot_slope_ = 0.0, object_mu_ = 0.0;
+};
+
+}  // namespace adaptive_locomanip
