@@ -69,12 +69,14 @@ TEST_P(PushingVariations, AdaptiveTracks) {
   if (std::string(GetParam().name).rfind("push_7kg", 0) == 0) {
     // Known limit since the stance legs stopped cancelling the sim's joint damping (issue 10): the
     // uncancelled ~20 N of joint drag plus the 7 kg box's 41 N need more than the MPC's friction pyramid
-    // (mu 0.5) gives two stance feet, and the robot settles at 0.23 m/s (vx_rmse 0.075, pos_err_rmse 0.98;
-    // with mu 0.6 it slips: est_vx_rmse 0.049). Still no fall, and three times the baseline's speed.
+    // (mu 0.5) gives two stance feet, and the robot settles at 0.24 m/s (vx_rmse 0.062, pos_err_rmse 0.85;
+    // with mu 0.6 it slips: est_vx_rmse 0.049). Still no fall, and about twice the baseline's speed
+    // (0.240 vs 0.122 m/s with the MPC reference re-anchored at 0.1 m as Cheetah-Software does; against the
+    // earlier 0.05 m per-solve clamp it was three times, which this test asserted as 2x).
     const Metrics a = runScenario(s, "adaptive");
     const Metrics b = runScenario(s, "baseline");
     EXPECT_FALSE(a.fell);
-    EXPECT_GE(a.vx_mean, 2.0 * b.vx_mean);
+    EXPECT_GE(a.vx_mean, 1.6 * b.vx_mean);
     return;
   }
   expectAdaptiveTracks(s);
