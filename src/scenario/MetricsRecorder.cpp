@@ -50,10 +50,18 @@ std::string Metrics::toJson() const {
   os << "  \"lateral_vel_rmse\": " << num(lateral_vel_rmse) << ",\n";
   os << "  \"yaw_rate_rmse\": " << num(yaw_rate_rmse) << ",\n";
   os << "  \"object_displacement_m\": " << (has_object ? num(object_displacement_m) : "0") << ",\n";
+  if (has_object) os << "  \"object_contact_fraction\": " << num(object_contact_fraction) << ",\n";
   os << "  \"mass_hat_final\": " << num(mass_hat_final) << ",\n";
   os << "  \"theta_hat_final\": [";
   for (std::size_t i = 0; i < theta_hat_final.size(); ++i) os << (i ? ", " : "") << num(theta_hat_final[i]);
   os << "],\n";
+  os << "  \"events\": [";
+  for (std::size_t i = 0; i < events.size(); ++i) {
+    const EventMetric& e = events[i];
+    os << (i ? ",\n    " : "\n    ") << "{\"t\": " << num(e.t) << ", \"kind\": \"" << e.kind << "\", \"vx_min\": " << num(e.vx_min)
+       << ", \"vx_max\": " << num(e.vx_max) << ", \"recovery_time_s\": " << num(e.recovery_time_s) << "}";
+  }
+  os << (events.empty() ? "],\n" : "\n  ],\n");
   os << "  \"mpc_solves\": " << mpc_solves << ",\n";
   os << "  \"mpc_solve_ms_p50\": " << num(mpc_solve_ms_p50) << ",\n";
   os << "  \"mpc_solve_ms_p99\": " << num(mpc_solve_ms_p99) << ",\n";
@@ -66,11 +74,14 @@ std::string Metrics::toJson() const {
   return os.str();
 }
 
-MetricsRecorder::MetricsRecorder(const TerrainSpec& terrain, double window_start, double window_end, double dt)
+MetricsRecorder::MetricsRecorder(const TerrainSpec& terrain, double window_start, double window_end, double dt,
+                                 const ObjectSpec& object)
     : terrain_(terrain),
       window_start_(window_start),
       window_end_(window_end),
       dt_(dt),
+      events_(terrain, object.enabled ? object.events : std::vector<ObjectEvent>{},
+              object.enabled && !object.friction_given),
       window_len_(static_cast<std::size_t>(std::lround(kMovingMeanWindow / dt))) {}
 
 Vec3 MetricsRecorder::forwardDirection(double yaw, const VelocityCommand& cmd, double x, double y,
@@ -121,6 +132,8 @@ void MetricsRecorder::record(const MetricsSample& s) {
   const double yaw_rate = (s.truth.quat.toRotationMatrix() * s.truth.omega_body).z();
   const double yaw_rate_mean = yaw_rate_.add(yaw_rate, window_len_);
 
+  events_.record(s.t, fwd_mean_, v_cmd, s.truth.pos, s.truth.has_object, s.truth.object_pos);
+
   if (!fell_ && isFallen(s.truth)) {
     fell_ = true;
     fell_time_ = s.t;
@@ -139,6 +152,7 @@ void MetricsRecorder::record(const MetricsSample& s) {
   const double pos_err = (s.truth.pos - s.desired_pos).head<2>().dot(d.head<2>().normalized()) / cos_a;
   const double est_err = (s.estimate.vel - s.truth.vel).dot(d);
   n_ += 1;
+  if (s.truth.object_contact) n_contact_ += 1;
   sum_v_err2_ += (fwd_mean_ - v_cmd) * (fwd_mean_ - v_cmd);
   sum_v_ += fwd_mean_;
   sum_v_des_ += v_cmd;
@@ -154,6 +168,7 @@ void MetricsRecorder::finish(Metrics* m) const {
   m->fell = fell_;
   m->fell_time = fell_time_;
   m->object_displacement_m = object_path_;
+  m->events = events_.finish();
   if (n_ > 0) {
     m->vx_rmse = std::sqrt(sum_v_err2_ / n_);
     m->vx_mean = sum_v_ / n_;
@@ -162,6 +177,7 @@ void MetricsRecorder::finish(Metrics* m) const {
     m->est_vx_rmse = std::sqrt(sum_est_err2_ / n_);
     m->lateral_vel_rmse = std::sqrt(sum_lat2_ / n_);
     m->yaw_rate_rmse = std::sqrt(sum_yaw_rate_err2_ / n_);
+    m->object_contact_fraction = n_contact_ / n_;
   } else {
     m->vx_rmse = m->vx_mean = m->pos_err_rmse = m->est_vx_rmse = std::nan("");
   }
