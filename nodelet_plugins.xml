@@ -20,4 +20,10 @@
   <class name="adaptive_locomanip/MetricsNodelet" type="adaptive_locomanip::ros_nodes::MetricsNodelet" base_class_type="nodelet::Nodelet">
     <description>Metrics of a graph run (runner's MetricsRecorder), metrics.json and log.csv, ends the graph.</description>
   </class>
+  <class name="adaptive_locomanip/UnitreeBridgeNodelet" type="adaptive_locomanip::ros_nodes::UnitreeBridgeNodelet" base_class_type="nodelet::Nodelet">
+    <description>The robot side of the real-time graph: 1 kHz wall-clock loop over a RobotIo link (MuJoCo sim, or unitree_legged_sdk in an SDK build), command gate.</description>
+  </class>
+  <class name="adaptive_locomanip/ScenarioPlaybackNodelet" type="adaptive_locomanip::ros_nodes::ScenarioPlaybackNodelet" base_class_type="nodelet::Nodelet">
+    <description>Simulation only: a scenario's command on cmd_vel by the robot's clock (real-time graph).</description>
+  </class>
 </library>

@@ -9,7 +9,18 @@ sim_node:
   spin_wait: 0.0002        # s (wall) of polling for the LowCmd before sleeping (0: sleep at once)
 graph_manager:
   spin_wait: 0.0002        # s (wall) of polling the callback queue before sleeping (single_thread executor)
+mpc_node:
+  realtime: false          # true (a1_hardware.launch): the MPC on its own thread, publishing plans (mpc_plan)
+  mpc_thread_nice: 5       # real time: the MPC thread's nice increment, so that it yields to the 1 kHz loop (no root needed)
+leg_controller_node:
+  realtime: false          # true: never waits for the MPC; applies the newest plan at the tick's time
+unitree_bridge_node:
+  command_timeout: 0.01    # s (wall) without a new LowCmd: joint damping (issue 11's watchdog)
+  startup_timeout: 60.0    # s (wall) for the controller to connect and answer the first state
+  resend_period: 0.02      # s (wall) between re-sends of the first state while the controller starts (its first MPC solve)
+  wait_for_metrics: false  # with a scenario (a1_hardware.launch sets it): start once metrics_node is connected
 state_estimator_node:
   publish_tf: true         # odom -> trunk (REP-105)
 metrics_node:
   log_every: 10            # ticks between log.csv rows (as the runner)
+  realtime: false          # true: the real-time graph's metrics (a1_hardware.launch)

@@ -17,5 +17,7 @@ topics:
   desired_state: /desired/state         # adaptive_locomanip/DesiredState
   manipulation_force: /adaptive/force   # geometry_msgs/WrenchStamped, F_b on the object, odom frame
   adaptive_state: /adaptive/state       # adaptive_locomanip/AdaptiveStateStamped
-  ground_forces: /mpc/ground_forces     # adaptive_locomanip/GroundReactionForces
+  ground_forces: /mpc/ground_forces     # adaptive_locomanip/GroundReactionForces (real time: those the leg loop applied)
+  mpc_plan: /mpc/plan                   # adaptive_locomanip/MpcPlanStamped, real time: the MPC's plan over its horizon
+  control_stats: /control/stats         # adaptive_locomanip/ControlLoopStats, real time: the leg loop's period, plan age
   markers: /visualization/markers       # visualization_msgs/MarkerArray

@@ -29,6 +29,9 @@
     <param name="controller_config" value="$(arg controller_config)"/>
     <param name="robot_params" value="$(arg robot_params)"/>
     <param name="sim_config" value="$(arg sim_config)"/>
+    <!-- The controllers read only the scenario's controller: overrides and gait: (GraphConfig.h). -->
+    <param name="gait" value="trot"/>
+    <param name="controller_overrides" value="$(arg scenario_path)"/>
   </group>
   <rosparam command="load" file="$(find adaptive_locomanip)/config/ros.yaml"/>
   <param name="sim_node/real_time_factor" value="$(arg real_time_factor)"/>

@@ -28,6 +28,8 @@ ControllerSettings ControllerSettings::load(const YAML::Node& root, const std::s
   s.stance_kd = yaml::getVec3(stance, "stance", "kd", 0.0, 50.0);
 
   s.mpc = MpcSettings::load(yaml::child(root, "", "mpc"), "mpc");
+  // A plan is only good within its horizon, and any plan is at least one MPC period old before the next.
+  s.max_plan_age = yaml::getDouble(control, "control", "max_plan_age", s.mpc_period, s.mpc.horizon * s.mpc.dt);
   s.qp = IpoptQpSettings::load(yaml::child(root, "", "qp"), "qp");
   s.estimator = EstimatorSettings::load(yaml::child(root, "", "estimator"), "estimator");
   s.contact_force_threshold =
@@ -46,6 +48,19 @@ ControllerSettings ControllerSettings::load(const YAML::Node& root, const std::s
   s.safety.max_abs_yaw_rate = yaml::getDouble(safety, "safety", "max_abs_yaw_rate", 0.0, 20.0);
   s.safety.max_tilt = yaml::getDouble(safety, "safety", "max_tilt", 0.1, 3.2);
   s.safety.damping_kd = yaml::getDouble(safety, "safety", "damping_kd", 0.0, 50.0);
+  return s;
+}
+
+ControllerSettings loadControllerSettings(const std::string& config_path, const YAML::Node& overrides,
+                                          const std::string& gait, const std::string& controller) {
+  if (controller != "adaptive" && controller != "baseline") {
+    throw ConfigError("--controller", "must be adaptive or baseline, got '" + controller + "'");
+  }
+  YAML::Node root = mergeConfig(yaml::loadFile(config_path), overrides, "controller");
+  if (!root["gaits"] || !root["gaits"][gait]) throw ConfigError("gait", "unknown gait '" + gait + "'");
+  ControllerSettings s = ControllerSettings::load(root, gait);
+  if (controller == "baseline") s.adaptive_enabled = false;
+  s.mpc.manipulation_states = s.adaptive_enabled;
   return s;
 }
 

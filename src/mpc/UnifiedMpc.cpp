@@ -126,6 +126,15 @@ void UnifiedMpc::horizonForces(const VecX& u, std::vector<PerLeg<Vec3>>* forces)
   }
 }
 
+void UnifiedMpc::lastSolutionForces(std::vector<PerLeg<Vec3>>* forces) const {
+  for (std::size_t k = 0; k < forces->size(); ++k) {
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      const bool solved = have_prev_ && k < prev_contact_.size() && prev_contact_[k][leg];
+      (*forces)[k][leg] = solved ? Vec3(rays_ * prev_weights_[k][leg]) : Vec3::Zero();
+    }
+  }
+}
+
 void UnifiedMpc::buildPrediction() const {
   if (prediction_built_) return;
   const int h = settings_.horizon;

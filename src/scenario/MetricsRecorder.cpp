@@ -61,6 +61,7 @@ std::string Metrics::toJson() const {
   os << "  \"mpc_iters_mean\": " << num(mpc_iters_mean) << ",\n";
   os << "  \"mpc_failures\": " << mpc_failures << ",\n";
   os << "  \"robot_mass_sim_kg\": " << num(robot_mass_sim_kg);
+  for (const auto& kv : extra) os << ",\n  \"" << kv.first << "\": " << num(kv.second);
   if (!error.empty()) os << ",\n  \"error\": \"" << error << "\"";
   os << "\n}\n";
   return os.str();

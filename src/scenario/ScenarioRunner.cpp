@@ -31,16 +31,8 @@ std::string ScenarioRunner::defaultSimConfigPath() {
 }
 
 ControllerSettings ScenarioRunner::controllerSettings(const Scenario& scenario, const RunOptions& options) {
-  if (options.controller != "adaptive" && options.controller != "baseline") {
-    throw ConfigError("--controller", "must be adaptive or baseline, got '" + options.controller + "'");
-  }
   const std::string config = options.config_path.empty() ? defaultConfigPath() : options.config_path;
-  YAML::Node root = mergeConfig(yaml::loadFile(config), scenario.controller, "controller");
-  if (!root["gaits"] || !root["gaits"][scenario.gait]) throw ConfigError("gait", "unknown gait '" + scenario.gait + "'");
-  ControllerSettings s = ControllerSettings::load(root, scenario.gait);
-  if (options.controller == "baseline") s.adaptive_enabled = false;
-  s.mpc.manipulation_states = s.adaptive_enabled;
-  return s;
+  return loadControllerSettings(config, scenario.controller, scenario.gait, options.controller);
 }
 
 SimSettings ScenarioRunner::simSettings(const Scenario& scenario, const RunOptions& options,
@@ -90,7 +82,8 @@ Metrics ScenarioRunner::run(const Scenario& scenario, const RunOptions& options)
                         std::string(e.what()).substr(e.field().size() + 2));
     }
   }
-  controller.reset(sim.read());
+  RobotIo& robot = sim;  // the controller side sees the robot only through this
+  controller.reset(robot.read());
 
   std::ofstream log;
   if (!options.out_dir.empty()) {
@@ -125,15 +118,15 @@ Metrics ScenarioRunner::run(const Scenario& scenario, const RunOptions& options)
         current = c;
       }
       const int solves_before = controller.mpcStats().solves;
-      const LowState low = sim.read();
+      const LowState low = robot.read();
       BodyState truth_state;
       if (use_truth) truth_state = bodyStateFromTruth(sim.groundTruth(), low, kinematics);
       const LowCmd cmd = controller.update(low, use_truth ? &truth_state : nullptr);
       if (options.on_mpc_problem && controller.mpcStats().solves != solves_before) {
         options.on_mpc_problem(controller.mpc());
       }
-      sim.write(cmd);
-      sim.step();
+      robot.write(cmd);
+      robot.advance();
 
       MetricsSample sample;
       sample.t = sim.time();

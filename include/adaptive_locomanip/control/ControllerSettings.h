@@ -36,6 +36,7 @@ struct ControllerSettings {
   double mpc_period = 0.03;
   double startup_time = 0.5;
   double max_position_error = 0.05;  // m, clamp of the MPC reference's start around the robot
+  double max_plan_age = 0.1;         // s; real-time mode: an older MPC plan is not applied (safe damping)
   TrajectorySettings trajectory;
   GaitSettings gait;
   SwingSettings swing;
@@ -52,6 +53,11 @@ struct ControllerSettings {
   // `gait_name` selects one entry of `gaits:`.
   static ControllerSettings load(const YAML::Node& root, const std::string& gait_name);
 };
+
+// config/controller.yaml (config_path) with `overrides` (same nesting; may be null), gait `gait` from its
+// `gaits:`, controller "adaptive" or "baseline" (F_b = 0, 13-state MPC). Throws ConfigError naming a bad field.
+ControllerSettings loadControllerSettings(const std::string& config_path, const YAML::Node& overrides,
+                                          const std::string& gait, const std::string& controller);
 
 // Recursively overlays `overrides` on `base`; a key absent from `base` is an error naming its path and
 // `base_file` (the file `base` came from).

@@ -65,6 +65,10 @@ class UnifiedMpc {
   // The ground reaction forces per horizon step (world frame, 0 in swing) that a solution u of
   // lastProblem() stands for; forces must have horizon entries.
   void horizonForces(const VecX& u, std::vector<PerLeg<Vec3>>* forces) const;
+  // The forces of the last successful solve() over its whole horizon (world frame, 0 in swing), from the
+  // solution kept for the warm start; all zero when the last solve failed or had nothing to decide.
+  // forces must have horizon entries; never allocates.
+  void lastSolutionForces(std::vector<PerLeg<Vec3>>* forces) const;
   // The last solve()'s MPC problem in the textbook formulation (Di Carlo 2018): the stance forces
   // themselves as variables (as in condensedB()), fz_min <= fz <= fz_max as bounds, the pyramid as four
   // rows per force. The reference the production formulation is checked against (benchmark, tests);

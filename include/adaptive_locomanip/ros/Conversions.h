@@ -17,8 +17,10 @@
 #include "adaptive_locomanip/GaitSchedule.h"
 #include "adaptive_locomanip/GroundReactionForces.h"
 #include "adaptive_locomanip/LowCmdStamped.h"
+#include "adaptive_locomanip/MpcPlanStamped.h"
 #include "adaptive_locomanip/common/Types.h"
 #include "adaptive_locomanip/control/DesiredTrajectory.h"
+#include "adaptive_locomanip/control/PlanBuffer.h"
 #include "adaptive_locomanip/control/StageTypes.h"
 
 namespace adaptive_locomanip {
@@ -66,6 +68,11 @@ geometry_msgs::WrenchStamped toWrench(const AdaptiveOutput& adaptive);
 
 GroundReactionForces toMsg(const MpcStageOutput& mpc);
 MpcStageOutput fromMsg(const GroundReactionForces& msg);
+
+MpcPlanStamped toMsg(const MpcPlan& plan);
+// Throws std::invalid_argument unless force and contact have 4 entries per row; resizes *plan only when
+// the number of rows changes.
+void fromMsg(const MpcPlanStamped& msg, MpcPlan* plan);
 
 // Ground truth (sim) as REP-105 odometry of the trunk, and back (for metrics).
 nav_msgs::Odometry toOdometry(const GroundTruth& truth);

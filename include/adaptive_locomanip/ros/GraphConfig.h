@@ -1,7 +1,9 @@
 #pragma once
-// What every node of the graph loads: the scenario file, the controller settings and the robot's
-// parameters, from the YAML files named by the /graph/* params (the same files and the same loaders as
-// the in-process runner: one source of truth), and the topic names (~topics/<key>, config/topics.yaml).
+// What the nodes of the graph load, from the YAML files named by the /graph/* params (the same files and
+// the same loaders as the in-process runner: one source of truth), and the topic names (~topics/<key>,
+// config/topics.yaml). The controller nodes load only the controller's files (loadControllerConfig): they
+// run the same on a real robot, where there is no scenario. The simulation-only nodes (sim, metrics,
+// scenario playback) load the scenario (loadGraphConfig).
 // A missing or invalid param throws ParamError whose what() is one line naming it.
 #include <stdexcept>
 #include <string>
@@ -31,7 +33,20 @@ struct GraphConfig {
   RunOptions options;      // the /graph/* file paths, as the in-process runner gets them
 };
 
-// Reads /graph/{scenario, controller, controller_config, robot_params} and loads the files.
+// The controller's side: /graph/controller (adaptive | baseline), /graph/controller_config
+// (config/controller.yaml), /graph/robot_params (config/a1.yaml), /graph/gait (a key of `gaits:`) and
+// /graph/controller_overrides: "" or a YAML file whose `controller:` mapping overrides controller.yaml
+// (same nesting) and whose `gait:`, if there, replaces /graph/gait. A scenario file is such a file (its
+// other keys are not read): that is how the lockstep graph gives the controllers the runner's settings.
+struct ControllerConfig {
+  ControllerSettings settings;
+  RobotParams params;
+  std::string controller;
+};
+ControllerConfig loadControllerConfig(const ros::NodeHandle& nh);
+
+// Reads /graph/{scenario, controller, controller_config, robot_params} and loads the files. The settings
+// are those loadControllerConfig gives when the scenario is the overrides file and its gait the gait.
 GraphConfig loadGraphConfig(const ros::NodeHandle& nh);
 // The sim node's SimSettings: /graph/sim_config (config/sim.yaml) with the scenario's `sim:` overrides,
 // through ScenarioRunner::simSettings (the runner's loader: the same seed gives the same noise in both).
@@ -40,6 +55,7 @@ SimSettings loadSimSettings(const ros::NodeHandle& nh, const GraphConfig& config
 std::string requireString(const ros::NodeHandle& nh, const std::string& name);
 double requireDouble(const ros::NodeHandle& nh, const std::string& name, double min, double max);
 int requireInt(const ros::NodeHandle& nh, const std::string& name, int min, int max);
+bool requireBool(const ros::NodeHandle& nh, const std::string& name);
 // The topic name ~topics/<key>.
 std::string topic(const ros::NodeHandle& private_nh, const std::string& key);
 

@@ -4,6 +4,7 @@
 // moving mean of the forward velocity, position error, estimator error, fall detection.
 #include <deque>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "adaptive_locomanip/common/Types.h"
@@ -29,6 +30,8 @@ struct Metrics {
   double mpc_solve_ms_p50 = 0.0, mpc_solve_ms_p99 = 0.0, mpc_solve_ms_max = 0.0, mpc_iters_mean = 0.0;
   double robot_mass_sim_kg = 0.0;
   std::string error;  // why the run did not complete, if it did not
+  // Further figures of one kind of run (real time: control_period_p99_ms ...), written after the others.
+  std::vector<std::pair<std::string, double>> extra;
 
   std::string toJson() const;
 };

@@ -53,8 +53,9 @@ class MujocoSim : public RobotIo {
   // FIFO, the motor PD law, mj_step2, mj_step1, and the sensor model's measurement of the new state.
   // Throws std::runtime_error if the simulation diverges (MuJoCo warning / NaN).
   void step();
+  void advance() override { step(); }
 
-  double time() const;
+  double time() const override;
   GroundTruth groundTruth() const;
   double totalRobotMass() const;  // from the loaded model (for reports, never for control)
   const TerrainSpec& terrain() const;

@@ -15,7 +15,7 @@ class AdaptiveForceNodelet : public GraphNodelet {
   void init() override {
     ros::NodeHandle& nh = getNodeHandle();
     ros::NodeHandle& pnh = getPrivateNodeHandle();
-    config_ = loadGraphConfig(pnh);
+    config_ = loadControllerConfig(pnh);
     stage_ = std::make_unique<AdaptiveStage>(config_.settings);
     stage_->reset();
     force_pub_ = nh.advertise<geometry_msgs::WrenchStamped>(topic(pnh, "manipulation_force"), kQueueSize);
@@ -40,7 +40,7 @@ class AdaptiveForceNodelet : public GraphNodelet {
     state_pub_.publish(state_);
   }
 
-  GraphConfig config_;
+  ControllerConfig config_;
   std::unique_ptr<AdaptiveStage> stage_;
   // Published as shared pointers: zero-copy between nodelets.
   geometry_msgs::WrenchStampedConstPtr force_;

@@ -290,6 +290,48 @@ MpcStageOutput fromMsg(const GroundReactionForces& m) {
   return mpc;
 }
 
+MpcPlanStamped toMsg(const MpcPlan& plan) {
+  MpcPlanStamped m;
+  m.header.stamp = ros::Time(plan.t0);
+  m.header.frame_id = kOdomFrame;
+  m.dt = plan.dt;
+  m.force.resize(plan.rows() * kNumLegs);
+  m.contact.resize(plan.rows() * kNumLegs);
+  for (int k = 0; k < plan.rows(); ++k) {
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      m.force[k * kNumLegs + leg] = toVector3(plan.force_world[k][leg]);
+      m.contact[k * kNumLegs + leg] = plan.contact[k][leg];
+    }
+  }
+  m.status = static_cast<std::uint8_t>(plan.status);
+  m.solve_ms = plan.solve_ms;
+  m.iterations = plan.iterations;
+  m.solves = plan.solves;
+  m.failures = plan.failures;
+  return m;
+}
+
+void fromMsg(const MpcPlanStamped& m, MpcPlan* plan) {
+  if (m.force.size() != m.contact.size() || m.force.size() % kNumLegs != 0) {
+    throw std::invalid_argument("MpcPlanStamped: force and contact must both have 4 entries per row");
+  }
+  const int rows = static_cast<int>(m.force.size() / kNumLegs);
+  if (plan->rows() != rows) plan->resize(rows);
+  plan->t0 = m.header.stamp.toSec();
+  plan->dt = m.dt;
+  for (int k = 0; k < rows; ++k) {
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      plan->force_world[k][leg] = toEigen(m.force[k * kNumLegs + leg]);
+      plan->contact[k][leg] = m.contact[k * kNumLegs + leg];
+    }
+  }
+  plan->status = static_cast<QpStatus>(m.status);
+  plan->solve_ms = m.solve_ms;
+  plan->iterations = m.iterations;
+  plan->solves = m.solves;
+  plan->failures = m.failures;
+}
+
 nav_msgs::Odometry toOdometry(const GroundTruth& g) {
   nav_msgs::Odometry o;
   o.header.frame_id = kOdomFrame;

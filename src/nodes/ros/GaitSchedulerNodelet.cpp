@@ -17,7 +17,7 @@ class GaitSchedulerNodelet : public GraphNodelet {
   void init() override {
     ros::NodeHandle& nh = getNodeHandle();
     ros::NodeHandle& pnh = getPrivateNodeHandle();
-    config_ = loadGraphConfig(pnh);
+    config_ = loadControllerConfig(pnh);
     stage_ = std::make_unique<GaitStage>(config_.settings);
     schedule_pub_ = nh.advertise<GaitSchedule>(topic(pnh, "gait_schedule"), kQueueSize);
     desired_pub_ = nh.advertise<DesiredState>(topic(pnh, "desired_state"), kQueueSize);
@@ -61,7 +61,7 @@ class GaitSchedulerNodelet : public GraphNodelet {
     desired_pub_.publish(desired_);
   }
 
-  GraphConfig config_;
+  ControllerConfig config_;
   std::unique_ptr<GaitStage> stage_;
   VelocityCommand command_;
   bool have_command_ = false;

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "adaptive_locomanip/common/ConfigError.h"
+#include "adaptive_locomanip/common/YamlLoad.h"
 #include "adaptive_locomanip/scenario/ScenarioRunner.h"
 
 namespace adaptive_locomanip {
@@ -39,8 +40,42 @@ int requireInt(const ros::NodeHandle& nh, const std::string& name, int min, int 
   return v;
 }
 
+bool requireBool(const ros::NodeHandle& nh, const std::string& name) {
+  bool v = false;
+  if (!nh.getParam(name, v)) throw ParamError("param " + fullName(nh, name) + ": missing or not a bool");
+  return v;
+}
+
 std::string topic(const ros::NodeHandle& private_nh, const std::string& key) {
   return requireString(private_nh, "topics/" + key);
+}
+
+ControllerConfig loadControllerConfig(const ros::NodeHandle& nh) {
+  const std::string controller = requireString(nh, "/graph/controller");
+  const std::string config_path = requireString(nh, "/graph/controller_config");
+  const std::string params_path = requireString(nh, "/graph/robot_params");
+  const std::string gait = requireString(nh, "/graph/gait");
+  std::string overrides_path;
+  if (!nh.getParam("/graph/controller_overrides", overrides_path)) {
+    throw ParamError("param " + fullName(nh, "/graph/controller_overrides") + ": missing or not a string (\"\" for none)");
+  }
+  const std::string source = overrides_path.empty() ? config_path : overrides_path;
+  try {
+    YAML::Node overrides;
+    std::string gait_name = gait;
+    if (!overrides_path.empty()) {
+      const YAML::Node file = yaml::loadFile(overrides_path);
+      overrides = file["controller"];
+      if (file["gait"]) gait_name = yaml::getString(file, "", "gait");
+    }
+    ControllerConfig c;
+    c.settings = loadControllerSettings(config_path, overrides, gait_name, controller);
+    c.params = RobotParams::load(params_path);
+    c.controller = controller;
+    return c;
+  } catch (const ConfigError& e) {
+    throw ParamError(source + ": " + e.what());
+  }
 }
 
 GraphConfig loadGraphConfig(const ros::NodeHandle& nh) {

@@ -1,8 +1,20 @@
 // leg_controller_node: joint state + estimate + gait schedule + desired state + ground reaction forces
-// -> LegStage -> the low-level joint command (LowCmd) stamped t_k, every tick (1 ms of sim time).
+// -> LegStage -> the low-level joint command (LowCmd) stamped t_k, every tick.
+// Lockstep (~realtime false): waits for the MPC's forces stamped with the same tick.
+// Real time (~realtime true): never waits for the MPC. Plans (mpc_plan) go into a PlanBuffer; each tick
+// takes the newest and evaluates it at the tick's own time. With no plan younger than control.max_plan_age
+// the legs get joint damping (the MPC is stalled or gone; without its balance feedback no force is safe to
+// hold, and damping is what the bridge's watchdog and the fall mode also give). No command is published
+// before the first plan: the robot side keeps its own safe command until the controller is ready. Publishes
+// the forces it applied (ground_forces) and its own loop statistics (control_stats).
+#include <chrono>
+
 #include <pluginlib/class_list_macros.hpp>
 
+#include "adaptive_locomanip/ControlLoopStats.h"
+#include "adaptive_locomanip/common/PeriodHistogram.h"
 #include "adaptive_locomanip/control/LegStage.h"
+#include "adaptive_locomanip/control/PlanBuffer.h"
 #include "adaptive_locomanip/ros/Conversions.h"
 #include "adaptive_locomanip/ros/GraphNodelet.h"
 #include "adaptive_locomanip/ros/TickSync.h"
@@ -10,55 +22,172 @@
 namespace adaptive_locomanip {
 namespace ros_nodes {
 
+namespace {
+constexpr double kHistogramBinMs = 0.01;  // resolution of the period and plan-age quantiles
+constexpr double kHistogramMaxMs = 100.0;  // longer periods and ages count at this value
+constexpr long kStatsEvery = 100;         // ticks between control_stats messages
+}  // namespace
+
 class LegControllerNodelet : public GraphNodelet {
  private:
   void init() override {
     ros::NodeHandle& nh = getNodeHandle();
     ros::NodeHandle& pnh = getPrivateNodeHandle();
-    config_ = loadGraphConfig(pnh);
+    config_ = loadControllerConfig(pnh);
+    realtime_ = requireBool(pnh, "realtime");
     stage_ = std::make_unique<LegStage>(config_.params, config_.settings);
+    damping_ = std::make_unique<LegController>(config_.params, config_.settings);
     cmd_pub_ = nh.advertise<LowCmdStamped>(topic(pnh, "low_cmd"), kQueueSize);
-    joint_sub_ = subscribe<sensor_msgs::JointState>(
-        nh, topic(pnh, "joint_state"), [this](const sensor_msgs::JointStateConstPtr& m) { sync_.add<0>(m); });
-    body_sub_ = subscribe<BodyEstimate>(nh, topic(pnh, "body_estimate"),
-                                        [this](const BodyEstimateConstPtr& m) { sync_.add<1>(m); });
-    gait_sub_ = subscribe<GaitSchedule>(nh, topic(pnh, "gait_schedule"),
-                                        [this](const GaitScheduleConstPtr& m) { sync_.add<2>(m); });
-    desired_sub_ = subscribe<DesiredState>(nh, topic(pnh, "desired_state"),
-                                           [this](const DesiredStateConstPtr& m) { sync_.add<3>(m); });
-    forces_sub_ = subscribe<GroundReactionForces>(nh, topic(pnh, "ground_forces"),
-                                                  [this](const GroundReactionForcesConstPtr& m) { sync_.add<4>(m); });
+    joint_sub_ = subscribe<sensor_msgs::JointState>(nh, topic(pnh, "joint_state"),
+                                                    [this](const sensor_msgs::JointStateConstPtr& m) {
+                                                      if (realtime_) rt_sync_.add<0>(m); else sync_.add<0>(m);
+                                                    });
+    body_sub_ = subscribe<BodyEstimate>(nh, topic(pnh, "body_estimate"), [this](const BodyEstimateConstPtr& m) {
+      if (realtime_) rt_sync_.add<1>(m); else sync_.add<1>(m);
+    });
+    gait_sub_ = subscribe<GaitSchedule>(nh, topic(pnh, "gait_schedule"), [this](const GaitScheduleConstPtr& m) {
+      if (realtime_) rt_sync_.add<2>(m); else sync_.add<2>(m);
+    });
+    desired_sub_ = subscribe<DesiredState>(nh, topic(pnh, "desired_state"), [this](const DesiredStateConstPtr& m) {
+      if (realtime_) rt_sync_.add<3>(m); else sync_.add<3>(m);
+    });
+    if (realtime_) {
+      plans_ = std::make_unique<PlanBuffer>(config_.settings.mpc.horizon);
+      incoming_.resize(config_.settings.mpc.horizon);
+      forces_pub_ = nh.advertise<GroundReactionForces>(topic(pnh, "ground_forces"), kQueueSize);
+      stats_pub_ = nh.advertise<ControlLoopStats>(topic(pnh, "control_stats"), 1, true);
+      plan_sub_ = subscribe<MpcPlanStamped>(nh, topic(pnh, "mpc_plan"), [this](const MpcPlanStampedConstPtr& m) {
+        onPlan(*m);
+      });
+    } else {
+      forces_sub_ = subscribe<GroundReactionForces>(nh, topic(pnh, "ground_forces"),
+                                                    [this](const GroundReactionForcesConstPtr& m) { sync_.add<4>(m); });
+    }
+  }
+
+  static LowState jointsOf(const sensor_msgs::JointState& joints) {
+    checkJointState(joints);
+    LowState low;
+    for (int i = 0; i < kNumJoints; ++i) {
+      low.q[i] = joints.position[i];
+      low.dq[i] = joints.velocity[i];
+    }
+    return low;
   }
 
   void onTick(const sensor_msgs::JointStateConstPtr& joints, const BodyEstimateConstPtr& body,
               const GaitScheduleConstPtr& gait, const DesiredStateConstPtr& desired,
               const GroundReactionForcesConstPtr& forces, bool repeat) {
     if (!repeat) {
-      checkJointState(*joints);
-      LowState low;
-      for (int i = 0; i < kNumJoints; ++i) {
-        low.q[i] = joints->position[i];
-        low.dq[i] = joints->velocity[i];
-      }
+      const LowState low = jointsOf(*joints);
       const EstimationOutput est = fromMsg(*body);
       const TerrainEstimator terrain = terrainFromFootholds(config_.params.foot_radius, est.terrain_footholds);
       const LowCmd cmd =
           stage_->update(low, est, terrain, fromMsg(*gait), fromMsg(*desired), fromMsg(*forces).force_world);
-      auto msg = boost::make_shared<LowCmdStamped>(toMsg(joints->header, cmd));
-      msg->header.frame_id = "";
-      cmd_ = msg;
+      publishCommand(joints->header, cmd);
     }
     cmd_pub_.publish(cmd_);
   }
 
-  GraphConfig config_;
+  void publishCommand(const std_msgs::Header& header, const LowCmd& cmd) {
+    auto msg = boost::make_shared<LowCmdStamped>(toMsg(header, cmd));
+    msg->header.frame_id = "";
+    cmd_ = msg;
+  }
+
+  // Any thread: a failed solve is counted by its sender and never applied (the last good plan goes on).
+  void onPlan(const MpcPlanStamped& msg) {
+    if (static_cast<QpStatus>(msg.status) != QpStatus::Success) return;
+    fromMsg(msg, &incoming_);
+    plans_->push(incoming_);
+  }
+
+  void onRealtimeTick(const sensor_msgs::JointStateConstPtr& joints, const BodyEstimateConstPtr& body,
+                      const GaitScheduleConstPtr& gait, const DesiredStateConstPtr& desired, bool repeat) {
+    // A repeated stamp (the robot side re-sends its first state until it gets a command) is computed
+    // again only while no command exists yet: the first plan may have come in since.
+    if (repeat && cmd_) {
+      cmd_pub_.publish(cmd_);
+      return;
+    }
+    const auto now = std::chrono::steady_clock::now();
+    if (!repeat && have_last_tick_) {
+      period_.record(std::chrono::duration<double, std::milli>(now - last_tick_).count());
+    }
+    if (!repeat) {
+      last_tick_ = now;
+      have_last_tick_ = true;
+    }
+    const bool new_plan = plans_->update();
+    const double t = joints->header.stamp.toSec();
+    const PlanSample plan = plans_->evaluate(t, config_.settings.max_plan_age);
+    if (plan.status == PlanStatus::None) return;  // not ready: nothing sent yet
+
+    const LowState low = jointsOf(*joints);
+    const EstimationOutput est = fromMsg(*body);
+    LowCmd cmd;
+    if (plan.status == PlanStatus::Fresh) {
+      plan_age_.record(plan.age * 1e3);
+      const TerrainEstimator terrain = terrainFromFootholds(config_.params.foot_radius, est.terrain_footholds);
+      cmd = stage_->update(low, est, terrain, fromMsg(*gait), fromMsg(*desired), plan.force_world);
+    } else {
+      ++stale_ticks_;
+      NODELET_WARN_THROTTLE(1.0, "no MPC plan younger than max_plan_age %.3f s at t=%.3f (newest %.3f s old): damping",
+                            config_.settings.max_plan_age, t, plan.age);
+      damping_->damping(&cmd);
+    }
+    publishCommand(joints->header, cmd);
+    cmd_pub_.publish(cmd_);
+
+    auto forces = boost::make_shared<GroundReactionForces>();
+    forces->header.stamp = joints->header.stamp;
+    forces->header.frame_id = kOdomFrame;
+    const MpcPlan& active = plans_->active();
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      forces->force[leg] = toVector3(plan.force_world[leg]);
+      forces->contact[leg] = plan.contact[leg];
+    }
+    forces->status = static_cast<std::uint8_t>(active.status);
+    forces->fresh = new_plan;
+    forces->solve_ms = active.solve_ms;
+    forces->iterations = active.iterations;
+    forces_pub_.publish(forces);
+
+    if (++ticks_ % kStatsEvery == 0) publishStats(joints->header.stamp);
+  }
+
+  void publishStats(const ros::Time& stamp) {
+    auto s = boost::make_shared<ControlLoopStats>();
+    s->header.stamp = stamp;
+    s->ticks = ticks_;
+    s->period_p99_ms = period_.quantile(0.99);
+    s->period_max_ms = period_.max();
+    s->plan_age_p99_ms = plan_age_.quantile(0.99);
+    s->stale_plan_ticks = stale_ticks_;
+    stats_pub_.publish(s);
+  }
+
+  ControllerConfig config_;
+  bool realtime_ = false;
   std::unique_ptr<LegStage> stage_;
+  std::unique_ptr<LegController> damping_;
   LowCmdStampedConstPtr cmd_;  // shared: zero-copy between nodelets
-  ros::Publisher cmd_pub_;
-  ros::Subscriber joint_sub_, body_sub_, gait_sub_, desired_sub_, forces_sub_;
+  ros::Publisher cmd_pub_, forces_pub_, stats_pub_;
+  ros::Subscriber joint_sub_, body_sub_, gait_sub_, desired_sub_, forces_sub_, plan_sub_;
   TickSync<sensor_msgs::JointState, BodyEstimate, GaitSchedule, DesiredState, GroundReactionForces> sync_{
       [this](const sensor_msgs::JointStateConstPtr& j, const BodyEstimateConstPtr& b, const GaitScheduleConstPtr& g,
              const DesiredStateConstPtr& d, const GroundReactionForcesConstPtr& f, bool r) { onTick(j, b, g, d, f, r); }};
+  // Real time.
+  std::unique_ptr<PlanBuffer> plans_;
+  MpcPlan incoming_;  // the plan subscriber's conversion buffer
+  TickSync<sensor_msgs::JointState, BodyEstimate, GaitSchedule, DesiredState> rt_sync_{
+      [this](const sensor_msgs::JointStateConstPtr& j, const BodyEstimateConstPtr& b, const GaitScheduleConstPtr& g,
+             const DesiredStateConstPtr& d, bool r) { onRealtimeTick(j, b, g, d, r); }};
+  PeriodHistogram period_{kHistogramBinMs, kHistogramMaxMs};
+  PeriodHistogram plan_age_{kHistogramBinMs, kHistogramMaxMs};
+  std::chrono::steady_clock::time_point last_tick_;
+  bool have_last_tick_ = false;
+  long ticks_ = 0, stale_ticks_ = 0;
 };
 
 }  // namespace ros_nodes

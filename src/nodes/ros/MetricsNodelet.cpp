@@ -1,6 +1,10 @@
 // metrics_node: records ground truth (t_{k+1}, after the step) against the estimate, desired state and
 // command of tick k with the runner's MetricsRecorder; at the scenario's duration writes
 // <out_dir>/metrics.json (the runner's keys) and log.csv, and shuts the graph down.
+// Real time (~realtime true): counts the MPC's solves from its plans (mpc_plan), adds the leg loop's own
+// figures (control_stats: control_period_p99_ms ...), and a tick whose controller outputs never came (the
+// loop did not answer that state) is recorded with the previous tick's outputs and counted
+// (metrics_ticks_without_controller_output).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -14,6 +18,7 @@
 #include <std_msgs/Empty.h>
 #include <std_msgs/String.h>
 
+#include "adaptive_locomanip/ControlLoopStats.h"
 #include "adaptive_locomanip/ros/Conversions.h"
 #include "adaptive_locomanip/ros/GraphNodelet.h"
 #include "adaptive_locomanip/scenario/RunLog.h"
@@ -33,6 +38,7 @@ class MetricsNodelet : public GraphNodelet {
     config_ = loadGraphConfig(pnh);
     out_dir_ = requireString(pnh, "out_dir");
     log_every_ = requireInt(pnh, "log_every", 1, 1000000);
+    realtime_ = requireBool(pnh, "realtime");
     const Scenario& sc = config_.scenario;
     recorder_ = std::make_unique<MetricsRecorder>(sc.terrain, sc.window_start, sc.window_end, config_.settings.dt);
     ticks_ = std::lround(sc.duration / config_.settings.dt);
@@ -65,6 +71,17 @@ class MetricsNodelet : public GraphNodelet {
     subs_.push_back(subscribe<std_msgs::String>(nh, topic(pnh, "sim_status"), [this](const std_msgs::StringConstPtr& m) {
       if (m->data.rfind("error", 0) == 0) finish(false, m->data);
     }, kUnboundedQueue));
+    if (realtime_) {
+      subs_.push_back(subscribe<MpcPlanStamped>(nh, topic(pnh, "mpc_plan"), [this](const MpcPlanStampedConstPtr& m) {
+        mpc_solves_ = static_cast<int>(m->solves);
+        mpc_failures_ = static_cast<int>(m->failures);
+        solve_ms_.push_back(m->solve_ms);
+        iterations_.push_back(m->iterations);
+      }, kUnboundedQueue));
+      subs_.push_back(subscribe<ControlLoopStats>(nh, topic(pnh, "control_stats"),
+                                                  [this](const ControlLoopStatsConstPtr& m) { loop_stats_ = m; },
+                                                  kUnboundedQueue));
+    }
     ready_pub_ = nh.advertise<std_msgs::Empty>(topic(pnh, "metrics_ready"), 1, true);
     ready_timer_ = nh.createWallTimer(ros::WallDuration(kReadyPoll), [this](const ros::WallTimerEvent&) {
       announceWhenConnected();
@@ -105,7 +122,7 @@ class MetricsNodelet : public GraphNodelet {
     const MpcStageOutput mpc = fromMsg(*forces);
     row.ground_forces = mpc.force_world;
     for (int leg = 0; leg < kNumLegs; ++leg) row.foot_force[leg] = feet->force[leg];
-    if (mpc.fresh) {
+    if (mpc.fresh && !realtime_) {
       ++mpc_solves_;
       if (mpc.status != QpStatus::Success) ++mpc_failures_;
       solve_ms_.push_back(mpc.solve_ms);
@@ -125,9 +142,15 @@ class MetricsNodelet : public GraphNodelet {
   // Records tick k once its controller outputs and the ground truth after its step are both in.
   void process() {
     while (!done_) {
-      const auto row_it = pending_.find(next_);
+      auto row_it = pending_.find(next_);
       const auto truth_it = truths_.find(next_ + 1);
-      if (row_it == pending_.end() || truth_it == truths_.end()) return;
+      if (truth_it == truths_.end()) return;
+      if (row_it == pending_.end()) {
+        // Real time: a later tick's outputs have come, so this tick's never will.
+        if (!realtime_ || !have_last_row_ || pending_.upper_bound(next_) == pending_.end()) return;
+        row_it = pending_.emplace(next_, last_row_).first;
+        ++rows_missing_;
+      }
       RunLogRow& row = row_it->second;
       row.truth = truth_it->second;
       row.t = (next_ + 1) * config_.settings.dt;
@@ -142,6 +165,8 @@ class MetricsNodelet : public GraphNodelet {
       row.forward_velocity_mean = recorder_->forwardVelocityMean();
       if (next_ % log_every_ == 0) writeRunLogRow(log_, row);
       last_adaptive_ = row.adaptive;
+      last_row_ = row;
+      have_last_row_ = true;
       pending_.erase(row_it);
       truths_.erase(truths_.begin(), truth_it);
       ++next_;
@@ -177,6 +202,15 @@ class MetricsNodelet : public GraphNodelet {
     double iters = 0;
     for (int it : iterations_) iters += it;
     m.mpc_iters_mean = iterations_.empty() ? 0.0 : iters / iterations_.size();
+    if (realtime_) {
+      const ControlLoopStats stats = loop_stats_ ? *loop_stats_ : ControlLoopStats();
+      m.extra.emplace_back("control_period_p99_ms", stats.period_p99_ms);
+      m.extra.emplace_back("control_period_max_ms", stats.period_max_ms);
+      m.extra.emplace_back("control_ticks", static_cast<double>(stats.ticks));
+      m.extra.emplace_back("plan_age_ms_p99", stats.plan_age_p99_ms);
+      m.extra.emplace_back("stale_plan_ticks", static_cast<double>(stats.stale_plan_ticks));
+      m.extra.emplace_back("metrics_ticks_without_controller_output", static_cast<double>(rows_missing_));
+    }
     log_.close();
     std::ofstream(fs::path(out_dir_) / "metrics.json") << m.toJson();
     NODELET_INFO("wrote %s/metrics.json (%s, realtime factor %.2f): shutting the graph down", out_dir_.c_str(),
@@ -187,6 +221,11 @@ class MetricsNodelet : public GraphNodelet {
   static constexpr double kReadyPoll = 0.02;  // s (wall)
 
   GraphConfig config_;
+  bool realtime_ = false;
+  RunLogRow last_row_;
+  bool have_last_row_ = false;
+  long rows_missing_ = 0;
+  ControlLoopStatsConstPtr loop_stats_;
   std::string out_dir_;
   ros::Publisher ready_pub_;
   ros::WallTimer ready_timer_;

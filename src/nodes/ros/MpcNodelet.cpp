@@ -1,8 +1,13 @@
-// mpc_node: estimate + desired state + gait schedule + F_b -> MpcStage -> ground reaction forces, every
-// tick (fresh = true on the ticks it solved; the last solution is held in between).
+// mpc_node: estimate + desired state + gait schedule + F_b -> the MPC.
+// Lockstep (~realtime false): MpcStage inline, ground reaction forces every tick (fresh = true on the ticks
+// it solved; the last solution is held in between), stamped with the tick.
+// Real time (~realtime true): every tick's inputs go to an MpcThread as the newest observation and this
+// callback returns at once; the MPC thread solves on the newest one when due and publishes the plan over
+// its horizon (mpc_plan, stamped with the observation's time). leg_controller_node applies it.
 #include <pluginlib/class_list_macros.hpp>
 
 #include "adaptive_locomanip/control/MpcStage.h"
+#include "adaptive_locomanip/control/MpcThread.h"
 #include "adaptive_locomanip/ros/Conversions.h"
 #include "adaptive_locomanip/ros/GraphNodelet.h"
 #include "adaptive_locomanip/ros/TickSync.h"
@@ -11,13 +16,24 @@ namespace adaptive_locomanip {
 namespace ros_nodes {
 
 class MpcNodelet : public GraphNodelet {
+ public:
+  ~MpcNodelet() override { thread_.reset(); }  // joins the MPC thread before the publisher goes
+
  private:
   void init() override {
     ros::NodeHandle& nh = getNodeHandle();
     ros::NodeHandle& pnh = getPrivateNodeHandle();
-    config_ = loadGraphConfig(pnh);
-    stage_ = std::make_unique<MpcStage>(config_.params, config_.settings);
-    forces_pub_ = nh.advertise<GroundReactionForces>(topic(pnh, "ground_forces"), kQueueSize);
+    config_ = loadControllerConfig(pnh);
+    realtime_ = requireBool(pnh, "realtime");
+    if (realtime_) {
+      plan_pub_ = nh.advertise<MpcPlanStamped>(topic(pnh, "mpc_plan"), kQueueSize);
+      nice_ = requireInt(pnh, "mpc_thread_nice", 0, 19);
+      thread_ = std::make_unique<MpcThread>(config_.params, config_.settings,
+                                            [this](const MpcPlan& plan) { publishPlan(plan); }, nice_);
+    } else {
+      stage_ = std::make_unique<MpcStage>(config_.params, config_.settings);
+      forces_pub_ = nh.advertise<GroundReactionForces>(topic(pnh, "ground_forces"), kQueueSize);
+    }
     body_sub_ = subscribe<BodyEstimate>(nh, topic(pnh, "body_estimate"),
                                         [this](const BodyEstimateConstPtr& m) { sync_.add<0>(m); });
     desired_sub_ = subscribe<DesiredState>(nh, topic(pnh, "desired_state"),
@@ -30,6 +46,20 @@ class MpcNodelet : public GraphNodelet {
 
   void onTick(const BodyEstimateConstPtr& body, const DesiredStateConstPtr& desired, const GaitScheduleConstPtr& gait,
               const geometry_msgs::WrenchStampedConstPtr& force, bool repeat) {
+    if (realtime_) {
+      if (repeat) return;
+      obs_.t = body->header.stamp.toSec();
+      obs_.estimation = fromMsg(*body);
+      obs_.desired = fromMsg(*desired);
+      obs_.gait = fromMsg(*gait);
+      obs_.F_b_world = toEigen(force->wrench.force);
+      thread_->setObservation(obs_);
+      if (!nice_reported_ && thread_->niceApplied()) {
+        NODELET_INFO("MPC thread runs at lowered priority (nice +%d)", nice_);
+        nice_reported_ = true;
+      }
+      return;
+    }
     if (!repeat) {
       const EstimationOutput est = fromMsg(*body);
       const TerrainEstimator terrain = terrainFromFootholds(config_.params.foot_radius, est.terrain_footholds);
@@ -46,10 +76,24 @@ class MpcNodelet : public GraphNodelet {
     forces_pub_.publish(forces_);
   }
 
-  GraphConfig config_;
-  std::unique_ptr<MpcStage> stage_;
+  // On the MPC thread.
+  void publishPlan(const MpcPlan& plan) {
+    if (plan.status != QpStatus::Success) {
+      NODELET_WARN_THROTTLE(1.0, "MPC solve failed at t=%.3f (%s): the leg controller keeps the previous plan",
+                            plan.t0, qpStatusName(plan.status));
+    }
+    plan_pub_.publish(boost::make_shared<MpcPlanStamped>(toMsg(plan)));
+  }
+
+  ControllerConfig config_;
+  bool realtime_ = false;
+  int nice_ = 0;
+  bool nice_reported_ = false;
+  std::unique_ptr<MpcStage> stage_;      // lockstep
+  std::unique_ptr<MpcThread> thread_;    // real time
+  MpcObservation obs_;
   GroundReactionForcesConstPtr forces_;  // shared: zero-copy between nodelets
-  ros::Publisher forces_pub_;
+  ros::Publisher forces_pub_, plan_pub_;
   ros::Subscriber body_sub_, desired_sub_, gait_sub_, force_sub_;
   TickSync<BodyEstimate, DesiredState, GaitSchedule, geometry_msgs::WrenchStamped> sync_{
       [this](const BodyEstimateConstPtr& b, const DesiredStateConstPtr& d, const GaitScheduleConstPtr& g,

@@ -55,6 +55,7 @@ class SimNodelet : public GraphNodelet {
     const SimSettings sim_settings = loadSimSettings(pnh, config_);
     sim_ = std::make_unique<MujocoSim>(sc.robot_model, sc.terrain, sc.object, config_.params, sim_settings);
     sim_->reset();
+    robot_ = sim_.get();
     damping_ = std::make_unique<LegController>(config_.params, config_.settings);
     nh.setParam("/graph/robot_mass_sim_kg", sim_->totalRobotMass());
 
@@ -138,7 +139,7 @@ class SimNodelet : public GraphNodelet {
     auto imu = boost::make_shared<sensor_msgs::Imu>();
     auto joints = boost::make_shared<sensor_msgs::JointState>();
     auto feet = boost::make_shared<FootForces>();
-    toMsgs(sim_->read(), imu.get(), joints.get(), feet.get());
+    toMsgs(robot_->read(), imu.get(), joints.get(), feet.get());
     imu->header.stamp = joints->header.stamp = feet->header.stamp = stamp;
     feet_pub_.publish(feet);
     joint_pub_.publish(joints);
@@ -210,9 +211,9 @@ class SimNodelet : public GraphNodelet {
         cmd = LowCmd{};
         damping_->damping(&cmd);
       }
-      sim_->write(cmd);
+      robot_->write(cmd);
       try {
-        sim_->step();
+        robot_->advance();
       } catch (const std::runtime_error& e) {
         NODELET_ERROR("simulation failed at t=%.3f: %s", stamp.toSec(), e.what());
         finish(std::string("error: ") + e.what());
@@ -242,6 +243,7 @@ class SimNodelet : public GraphNodelet {
   double real_time_factor_ = 0.0, command_timeout_ = 0.0, startup_timeout_ = 0.0, resend_period_ = 0.0;
   double spin_wait_ = 0.0;
   std::unique_ptr<MujocoSim> sim_;
+  RobotIo* robot_ = nullptr;  // the sim as the controllers' side sees it (state, command, one step)
   std::unique_ptr<LegController> damping_;
   ros::Publisher imu_pub_, joint_pub_, feet_pub_, truth_pub_, object_pub_, cmd_vel_pub_, status_pub_, clock_pub_;
   ros::NodeHandle cb_nh_;

@@ -17,7 +17,7 @@ class StateEstimatorNodelet : public GraphNodelet {
   void init() override {
     ros::NodeHandle& nh = getNodeHandle();
     ros::NodeHandle& pnh = getPrivateNodeHandle();
-    config_ = loadGraphConfig(pnh);
+    config_ = loadControllerConfig(pnh);
     publish_tf_ = pnh.param("publish_tf", true);
     stage_ = std::make_unique<EstimationStage>(config_.params, config_.settings);
     body_pub_ = nh.advertise<BodyEstimate>(topic(pnh, "body_estimate"), kQueueSize);
@@ -66,7 +66,7 @@ class StateEstimatorNodelet : public GraphNodelet {
     }
   }
 
-  GraphConfig config_;
+  ControllerConfig config_;
   bool publish_tf_ = true;
   bool started_ = false;
   std::unique_ptr<EstimationStage> stage_;

@@ -1,0 +1,84 @@
+#pragma once
+// The MPC off the 1 kHz loop (real-time mode). The leg loop hands the newest observation over with
+// setObservation() (a copy under a short lock) and never waits; the MPC thread takes the newest one,
+// runs MpcStage on it (which solves when control.mpc_period of robot time has passed or the contact
+// changed) and hands every solve to a sink as a time-stamped plan over the whole horizon. Observations
+// that arrive while it solves are replaced by newer ones, never queued.
+//
+// MpcPlanner is the same work without the thread (one observation in, a plan out when it solved): the
+// deterministic path for tests and for a caller that runs the MPC inline.
+#include <atomic>
+#include <condition_variable>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <thread>
+
+#include "adaptive_locomanip/control/ControllerSettings.h"
+#include "adaptive_locomanip/control/DesiredTrajectory.h"
+#include "adaptive_locomanip/control/MpcStage.h"
+#include "adaptive_locomanip/control/PlanBuffer.h"
+#include "adaptive_locomanip/control/StageTypes.h"
+#include "adaptive_locomanip/model/RobotParams.h"
+
+namespace adaptive_locomanip {
+
+// What the MPC needs of one tick: the estimator's, gait stage's and adaptive stage's outputs.
+struct MpcObservation {
+  double t = 0.0;  // s, robot time of the tick (the plan's t0)
+  EstimationOutput estimation;
+  DesiredSample desired;
+  GaitOutput gait;
+  Vec3 F_b_world = Vec3::Zero();
+};
+
+class MpcPlanner {
+ public:
+  MpcPlanner(const RobotParams& params, const ControllerSettings& settings);
+  // Runs the MPC stage on the observation; returns true when it solved (successfully or not: see
+  // plan->status) and then fills *plan (rows = horizon; forces of a failed solve are all zero).
+  bool plan(const MpcObservation& obs, MpcPlan* plan);
+  const MpcStage& stage() const { return stage_; }
+
+ private:
+  RobotParams params_;
+  MpcStage stage_;
+  double horizon_dt_;
+  int horizon_;
+  long solves_ = 0, failures_ = 0;
+};
+
+class MpcThread {
+ public:
+  // Called on the MPC thread after every solve, failed ones included (plan.status).
+  using PlanSink = std::function<void(const MpcPlan& plan)>;
+
+  // nice_increment >= 0: the MPC thread lowers its own scheduling priority by that much (no privilege
+  // needed), so that on a loaded machine it gives way to the 1 kHz loop.
+  MpcThread(const RobotParams& params, const ControllerSettings& settings, PlanSink sink, int nice_increment);
+  ~MpcThread();  // stops and joins
+  MpcThread(const MpcThread&) = delete;
+  MpcThread& operator=(const MpcThread&) = delete;
+
+  // Leg-loop side: replaces the pending observation (a copy; no allocation after the first call).
+  void setObservation(const MpcObservation& obs);
+  // Whether lowering the thread's priority worked (false also before the thread got to it).
+  bool niceApplied() const { return nice_applied_; }
+
+ private:
+  void run(int nice_increment);
+
+  MpcPlanner planner_;
+  PlanSink sink_;
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  MpcObservation pending_;  // guarded by mutex_
+  bool have_pending_ = false;  // guarded by mutex_
+  bool stop_ = false;          // guarded by mutex_
+  MpcObservation working_;     // the MPC thread's own
+  MpcPlan plan_;               // the MPC thread's own
+  std::atomic<bool> nice_applied_{false};
+  std::thread thread_;
+};
+
+}  // namespace adaptive_locomanip

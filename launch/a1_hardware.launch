@@ -1,0 +1,72 @@
+<?xml version="1.0"?>
+<!-- CONTRACT: roslaunch adaptive_locomanip a1_hardware.launch [link:=sdk|sim] [robot_ip:=ADDRESS] [scenario:=PATH]
+     [out:=DIR]. The controller nodes in real time (wall clock, no lockstep: the MPC on its own thread, the leg
+     controller applying its newest plan) against unitree_bridge_node, whose 1 kHz loop drives the robot link:
+       link:=sdk (default): a real A1 through unitree_legged_sdk 3.3.x. Needs robot_ip:= (no default, so that
+                 no command goes to a robot by accident) and a build made with UNITREE_SDK_DIR; refuses otherwise.
+       link:=sim: a MuJoCo A1 stepped at 1 kHz of wall clock behind the same interface. With scenario:=, its
+                 terrain and object, its command played on cmd_vel (scenario_playback_node), DIR/metrics.json
+                 (default results/<scenario>/, with control_period_p99_ms) and the end at `duration`. -->
+<launch>
+  <arg name="link" default="sdk"/>  <!-- sdk | sim -->
+  <!-- The A1's address (e.g. 192.168.123.10 on its own network); only link:=sdk reads it, and it has no default. -->
+  <arg name="robot_ip" doc="REQUIRED with link:=sdk: the A1's IP address (no default: no command is sent to a robot by accident)"/>
+  <arg name="scenario" default=""/>  <!-- link:=sim only: a scenario file (relative: from the current folder) -->
+  <arg name="out" default=""/>
+  <arg name="controller" default="adaptive"/>  <!-- adaptive | baseline -->
+  <arg name="gait" default="trot"/>  <!-- a key of controller.yaml's gaits: (a scenario's gait: wins) -->
+  <!-- single_thread: every callback of the graph on one thread, the MPC solve and the bridge loop on their own. -->
+  <arg name="executor" default="single_thread"/>
+  <arg name="controller_config" default="$(find adaptive_locomanip)/config/controller.yaml"/>
+  <arg name="robot_params" default="$(find adaptive_locomanip)/config/a1.yaml"/>
+  <arg name="sim_config" default="$(find adaptive_locomanip)/config/sim.yaml"/>
+
+  <arg name="has_scenario" value="$(eval arg('scenario') != '')"/>
+  <arg name="scenario_path" value="$(eval '' if arg('scenario') == '' else (arg('scenario') if arg('scenario').startswith('/') else env('PWD') + '/' + arg('scenario')))"/>
+  <arg name="scenario_stem" value="$(eval arg('scenario').split('/')[-1].rsplit('.', 1)[0])"/>
+  <arg name="out_dir" value="$(eval (arg('out') if arg('out').startswith('/') else env('PWD') + '/' + arg('out')) if arg('out') != '' else env('PWD') + '/results/' + arg('scenario_stem') + '_realtime')"/>
+
+  <!-- link:=sdk: robot_ip is read here, so roslaunch refuses to start without it ("arg 'robot_ip' is not set"). -->
+  <group if="$(eval arg('link') == 'sdk')">
+    <param name="unitree_bridge_node/robot_ip" value="$(arg robot_ip)"/>
+  </group>
+
+  <param name="/use_sim_time" value="false"/>
+  <group ns="graph">
+    <param name="scenario" value="$(arg scenario_path)"/>
+    <param name="controller" value="$(arg controller)"/>
+    <param name="controller_config" value="$(arg controller_config)"/>
+    <param name="robot_params" value="$(arg robot_params)"/>
+    <param name="sim_config" value="$(arg sim_config)"/>
+    <param name="gait" value="$(arg gait)"/>
+    <param name="controller_overrides" value="$(arg scenario_path)"/>
+  </group>
+  <rosparam command="load" file="$(find adaptive_locomanip)/config/ros.yaml"/>
+  <param name="unitree_bridge_node/link" value="$(arg link)"/>
+  <param name="unitree_bridge_node/wait_for_metrics" value="$(arg has_scenario)"/>
+  <param name="mpc_node/realtime" value="true"/>
+  <param name="leg_controller_node/realtime" value="true"/>
+  <param name="metrics_node/realtime" value="true"/>
+  <param name="metrics_node/out_dir" value="$(arg out_dir)"/>
+
+  <node pkg="adaptive_locomanip" type="graph_manager_node" name="graph_manager" output="screen" required="true">
+    <param name="executor" value="$(arg executor)"/>
+    <param name="num_worker_threads" value="2"/>  <!-- executor nodelet only -->
+    <rosparam if="$(arg has_scenario)" param="nodelets">[unitree_bridge_node/UnitreeBridgeNodelet,
+      gait_scheduler_node/GaitSchedulerNodelet, state_estimator_node/StateEstimatorNodelet,
+      adaptive_force_node/AdaptiveForceNodelet, mpc_node/MpcNodelet, leg_controller_node/LegControllerNodelet,
+      scenario_playback_node/ScenarioPlaybackNodelet, metrics_node/MetricsNodelet]</rosparam>
+    <rosparam unless="$(arg has_scenario)" param="nodelets">[unitree_bridge_node/UnitreeBridgeNodelet,
+      gait_scheduler_node/GaitSchedulerNodelet, state_estimator_node/StateEstimatorNodelet,
+      adaptive_force_node/AdaptiveForceNodelet, mpc_node/MpcNodelet, leg_controller_node/LegControllerNodelet]</rosparam>
+  </node>
+
+  <rosparam command="load" file="$(find adaptive_locomanip)/config/topics.yaml" ns="unitree_bridge_node"/>
+  <rosparam command="load" file="$(find adaptive_locomanip)/config/topics.yaml" ns="gait_scheduler_node"/>
+  <rosparam command="load" file="$(find adaptive_locomanip)/config/topics.yaml" ns="state_estimator_node"/>
+  <rosparam command="load" file="$(find adaptive_locomanip)/config/topics.yaml" ns="adaptive_force_node"/>
+  <rosparam command="load" file="$(find adaptive_locomanip)/config/topics.yaml" ns="mpc_node"/>
+  <rosparam command="load" file="$(find adaptive_locomanip)/config/topics.yaml" ns="leg_controller_node"/>
+  <rosparam command="load" file="$(find adaptive_locomanip)/config/topics.yaml" ns="scenario_playback_node"/>
+  <rosparam command="load" file="$(find adaptive_locomanip)/config/topics.yaml" ns="metrics_node"/>
+</launch>

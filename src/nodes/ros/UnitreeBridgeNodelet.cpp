@@ -1,0 +1,272 @@
+// unitree_bridge_node: the robot side of the real-time graph. A 1 kHz loop on the wall clock
+// (steady_clock, absolute deadlines) that, every period, takes the newest LowCmd, passes it through gate(),
+// hands it to the robot link (RobotIo), lets one period pass (advance) and publishes the state it reads
+// back (imu, joint_state, foot_forces, stamped with the robot's clock). It never waits for the controller.
+//   ~link sim: a MuJoCo A1 (terrain and object from /graph/scenario when it is set, else flat ground),
+//              stepped once per period; also publishes ground truth and the object pose (metrics, rviz).
+//              Before the loop starts it holds the sim and re-sends the first state until the first LowCmd
+//              comes (the robot is "switched on" once the controller is up). With a scenario it stops at
+//              `duration`.
+//   ~link sdk: unitree_legged_sdk 3.3.x over UDP to ~robot_ip. Only in a build made with UNITREE_SDK_DIR;
+//              this build refuses it with one line.
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <memory>
+#include <thread>
+
+#include <geometry_msgs/PoseStamped.h>
+#include <pluginlib/class_list_macros.hpp>
+#include <ros/callback_queue.h>
+#include <std_msgs/Empty.h>
+#include <std_msgs/String.h>
+
+#include "adaptive_locomanip/common/ConfigError.h"
+#include "adaptive_locomanip/common/PeriodHistogram.h"
+#include "adaptive_locomanip/control/LegController.h"
+#include "adaptive_locomanip/ros/Conversions.h"
+#include "adaptive_locomanip/ros/GraphNodelet.h"
+#include "adaptive_locomanip/sim/MujocoSim.h"
+
+namespace adaptive_locomanip {
+namespace ros_nodes {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+// Deadlines missed by more than this many periods are dropped instead of caught up (the sim would
+// otherwise run a burst of steps with no command in between).
+constexpr int kMaxCatchUpPeriods = 10;
+constexpr double kHistogramBinMs = 0.01;
+constexpr double kHistogramMaxMs = 100.0;
+constexpr double kReportEvery = 5.0;  // s (wall) between the loop's log lines
+
+double seconds(Clock::time_point t) { return std::chrono::duration<double>(t.time_since_epoch()).count(); }
+}  // namespace
+
+class UnitreeBridgeNodelet : public GraphNodelet {
+ public:
+  ~UnitreeBridgeNodelet() override {
+    stop_ = true;
+    if (worker_.joinable()) worker_.join();
+  }
+
+ private:
+  void init() override {
+    ros::NodeHandle& nh = getNodeHandle();
+    ros::NodeHandle& pnh = getPrivateNodeHandle();
+    controller_ = loadControllerConfig(pnh);
+    link_ = requireString(pnh, "link");
+    command_timeout_ = requireDouble(pnh, "command_timeout", 1e-3, 1.0);
+    startup_timeout_ = requireDouble(pnh, "startup_timeout", 1e-3, 3600.0);
+    resend_period_ = requireDouble(pnh, "resend_period", 1e-3, 60.0);
+    wait_for_metrics_ = requireBool(pnh, "wait_for_metrics");
+    period_ = controller_.settings.dt;
+    if (link_ == "sim") {
+      initSim(nh);
+    } else if (link_ == "sdk") {
+      std::string scenario;
+      if (nh.getParam("/graph/scenario", scenario) && !scenario.empty()) {
+        throw ParamError("link sdk: a scenario (" + scenario + ") is for link:=sim only");
+      }
+      const std::string ip = requireString(pnh, "robot_ip");
+      // The SDK link (unitree_legged_sdk's UDP LOWLEVEL, a RobotIo) is built only with UNITREE_SDK_DIR;
+      // it is constructed here, robot_ = sdk_link_.get(), when the build has it.
+      throw ParamError("link sdk (robot_ip " + ip + "): this build has no unitree_legged_sdk (it was built without "
+                       "UNITREE_SDK_DIR); rebuild with UNITREE_SDK_DIR=/path/to/unitree_legged_sdk-3.3.x, or run "
+                       "link:=sim");
+    } else {
+      throw ParamError("param " + pnh.resolveName("link") + ": must be sim or sdk, got '" + link_ + "'");
+    }
+    damping_ = std::make_unique<LegController>(controller_.params, controller_.settings);
+
+    imu_pub_ = nh.advertise<sensor_msgs::Imu>(topic(pnh, "imu"), kQueueSize);
+    joint_pub_ = nh.advertise<sensor_msgs::JointState>(topic(pnh, "joint_state"), kQueueSize);
+    feet_pub_ = nh.advertise<FootForces>(topic(pnh, "foot_forces"), kQueueSize);
+    if (sim_) {
+      truth_pub_ = nh.advertise<nav_msgs::Odometry>(topic(pnh, "ground_truth"), kQueueSize);
+      object_pub_ = nh.advertise<geometry_msgs::PoseStamped>(topic(pnh, "object_pose"), kQueueSize);
+    }
+    status_pub_ = nh.advertise<std_msgs::String>(topic(pnh, "sim_status"), 1, true);
+    // The loop thread polls its own queue: the newest command is taken at the top of every period.
+    cb_nh_ = nh;
+    cb_nh_.setCallbackQueue(&queue_);
+    low_cmd_sub_ = subscribe<LowCmdStamped>(cb_nh_, topic(pnh, "low_cmd"), [this](const LowCmdStampedConstPtr& m) {
+      received_ = fromMsg(*m);
+      received_at_ = seconds(Clock::now());
+      have_cmd_ = true;
+    });
+    metrics_ready_sub_ = subscribe<std_msgs::Empty>(cb_nh_, topic(pnh, "metrics_ready"),
+                                                    [this](const std_msgs::EmptyConstPtr&) { metrics_ready_ = true; });
+    worker_ = std::thread([this] { run(); });
+  }
+
+  void initSim(ros::NodeHandle& nh) {
+    std::string scenario_path;
+    nh.getParam("/graph/scenario", scenario_path);
+    RunOptions options;
+    options.controller = controller_.controller;
+    options.config_path = requireString(nh, "/graph/controller_config");
+    options.sim_config_path = requireString(nh, "/graph/sim_config");
+    Scenario sc;
+    try {
+      if (scenario_path.empty()) {
+        sc.name = "a1_sim";
+        sc.robot_model = ScenarioRunner::defaultRobotModelPath();
+      } else {
+        sc = Scenario::load(scenario_path, ScenarioRunner::defaultRobotModelPath());
+        ticks_ = std::lround(sc.duration / period_);
+      }
+      sim_ = std::make_unique<MujocoSim>(sc.robot_model, sc.terrain, sc.object, controller_.params,
+                                         ScenarioRunner::simSettings(sc, options, controller_.params));
+    } catch (const ConfigError& e) {
+      throw ParamError((scenario_path.empty() ? options.sim_config_path : scenario_path) + ": " + e.what());
+    }
+    sim_->reset();
+    robot_ = sim_.get();
+    nh.setParam("/graph/robot_mass_sim_kg", sim_->totalRobotMass());
+  }
+
+  // The one place where a command is checked before it reaches the robot: with no command received for
+  // command_timeout (wall), joint damping. (The safety layer's mode machine and limits go here.)
+  LowCmd gate(const LowCmd& cmd, const LowState& /*state*/, double now) const {
+    if (have_cmd_ && now - received_at_ <= command_timeout_) return cmd;
+    LowCmd safe;
+    damping_->damping(&safe);
+    return safe;
+  }
+
+  template <class Done>
+  bool waitFor(Done done, double timeout) {
+    const Clock::time_point deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout));
+    while (ros::ok() && !stop_ && !done()) {
+      if (Clock::now() >= deadline) return false;
+      queue_.callAvailable(ros::WallDuration(kPollSlice));
+    }
+    return done();
+  }
+
+  void publishState() {
+    const ros::Time stamp(robot_->time());
+    auto imu = boost::make_shared<sensor_msgs::Imu>();
+    auto joints = boost::make_shared<sensor_msgs::JointState>();
+    auto feet = boost::make_shared<FootForces>();
+    state_ = robot_->read();
+    toMsgs(state_, imu.get(), joints.get(), feet.get());
+    imu->header.stamp = joints->header.stamp = feet->header.stamp = stamp;
+    if (sim_) {
+      const GroundTruth g = sim_->groundTruth();
+      auto odom = boost::make_shared<nav_msgs::Odometry>(toOdometry(g));
+      odom->header.stamp = stamp;
+      truth_pub_.publish(odom);
+      auto object = boost::make_shared<geometry_msgs::PoseStamped>();
+      object->header.stamp = stamp;
+      object->header.frame_id = kOdomFrame;
+      object->pose.position = toPoint(g.object_pos);
+      object->pose.orientation = toQuaternion(g.object_quat);
+      object_pub_.publish(object);
+    }
+    feet_pub_.publish(feet);
+    joint_pub_.publish(joints);
+    imu_pub_.publish(imu);
+  }
+
+  void finish(const std::string& status) {
+    std_msgs::String s;
+    s.data = status;
+    status_pub_.publish(s);
+  }
+
+  void run() {
+    auto connected = [this] { return low_cmd_sub_.getNumPublishers() > 0 && (metrics_ready_ || !wait_for_metrics_); };
+    if (!waitFor(connected, startup_timeout_)) {
+      NODELET_ERROR("no controller connected within startup_timeout %.1f s (wall)", startup_timeout_);
+      finish("error: no controller graph connected");
+      return;
+    }
+    // The first state until the controller answers it (the sim holds still meanwhile).
+    const Clock::time_point startup_deadline =
+        Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(startup_timeout_));
+    publishState();
+    while (!waitFor([this] { return have_cmd_; }, resend_period_)) {
+      if (!ros::ok() || stop_) return;
+      if (Clock::now() >= startup_deadline) {
+        NODELET_ERROR("no LowCmd for the first state within startup_timeout %.1f s (wall)", startup_timeout_);
+        finish("error: no LowCmd for the first state");
+        return;
+      }
+      publishState();
+    }
+    NODELET_INFO("controller up: %s link running at %.0f Hz of wall clock", link_.c_str(), 1.0 / period_);
+
+    const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(period_));
+    Clock::time_point next = Clock::now();
+    Clock::time_point last = next;
+    Clock::time_point report = next;
+    long dropped = 0, damped = 0;
+    for (long k = 0; ros::ok() && !stop_; ++k) {
+      queue_.callAvailable(ros::WallDuration(0));
+      const Clock::time_point now = Clock::now();
+      if (k > 0) period_ms_.record(std::chrono::duration<double, std::milli>(now - last).count());
+      last = now;
+      const double now_s = seconds(now);
+      const LowCmd cmd = gate(received_, state_, now_s);
+      if (now_s - received_at_ > command_timeout_) ++damped;
+      robot_->write(cmd);
+      try {
+        robot_->advance();
+      } catch (const std::runtime_error& e) {
+        NODELET_ERROR("robot link failed at t=%.3f: %s", robot_->time(), e.what());
+        finish(std::string("error: ") + e.what());
+        return;
+      }
+      publishState();
+      if (ticks_ > 0 && k + 1 >= ticks_) break;
+      if (now - report > std::chrono::seconds(static_cast<int>(kReportEvery))) {
+        NODELET_INFO("bridge loop: %ld periods, p99 %.3f ms, max %.3f ms, %ld deadlines dropped, %ld ticks damped "
+                     "(no command for %.0f ms)", k, period_ms_.quantile(0.99), period_ms_.max(), dropped, damped,
+                     command_timeout_ * 1e3);
+        report = now;
+      }
+      next += period;
+      const Clock::time_point after = Clock::now();
+      if (after - next > kMaxCatchUpPeriods * period) {
+        dropped += (after - next) / period;
+        next = after;
+      }
+      std::this_thread::sleep_until(next);
+    }
+    NODELET_INFO("bridge loop done: period p99 %.3f ms, max %.3f ms over %ld periods; %ld deadlines dropped, %ld "
+                 "ticks damped", period_ms_.quantile(0.99), period_ms_.max(), static_cast<long>(period_ms_.count()),
+                 dropped, damped);
+    finish("finished");
+  }
+
+  static constexpr double kPollSlice = 0.001;  // s (wall) of one wait on the callback queue
+
+  ControllerConfig controller_;
+  std::string link_;
+  double command_timeout_ = 0.0, startup_timeout_ = 0.0, resend_period_ = 0.0, period_ = 0.0;
+  bool wait_for_metrics_ = false;
+  long ticks_ = 0;  // with a scenario: its duration in periods; else 0 (run until shut down)
+  std::unique_ptr<MujocoSim> sim_;
+  RobotIo* robot_ = nullptr;
+  std::unique_ptr<LegController> damping_;
+  ros::Publisher imu_pub_, joint_pub_, feet_pub_, truth_pub_, object_pub_, status_pub_;
+  ros::NodeHandle cb_nh_;
+  ros::CallbackQueue queue_;
+  ros::Subscriber low_cmd_sub_, metrics_ready_sub_;
+  // The loop thread's own (its callback queue runs on it).
+  LowCmd received_;
+  double received_at_ = -1e9;
+  bool have_cmd_ = false;
+  bool metrics_ready_ = false;
+  LowState state_;
+  PeriodHistogram period_ms_{kHistogramBinMs, kHistogramMaxMs};
+  std::atomic<bool> stop_{false};
+  std::thread worker_;
+};
+
+}  // namespace ros_nodes
+}  // namespace adaptive_locomanip
+
+PLUGINLIB_EXPORT_CLASS(adaptive_locomanip::ros_nodes::UnitreeBridgeNodelet, nodelet::Nodelet)

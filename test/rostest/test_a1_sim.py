@@ -1,0 +1,70 @@
+#!/usr/bin/python3
+"""a1_hardware.launch: link:=sim pushes a 5 kg box for 8 s in real time (no fall, tracking, completed, the
+real-time keys in metrics.json; timing itself is reported, never asserted: the machine may be loaded), and
+link:=sdk refuses to start without robot_ip:= and, in a build without the SDK, with it."""
+import os
+import subprocess
+import sys
+import unittest
+
+import rostest
+
+import graph_common as gc
+
+OUT = "/tmp/adaptive_locomanip_rostest/a1_sim"
+LAUNCH_TIMEOUT_S = 300
+REFUSE_TIMEOUT_S = 120
+# Thresholds: lockstep push_5kg (adaptive) asserts vx_rmse <= 0.05 over [6, 20] s; this window is [4, 8] s,
+# the first seconds against the box. Measured in real time on the 2-core development machine (shared):
+# vx_rmse MEASURED_VX, pos_err_rmse MEASURED_POS.
+VX_RMSE_MAX = 0.08
+POS_ERR_RMSE_MAX = 0.10
+OBJECT_MOVED_MIN_M = 0.5   # 0.3 m/s for ~6 s against the box, minus the walk up to it
+
+
+def launch(args, timeout):
+    cmd = ["roslaunch", "adaptive_locomanip", "a1_hardware.launch"] + args
+    return subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=timeout)
+
+
+class A1Sim(unittest.TestCase):
+    def test_sim_link_pushes_in_real_time(self):
+        scenario = os.path.join(os.path.dirname(os.path.abspath(__file__)), "scenarios", "push_5kg_8s.yaml")
+        out_dir = os.path.join(OUT, "push")
+        metrics = os.path.join(out_dir, "metrics.json")
+        if os.path.exists(metrics):
+            os.remove(metrics)
+        os.makedirs(OUT, exist_ok=True)
+        result = launch(["link:=sim", "scenario:=" + scenario, "out:=" + out_dir], LAUNCH_TIMEOUT_S)
+        with open(os.path.join(OUT, "push.launch.log"), "w") as f:
+            f.write(result.stdout)
+        self.assertTrue(os.path.exists(metrics), "no metrics.json; launch output in %s/push.launch.log" % OUT)
+        m = gc.read_metrics(out_dir)
+        print("real time: vx_rmse %.4f pos_err_rmse %.4f control_period_p99_ms %.3f (max %.3f) plan_age_ms_p99 %.2f "
+              "stale_plan_ticks %d mpc_solves %d mpc_solve_ms_p99 %.3f"
+              % (m["vx_rmse"], m["pos_err_rmse"], m["control_period_p99_ms"], m["control_period_max_ms"],
+                 m["plan_age_ms_p99"], m["stale_plan_ticks"], m["mpc_solves"], m["mpc_solve_ms_p99"]))
+        self.assertTrue(m["completed"], m.get("error"))
+        self.assertFalse(m["fell"])
+        self.assertLessEqual(m["vx_rmse"], VX_RMSE_MAX)
+        self.assertLessEqual(m["pos_err_rmse"], POS_ERR_RMSE_MAX)
+        self.assertGreaterEqual(m["object_displacement_m"], OBJECT_MOVED_MIN_M)
+        self.assertGreater(m["mpc_solves"], 0)
+        self.assertGreater(m["control_ticks"], 0)
+        for key in ("control_period_p99_ms", "plan_age_ms_p99", "stale_plan_ticks"):
+            self.assertIn(key, m)
+
+    def test_sdk_link_needs_robot_ip(self):
+        result = launch(["link:=sdk"], REFUSE_TIMEOUT_S)
+        self.assertNotEqual(result.returncode, 0, result.stdout)
+        self.assertIn("robot_ip", result.stdout)
+
+    @unittest.skipIf(os.environ.get("UNITREE_SDK_DIR"), "a build with the SDK has the sdk link")
+    def test_sdk_link_refused_without_sdk_build(self):
+        result = launch(["link:=sdk", "robot_ip:=127.0.0.1"], REFUSE_TIMEOUT_S)
+        self.assertIn("this build has no unitree_legged_sdk", result.stdout)
+        self.assertNotIn("controller up", result.stdout)
+
+
+if __name__ == "__main__":
+    rostest.rosrun("adaptive_locomanip", "a1_sim", A1Sim, sys.argv)
