@@ -11,7 +11,9 @@ graph_manager:
   spin_wait: 0.0002        # s (wall) of polling the callback queue before sleeping (single_thread executor)
 mpc_node:
   realtime: false          # true (a1_hardware.launch): the MPC on its own thread, publishing plans (mpc_plan)
-  mpc_thread_nice: 5       # real time: the MPC thread's nice increment, so that it yields to the 1 kHz loop (no root needed)
+  mpc_thread_priority: 60  # real time: SCHED_FIFO of the MPC thread where allowed, below the 1 kHz loop's (70, 80): it
+                           # cannot starve it, and no other program preempts it while it holds a lock the loop needs
+  mpc_thread_nice: 5       # real time, when SCHED_FIFO is refused: the MPC thread's nice increment (no root needed)
 leg_controller_node:
   realtime: false          # true: never waits for the MPC; applies the newest plan at the tick's time
 unitree_bridge_node:
@@ -19,6 +21,7 @@ unitree_bridge_node:
   startup_timeout: 60.0    # s (wall) for the controller to connect and answer the first state
   resend_period: 0.02      # s (wall) between re-sends of the first state while the controller starts (its first MPC solve)
   wait_for_metrics: false  # with a scenario (a1_hardware.launch sets it): start once metrics_node is connected
+  realtime_priority: 80    # SCHED_FIFO of the 1 kHz loop where the system allows it (else a warning, normal scheduling)
 state_estimator_node:
   publish_tf: true         # odom -> trunk (REP-105)
 metrics_node:

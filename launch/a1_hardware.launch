@@ -52,6 +52,8 @@
   <node pkg="adaptive_locomanip" type="graph_manager_node" name="graph_manager" output="screen" required="true">
     <param name="executor" value="$(arg executor)"/>
     <param name="num_worker_threads" value="2"/>  <!-- executor nodelet only -->
+    <!-- SCHED_FIFO for the callback thread (the controller chain) where allowed: below the bridge loop's 80. -->
+    <param name="realtime_priority" value="$(eval 70 if arg('executor') == 'single_thread' else 0)"/>
     <rosparam if="$(arg has_scenario)" param="nodelets">[unitree_bridge_node/UnitreeBridgeNodelet,
       gait_scheduler_node/GaitSchedulerNodelet, state_estimator_node/StateEstimatorNodelet,
       adaptive_force_node/AdaptiveForceNodelet, mpc_node/MpcNodelet, leg_controller_node/LegControllerNodelet,

@@ -1,5 +1,7 @@
 #include "adaptive_locomanip/control/MpcThread.h"
 
+#include "adaptive_locomanip/common/ThreadPriority.h"
+
 #include <sys/resource.h>
 #include <sys/syscall.h>
 #include <unistd.h>
@@ -41,12 +43,12 @@ bool MpcPlanner::plan(const MpcObservation& obs, MpcPlan* plan) {
 }
 
 MpcThread::MpcThread(const RobotParams& params, const ControllerSettings& settings, PlanSink sink,
-                     int nice_increment)
+                     Scheduling scheduling)
     : planner_(params, settings), sink_(std::move(sink)) {
   plan_.resize(settings.mpc.horizon);
   pending_.gait.contact_table.resize(settings.mpc.horizon);
   working_.gait.contact_table.resize(settings.mpc.horizon);
-  thread_ = std::thread([this, nice_increment] { run(nice_increment); });
+  thread_ = std::thread([this, scheduling] { run(scheduling); });
 }
 
 MpcThread::~MpcThread() {
@@ -67,14 +69,32 @@ void MpcThread::setObservation(const MpcObservation& obs) {
   wake_.notify_one();
 }
 
-void MpcThread::run(int nice_increment) {
-  if (nice_increment > 0) {
+std::string MpcThread::schedulingApplied() const {
+  std::lock_guard<std::mutex> lock(scheduling_mutex_);
+  return scheduling_applied_;
+}
+
+void MpcThread::applyScheduling(const Scheduling& scheduling) {
+  std::string applied = "normal";
+  std::string why;
+  if (scheduling.fifo_priority > 0 && setRealtimePriority(scheduling.fifo_priority, &why)) {
+    applied = "SCHED_FIFO " + std::to_string(scheduling.fifo_priority);
+  } else if (scheduling.nice_increment > 0) {
     // Linux: a thread's nice value is per thread (setpriority on its tid); raising it needs no privilege.
     const id_t tid = static_cast<id_t>(syscall(SYS_gettid));
     errno = 0;
     const int current = getpriority(PRIO_PROCESS, tid);
-    nice_applied_ = errno == 0 && setpriority(PRIO_PROCESS, tid, current + nice_increment) == 0;
+    if (errno == 0 && setpriority(PRIO_PROCESS, tid, current + scheduling.nice_increment) == 0) {
+      applied = "nice +" + std::to_string(scheduling.nice_increment);
+    }
+    if (!why.empty()) applied += " (SCHED_FIFO refused: " + why + ")";
   }
+  std::lock_guard<std::mutex> lock(scheduling_mutex_);
+  scheduling_applied_ = applied;
+}
+
+void MpcThread::run(Scheduling scheduling) {
+  applyScheduling(scheduling);
   for (;;) {
     {
       std::unique_lock<std::mutex> lock(mutex_);

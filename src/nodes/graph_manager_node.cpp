@@ -10,6 +10,8 @@
 //     manager thread, then a worker) for ~35 callbacks a tick; here a tick costs two hand-offs in all
 //     (to and from the sim's own lockstep thread). Results are the same: nodes synchronise on stamps.
 //     ~spin_wait (s wall, default 0): poll the queue that long before sleeping on it.
+//     ~realtime_priority (default 0: none): SCHED_FIFO for the callback thread once the nodelets are
+//     loaded, where the system allows it (a1_hardware.launch: the real-time controller chain).
 //   nodelet: nodelet::Loader with ~num_worker_threads workers. Use it when the graph runs against
 //     hardware in real time, where a 2 ms MPC solve must not hold up the 1 kHz leg controller.
 #include <memory>
@@ -22,6 +24,7 @@
 #include <ros/callback_queue.h>
 #include <ros/ros.h>
 
+#include "adaptive_locomanip/common/ThreadPriority.h"
 #include "adaptive_locomanip/ros/GraphNodelet.h"
 
 namespace {
@@ -61,7 +64,19 @@ int runWithNodeletLoader(const std::vector<Entry>& entries) {
   return adaptive_locomanip::ros_nodes::graphInitFailed() ? 1 : 0;
 }
 
-int runSingleThreaded(const std::vector<Entry>& entries, double spin_wait) {
+// After the nodelets are loaded (their own threads keep normal scheduling): the callback thread at
+// SCHED_FIFO `priority` if > 0 and the system allows it, else a warning and normal scheduling.
+void raiseCallbackThread(int priority) {
+  if (priority <= 0) return;
+  std::string why;
+  if (adaptive_locomanip::setRealtimePriority(priority, &why)) {
+    ROS_INFO("callback thread at SCHED_FIFO priority %d", priority);
+  } else {
+    ROS_WARN("callback thread keeps normal scheduling (SCHED_FIFO %d refused: %s)", priority, why.c_str());
+  }
+}
+
+int runSingleThreaded(const std::vector<Entry>& entries, double spin_wait, int priority) {
   pluginlib::ClassLoader<nodelet::Nodelet> classes("nodelet", "nodelet::Nodelet");
   ros::CallbackQueue queue;
   std::vector<boost::shared_ptr<nodelet::Nodelet>> instances;  // destroyed before `classes`
@@ -80,6 +95,7 @@ int runSingleThreaded(const std::vector<Entry>& entries, double spin_wait) {
       return 1;
     }
   }
+  raiseCallbackThread(priority);
   constexpr double kIdleWait = 0.1;  // s (wall): how long one wait for callbacks may block
   while (ros::ok()) {
     queue.callAvailable(ros::WallDuration(0));
@@ -110,7 +126,17 @@ int main(int argc, char** argv) {
     ROS_FATAL("param %s: must be a number of seconds in [0, 0.01]", pnh.resolveName("spin_wait").c_str());
     return 1;
   }
-  if (executor == "single_thread") return runSingleThreaded(entries, spin_wait);
+  int priority = 0;
+  if (pnh.hasParam("realtime_priority") &&
+      (!pnh.getParam("realtime_priority", priority) || priority < 0 || priority > 99)) {
+    ROS_FATAL("param %s: must be an integer in [0, 99]", pnh.resolveName("realtime_priority").c_str());
+    return 1;
+  }
+  if (priority > 0 && executor != "single_thread") {
+    ROS_FATAL("param %s: only with executor single_thread", pnh.resolveName("realtime_priority").c_str());
+    return 1;
+  }
+  if (executor == "single_thread") return runSingleThreaded(entries, spin_wait, priority);
   if (executor == "nodelet") return runWithNodeletLoader(entries);
   ROS_FATAL("param %s: must be single_thread or nodelet, got '%s'", pnh.resolveName("executor").c_str(),
             executor.c_str());

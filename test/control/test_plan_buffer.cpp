@@ -164,7 +164,7 @@ TEST(MpcThreadTest, SolvesTheNewestObservationOffTheCallersThread) {
                      plans.push_back(p);
                      cv.notify_all();
                    },
-                   0);
+                   MpcThread::Scheduling{});
   auto waitForPlans = [&](std::size_t n) {
     std::unique_lock<std::mutex> lock(mutex);
     return cv.wait_for(lock, std::chrono::seconds(30), [&] { return plans.size() >= n; });

@@ -12,6 +12,7 @@
 #include <functional>
 #include <memory>
 #include <mutex>
+#include <string>
 #include <thread>
 
 #include "adaptive_locomanip/control/ControllerSettings.h"
@@ -53,20 +54,28 @@ class MpcThread {
   // Called on the MPC thread after every solve, failed ones included (plan.status).
   using PlanSink = std::function<void(const MpcPlan& plan)>;
 
-  // nice_increment >= 0: the MPC thread lowers its own scheduling priority by that much (no privilege
-  // needed), so that on a loaded machine it gives way to the 1 kHz loop.
-  MpcThread(const RobotParams& params, const ControllerSettings& settings, PlanSink sink, int nice_increment);
+  // How the MPC thread schedules itself. fifo_priority > 0: SCHED_FIFO at that priority where the system
+  // allows it (below the 1 kHz loop's, so it cannot starve it, and not preempted by other programs while
+  // it holds a lock the loop needs, e.g. ROS's when publishing); else, or when refused, its nice value
+  // raised by nice_increment (no privilege needed), so that it gives way to the 1 kHz loop.
+  struct Scheduling {
+    int fifo_priority = 0;
+    int nice_increment = 0;
+  };
+
+  MpcThread(const RobotParams& params, const ControllerSettings& settings, PlanSink sink, Scheduling scheduling);
   ~MpcThread();  // stops and joins
   MpcThread(const MpcThread&) = delete;
   MpcThread& operator=(const MpcThread&) = delete;
 
   // Leg-loop side: replaces the pending observation (a copy; no allocation after the first call).
   void setObservation(const MpcObservation& obs);
-  // Whether lowering the thread's priority worked (false also before the thread got to it).
-  bool niceApplied() const { return nice_applied_; }
+  // What the thread got ("" until it has started): "SCHED_FIFO <p>", "nice +<n>" or "normal (<why>)".
+  std::string schedulingApplied() const;
 
  private:
-  void run(int nice_increment);
+  void run(Scheduling scheduling);
+  void applyScheduling(const Scheduling& scheduling);
 
   MpcPlanner planner_;
   PlanSink sink_;
@@ -77,7 +86,8 @@ class MpcThread {
   bool stop_ = false;          // guarded by mutex_
   MpcObservation working_;     // the MPC thread's own
   MpcPlan plan_;               // the MPC thread's own
-  std::atomic<bool> nice_applied_{false};
+  mutable std::mutex scheduling_mutex_;
+  std::string scheduling_applied_;  // guarded by scheduling_mutex_
   std::thread thread_;
 };
 

@@ -65,7 +65,7 @@ ControllerConfig loadControllerConfig(const ros::NodeHandle& nh) {
     std::string gait_name = gait;
     if (!overrides_path.empty()) {
       const YAML::Node file = yaml::loadFile(overrides_path);
-      overrides = file["controller"];
+      if (file["controller"]) overrides = file["controller"];
       if (file["gait"]) gait_name = yaml::getString(file, "", "gait");
     }
     ControllerConfig c;

@@ -27,9 +27,11 @@ class MpcNodelet : public GraphNodelet {
     realtime_ = requireBool(pnh, "realtime");
     if (realtime_) {
       plan_pub_ = nh.advertise<MpcPlanStamped>(topic(pnh, "mpc_plan"), kQueueSize);
-      nice_ = requireInt(pnh, "mpc_thread_nice", 0, 19);
+      MpcThread::Scheduling scheduling;
+      scheduling.fifo_priority = requireInt(pnh, "mpc_thread_priority", 0, 99);
+      scheduling.nice_increment = requireInt(pnh, "mpc_thread_nice", 0, 19);
       thread_ = std::make_unique<MpcThread>(config_.params, config_.settings,
-                                            [this](const MpcPlan& plan) { publishPlan(plan); }, nice_);
+                                            [this](const MpcPlan& plan) { publishPlan(plan); }, scheduling);
     } else {
       stage_ = std::make_unique<MpcStage>(config_.params, config_.settings);
       forces_pub_ = nh.advertise<GroundReactionForces>(topic(pnh, "ground_forces"), kQueueSize);
@@ -54,9 +56,12 @@ class MpcNodelet : public GraphNodelet {
       obs_.gait = fromMsg(*gait);
       obs_.F_b_world = toEigen(force->wrench.force);
       thread_->setObservation(obs_);
-      if (!nice_reported_ && thread_->niceApplied()) {
-        NODELET_INFO("MPC thread runs at lowered priority (nice +%d)", nice_);
-        nice_reported_ = true;
+      if (!scheduling_reported_) {
+        const std::string applied = thread_->schedulingApplied();
+        if (!applied.empty()) {
+          NODELET_INFO("MPC thread scheduling: %s", applied.c_str());
+          scheduling_reported_ = true;
+        }
       }
       return;
     }
@@ -87,8 +92,7 @@ class MpcNodelet : public GraphNodelet {
 
   ControllerConfig config_;
   bool realtime_ = false;
-  int nice_ = 0;
-  bool nice_reported_ = false;
+  bool scheduling_reported_ = false;
   std::unique_ptr<MpcStage> stage_;      // lockstep
   std::unique_ptr<MpcThread> thread_;    // real time
   MpcObservation obs_;

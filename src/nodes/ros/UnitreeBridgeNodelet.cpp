@@ -23,6 +23,7 @@
 
 #include "adaptive_locomanip/common/ConfigError.h"
 #include "adaptive_locomanip/common/PeriodHistogram.h"
+#include "adaptive_locomanip/common/ThreadPriority.h"
 #include "adaptive_locomanip/control/LegController.h"
 #include "adaptive_locomanip/ros/Conversions.h"
 #include "adaptive_locomanip/ros/GraphNodelet.h"
@@ -60,6 +61,7 @@ class UnitreeBridgeNodelet : public GraphNodelet {
     startup_timeout_ = requireDouble(pnh, "startup_timeout", 1e-3, 3600.0);
     resend_period_ = requireDouble(pnh, "resend_period", 1e-3, 60.0);
     wait_for_metrics_ = requireBool(pnh, "wait_for_metrics");
+    priority_ = requireInt(pnh, "realtime_priority", 0, 99);
     period_ = controller_.settings.dt;
     if (link_ == "sim") {
       initSim(nh);
@@ -197,6 +199,10 @@ class UnitreeBridgeNodelet : public GraphNodelet {
       publishState();
     }
     NODELET_INFO("controller up: %s link running at %.0f Hz of wall clock", link_.c_str(), 1.0 / period_);
+    std::string why;
+    if (priority_ > 0 && !setRealtimePriority(priority_, &why)) {
+      NODELET_WARN("bridge loop keeps normal scheduling (SCHED_FIFO %d refused: %s)", priority_, why.c_str());
+    }
 
     const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(period_));
     Clock::time_point next = Clock::now();
@@ -206,7 +212,10 @@ class UnitreeBridgeNodelet : public GraphNodelet {
     for (long k = 0; ros::ok() && !stop_; ++k) {
       queue_.callAvailable(ros::WallDuration(0));
       const Clock::time_point now = Clock::now();
-      if (k > 0) period_ms_.record(std::chrono::duration<double, std::milli>(now - last).count());
+      if (k > 0) {
+        period_ms_.record(std::chrono::duration<double, std::milli>(now - last).count());
+        wake_late_ms_.record(std::chrono::duration<double, std::milli>(now - next).count());
+      }
       last = now;
       const double now_s = seconds(now);
       const LowCmd cmd = gate(received_, state_, now_s);
@@ -229,15 +238,18 @@ class UnitreeBridgeNodelet : public GraphNodelet {
       }
       next += period;
       const Clock::time_point after = Clock::now();
+      work_ms_.record(std::chrono::duration<double, std::milli>(after - now).count());
       if (after - next > kMaxCatchUpPeriods * period) {
         dropped += (after - next) / period;
         next = after;
       }
       std::this_thread::sleep_until(next);
     }
-    NODELET_INFO("bridge loop done: period p99 %.3f ms, max %.3f ms over %ld periods; %ld deadlines dropped, %ld "
-                 "ticks damped", period_ms_.quantile(0.99), period_ms_.max(), static_cast<long>(period_ms_.count()),
-                 dropped, damped);
+    NODELET_INFO("bridge loop done: period p99 %.3f ms, max %.3f ms over %ld periods (work p99 %.3f ms, max %.3f; "
+                 "woken late p99 %.3f ms, max %.3f); %ld deadlines dropped, %ld ticks damped",
+                 period_ms_.quantile(0.99), period_ms_.max(), static_cast<long>(period_ms_.count()),
+                 work_ms_.quantile(0.99), work_ms_.max(), wake_late_ms_.quantile(0.99), wake_late_ms_.max(), dropped,
+                 damped);
     finish("finished");
   }
 
@@ -247,6 +259,7 @@ class UnitreeBridgeNodelet : public GraphNodelet {
   std::string link_;
   double command_timeout_ = 0.0, startup_timeout_ = 0.0, resend_period_ = 0.0, period_ = 0.0;
   bool wait_for_metrics_ = false;
+  int priority_ = 0;
   long ticks_ = 0;  // with a scenario: its duration in periods; else 0 (run until shut down)
   std::unique_ptr<MujocoSim> sim_;
   RobotIo* robot_ = nullptr;
@@ -262,6 +275,8 @@ class UnitreeBridgeNodelet : public GraphNodelet {
   bool metrics_ready_ = false;
   LowState state_;
   PeriodHistogram period_ms_{kHistogramBinMs, kHistogramMaxMs};
+  PeriodHistogram work_ms_{kHistogramBinMs, kHistogramMaxMs};       // one period's work, before the sleep
+  PeriodHistogram wake_late_ms_{kHistogramBinMs, kHistogramMaxMs};  // wake-up after the deadline
   std::atomic<bool> stop_{false};
   std::thread worker_;
 };
