@@ -14,12 +14,12 @@ import graph_common as gc
 OUT = "/tmp/adaptive_locomanip_rostest/a1_sim"
 LAUNCH_TIMEOUT_S = 300
 REFUSE_TIMEOUT_S = 120
-# Thresholds: lockstep push_5kg (adaptive) asserts vx_rmse <= 0.05 over [6, 20] s; this window is [4, 8] s,
-# the first seconds against the box. Measured in real time on the 2-core development machine (shared):
-# vx_rmse MEASURED_VX, pos_err_rmse MEASURED_POS.
-VX_RMSE_MAX = 0.08
+# Thresholds of the lockstep push (test_pushing, push_graph: vx_rmse <= 0.05-0.06, pos_err_rmse <= 0.10) over
+# this run's window [4, 8] s. Measured in real time on the 2-core development machine, shared with other
+# jobs (load 5-6): vx_rmse 0.013-0.022, pos_err_rmse 0.013-0.016, object moved 1.92-1.93 m in 5 runs.
+VX_RMSE_MAX = 0.06
 POS_ERR_RMSE_MAX = 0.10
-OBJECT_MOVED_MIN_M = 0.5   # 0.3 m/s for ~6 s against the box, minus the walk up to it
+OBJECT_MOVED_MIN_M = 1.5   # 0.3 m/s from t = 1 s, the box met at about 1.5 s: about 1.9 m
 
 
 def launch(args, timeout):
