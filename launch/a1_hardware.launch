@@ -26,7 +26,7 @@
   <arg name="scenario_stem" value="$(eval arg('scenario').split('/')[-1].rsplit('.', 1)[0])"/>
   <arg name="out_dir" value="$(eval (arg('out') if arg('out').startswith('/') else env('PWD') + '/' + arg('out')) if arg('out') != '' else env('PWD') + '/results/' + arg('scenario_stem') + '_realtime')"/>
 
-  <!-- link:=sdk: robot_ip is read here, so roslaunch refuses to start without it ("arg 'robot_ip' is not set"). -->
+  <!-- link:=sdk: robot_ip is read here, so roslaunch refuses to start without it ("requires the 'robot_ip' arg to be set"). -->
   <group if="$(eval arg('link') == 'sdk')">
     <param name="unitree_bridge_node/robot_ip" value="$(arg robot_ip)"/>
   </group>
