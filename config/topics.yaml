@@ -20,4 +20,5 @@ topics:
   ground_forces: /mpc/ground_forces     # adaptive_locomanip/GroundReactionForces (real time: those the leg loop applied)
   mpc_plan: /mpc/plan                   # adaptive_locomanip/MpcPlanStamped, real time: the MPC's plan over its horizon
   control_stats: /control/stats         # adaptive_locomanip/ControlLoopStats, real time: the leg loop's period, plan age
+  bridge_stats: /bridge/stats           # adaptive_locomanip/ControlLoopStats, real time: the bridge loop's period, damped periods
   markers: /visualization/markers       # visualization_msgs/MarkerArray

@@ -17,6 +17,9 @@
   <arg name="gait" default="trot"/>  <!-- a key of controller.yaml's gaits: (a scenario's gait: wins) -->
   <!-- single_thread: every callback of the graph on one thread, the MPC solve and the bridge loop on their own. -->
   <arg name="executor" default="single_thread"/>
+  <!-- SCHED_FIFO for the bridge loop, the callback thread and the MPC thread where the system allows it;
+       false: normal scheduling (the MPC thread at nice +5), as on a system that refuses it. -->
+  <arg name="fifo" default="true"/>
   <arg name="controller_config" default="$(find adaptive_locomanip)/config/controller.yaml"/>
   <arg name="robot_params" default="$(find adaptive_locomanip)/config/a1.yaml"/>
   <arg name="sim_config" default="$(find adaptive_locomanip)/config/sim.yaml"/>
@@ -48,12 +51,14 @@
   <param name="leg_controller_node/realtime" value="true"/>
   <param name="metrics_node/realtime" value="true"/>
   <param name="metrics_node/out_dir" value="$(arg out_dir)"/>
+  <param unless="$(arg fifo)" name="unitree_bridge_node/realtime_priority" value="0"/>
+  <param unless="$(arg fifo)" name="mpc_node/mpc_thread_priority" value="0"/>
 
   <node pkg="adaptive_locomanip" type="graph_manager_node" name="graph_manager" output="screen" required="true">
     <param name="executor" value="$(arg executor)"/>
     <param name="num_worker_threads" value="2"/>  <!-- executor nodelet only -->
     <!-- SCHED_FIFO for the callback thread (the controller chain) where allowed: below the bridge loop's 80. -->
-    <param name="realtime_priority" value="$(eval 70 if arg('executor') == 'single_thread' else 0)"/>
+    <param name="realtime_priority" value="$(eval 70 if arg('executor') == 'single_thread' and arg('fifo') else 0)"/>
     <rosparam if="$(arg has_scenario)" param="nodelets">[unitree_bridge_node/UnitreeBridgeNodelet,
       gait_scheduler_node/GaitSchedulerNodelet, state_estimator_node/StateEstimatorNodelet,
       adaptive_force_node/AdaptiveForceNodelet, mpc_node/MpcNodelet, leg_controller_node/LegControllerNodelet,

@@ -1,4 +1,6 @@
-# The real-time leg loop's own account (leg_controller_node, real-time mode), since its start.
+# A real-time loop's own account since its start: leg_controller_node (control_stats) or unitree_bridge_node
+# (bridge_stats: no plan there, plan_age_p99_ms is 0 and stale_plan_ticks counts periods damped for want of a
+# command).
 Header header
 int64 ticks
 float64 period_p99_ms     # wall-clock period between ticks, 99th percentile (0.01 ms bins)

@@ -110,14 +110,10 @@ class LegControllerNodelet : public GraphNodelet {
       cmd_pub_.publish(cmd_);
       return;
     }
+    // The period counts from the tick that sent the first command on (before it, the robot side waits).
     const auto now = std::chrono::steady_clock::now();
-    if (!repeat && have_last_tick_) {
-      period_.record(std::chrono::duration<double, std::milli>(now - last_tick_).count());
-    }
-    if (!repeat) {
-      last_tick_ = now;
-      have_last_tick_ = true;
-    }
+    if (!repeat && cmd_) period_.record(std::chrono::duration<double, std::milli>(now - last_tick_).count());
+    last_tick_ = now;
     const bool new_plan = plans_->update();
     const double t = joints->header.stamp.toSec();
     const PlanSample plan = plans_->evaluate(t, config_.settings.max_plan_age);
@@ -186,7 +182,6 @@ class LegControllerNodelet : public GraphNodelet {
   PeriodHistogram period_{kHistogramBinMs, kHistogramMaxMs};
   PeriodHistogram plan_age_{kHistogramBinMs, kHistogramMaxMs};
   std::chrono::steady_clock::time_point last_tick_;
-  bool have_last_tick_ = false;
   long ticks_ = 0, stale_ticks_ = 0;
 };
 

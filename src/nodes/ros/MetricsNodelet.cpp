@@ -2,7 +2,7 @@
 // command of tick k with the runner's MetricsRecorder; at the scenario's duration writes
 // <out_dir>/metrics.json (the runner's keys) and log.csv, and shuts the graph down.
 // Real time (~realtime true): counts the MPC's solves from its plans (mpc_plan), adds the leg loop's own
-// figures (control_stats: control_period_p99_ms ...), and a tick whose controller outputs never came (the
+// figures (control_stats: control_period_p99_ms ...) and the bridge loop's (bridge_stats), and a tick whose controller outputs never came (the
 // loop did not answer that state) is recorded with the previous tick's outputs and counted
 // (metrics_ticks_without_controller_output).
 #include <algorithm>
@@ -80,6 +80,9 @@ class MetricsNodelet : public GraphNodelet {
       }, kUnboundedQueue));
       subs_.push_back(subscribe<ControlLoopStats>(nh, topic(pnh, "control_stats"),
                                                   [this](const ControlLoopStatsConstPtr& m) { loop_stats_ = m; },
+                                                  kUnboundedQueue));
+      subs_.push_back(subscribe<ControlLoopStats>(nh, topic(pnh, "bridge_stats"),
+                                                  [this](const ControlLoopStatsConstPtr& m) { bridge_stats_ = m; },
                                                   kUnboundedQueue));
     }
     ready_pub_ = nh.advertise<std_msgs::Empty>(topic(pnh, "metrics_ready"), 1, true);
@@ -210,6 +213,10 @@ class MetricsNodelet : public GraphNodelet {
       m.extra.emplace_back("plan_age_ms_p99", stats.plan_age_p99_ms);
       m.extra.emplace_back("stale_plan_ticks", static_cast<double>(stats.stale_plan_ticks));
       m.extra.emplace_back("metrics_ticks_without_controller_output", static_cast<double>(rows_missing_));
+      const ControlLoopStats bridge = bridge_stats_ ? *bridge_stats_ : ControlLoopStats();
+      m.extra.emplace_back("bridge_period_p99_ms", bridge.period_p99_ms);
+      m.extra.emplace_back("bridge_period_max_ms", bridge.period_max_ms);
+      m.extra.emplace_back("bridge_damped_periods", static_cast<double>(bridge.stale_plan_ticks));
     }
     log_.close();
     std::ofstream(fs::path(out_dir_) / "metrics.json") << m.toJson();
@@ -225,7 +232,7 @@ class MetricsNodelet : public GraphNodelet {
   RunLogRow last_row_;
   bool have_last_row_ = false;
   long rows_missing_ = 0;
-  ControlLoopStatsConstPtr loop_stats_;
+  ControlLoopStatsConstPtr loop_stats_, bridge_stats_;
   std::string out_dir_;
   ros::Publisher ready_pub_;
   ros::WallTimer ready_timer_;

@@ -21,6 +21,7 @@
 #include <std_msgs/Empty.h>
 #include <std_msgs/String.h>
 
+#include "adaptive_locomanip/ControlLoopStats.h"
 #include "adaptive_locomanip/common/ConfigError.h"
 #include "adaptive_locomanip/common/PeriodHistogram.h"
 #include "adaptive_locomanip/common/ThreadPriority.h"
@@ -40,6 +41,7 @@ constexpr int kMaxCatchUpPeriods = 10;
 constexpr double kHistogramBinMs = 0.01;
 constexpr double kHistogramMaxMs = 100.0;
 constexpr double kReportEvery = 5.0;  // s (wall) between the loop's log lines
+constexpr long kStatsEvery = 100;     // periods between bridge_stats messages
 
 double seconds(Clock::time_point t) { return std::chrono::duration<double>(t.time_since_epoch()).count(); }
 }  // namespace
@@ -89,6 +91,7 @@ class UnitreeBridgeNodelet : public GraphNodelet {
       object_pub_ = nh.advertise<geometry_msgs::PoseStamped>(topic(pnh, "object_pose"), kQueueSize);
     }
     status_pub_ = nh.advertise<std_msgs::String>(topic(pnh, "sim_status"), 1, true);
+    stats_pub_ = nh.advertise<ControlLoopStats>(topic(pnh, "bridge_stats"), 1, true);
     // The loop thread polls its own queue: the newest command is taken at the top of every period.
     cb_nh_ = nh;
     cb_nh_.setCallbackQueue(&queue_);
@@ -172,6 +175,18 @@ class UnitreeBridgeNodelet : public GraphNodelet {
     imu_pub_.publish(imu);
   }
 
+  // The loop's own figures (ControlLoopStats: no plan here, so plan_age_p99_ms is 0 and stale_plan_ticks
+  // counts the periods the gate damped for want of a command).
+  void publishStats(long periods, long damped) {
+    auto s = boost::make_shared<ControlLoopStats>();
+    s->header.stamp = ros::Time(robot_->time());
+    s->ticks = periods;
+    s->period_p99_ms = period_ms_.quantile(0.99);
+    s->period_max_ms = period_ms_.max();
+    s->stale_plan_ticks = damped;
+    stats_pub_.publish(s);
+  }
+
   void finish(const std::string& status) {
     std_msgs::String s;
     s.data = status;
@@ -229,6 +244,7 @@ class UnitreeBridgeNodelet : public GraphNodelet {
         return;
       }
       publishState();
+      if ((k + 1) % kStatsEvery == 0) publishStats(k + 1, damped);
       if (ticks_ > 0 && k + 1 >= ticks_) break;
       if (now - report > std::chrono::seconds(static_cast<int>(kReportEvery))) {
         NODELET_INFO("bridge loop: %ld periods, p99 %.3f ms, max %.3f ms, %ld deadlines dropped, %ld ticks damped "
@@ -264,7 +280,7 @@ class UnitreeBridgeNodelet : public GraphNodelet {
   std::unique_ptr<MujocoSim> sim_;
   RobotIo* robot_ = nullptr;
   std::unique_ptr<LegController> damping_;
-  ros::Publisher imu_pub_, joint_pub_, feet_pub_, truth_pub_, object_pub_, status_pub_;
+  ros::Publisher imu_pub_, joint_pub_, feet_pub_, truth_pub_, object_pub_, status_pub_, stats_pub_;
   ros::NodeHandle cb_nh_;
   ros::CallbackQueue queue_;
   ros::Subscriber low_cmd_sub_, metrics_ready_sub_;
