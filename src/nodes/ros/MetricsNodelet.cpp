@@ -15,6 +15,8 @@
 
 #include <geometry_msgs/PoseStamped.h>
 #include <pluginlib/class_list_macros.hpp>
+#include <ros/callback_queue.h>
+#include <ros/spinner.h>
 #include <std_msgs/Empty.h>
 #include <std_msgs/String.h>
 
@@ -31,6 +33,11 @@ namespace ros_nodes {
 namespace fs = std::filesystem;
 
 class MetricsNodelet : public GraphNodelet {
+ public:
+  ~MetricsNodelet() override {
+    if (spinner_) spinner_->stop();
+  }
+
  private:
   void init() override {
     ros::NodeHandle& nh = getNodeHandle();
@@ -48,47 +55,55 @@ class MetricsNodelet : public GraphNodelet {
     log_ << std::setprecision(6);
     writeRunLogHeader(log_);
 
-    subs_.push_back(subscribe<BodyEstimate>(nh, topic(pnh, "body_estimate"),
+    // Real time: this node's callbacks run on a thread of their own at normal scheduling, off the
+    // controller chain's (real-time) callback thread; nothing is dropped (unbounded queues).
+    sub_nh_ = nh;
+    if (realtime_) sub_nh_.setCallbackQueue(&queue_);
+    subs_.push_back(subscribe<BodyEstimate>(sub_nh_, topic(pnh, "body_estimate"),
                                             [this](const BodyEstimateConstPtr& m) { tick_sync_.add<0>(m); }, kUnboundedQueue));
-    subs_.push_back(subscribe<DesiredState>(nh, topic(pnh, "desired_state"),
+    subs_.push_back(subscribe<DesiredState>(sub_nh_, topic(pnh, "desired_state"),
                                             [this](const DesiredStateConstPtr& m) { tick_sync_.add<1>(m); }, kUnboundedQueue));
-    subs_.push_back(subscribe<GaitSchedule>(nh, topic(pnh, "gait_schedule"),
+    subs_.push_back(subscribe<GaitSchedule>(sub_nh_, topic(pnh, "gait_schedule"),
                                             [this](const GaitScheduleConstPtr& m) { tick_sync_.add<2>(m); }, kUnboundedQueue));
-    subs_.push_back(subscribe<AdaptiveStateStamped>(
-        nh, topic(pnh, "adaptive_state"),
+    subs_.push_back(subscribe<AdaptiveStateStamped>(sub_nh_, topic(pnh, "adaptive_state"),
         [this](const AdaptiveStateStampedConstPtr& m) { tick_sync_.add<3>(m); }, kUnboundedQueue));
-    subs_.push_back(subscribe<geometry_msgs::WrenchStamped>(
-        nh, topic(pnh, "manipulation_force"),
+    subs_.push_back(subscribe<geometry_msgs::WrenchStamped>(sub_nh_, topic(pnh, "manipulation_force"),
         [this](const geometry_msgs::WrenchStampedConstPtr& m) { tick_sync_.add<4>(m); }, kUnboundedQueue));
     subs_.push_back(subscribe<GroundReactionForces>(
-        nh, topic(pnh, "ground_forces"), [this](const GroundReactionForcesConstPtr& m) { tick_sync_.add<5>(m); }, kUnboundedQueue));
-    subs_.push_back(subscribe<FootForces>(nh, topic(pnh, "foot_forces"),
+        sub_nh_, topic(pnh, "ground_forces"), [this](const GroundReactionForcesConstPtr& m) { tick_sync_.add<5>(m); },
+        kUnboundedQueue));
+    subs_.push_back(subscribe<FootForces>(sub_nh_, topic(pnh, "foot_forces"),
                                           [this](const FootForcesConstPtr& m) { tick_sync_.add<6>(m); }, kUnboundedQueue));
-    subs_.push_back(subscribe<nav_msgs::Odometry>(nh, topic(pnh, "ground_truth"),
+    subs_.push_back(subscribe<nav_msgs::Odometry>(sub_nh_, topic(pnh, "ground_truth"),
                                                   [this](const nav_msgs::OdometryConstPtr& m) { truth_sync_.add<0>(m); }, kUnboundedQueue));
     subs_.push_back(subscribe<geometry_msgs::PoseStamped>(
-        nh, topic(pnh, "object_pose"), [this](const geometry_msgs::PoseStampedConstPtr& m) { truth_sync_.add<1>(m); }, kUnboundedQueue));
-    subs_.push_back(subscribe<std_msgs::String>(nh, topic(pnh, "sim_status"), [this](const std_msgs::StringConstPtr& m) {
+        sub_nh_, topic(pnh, "object_pose"),
+        [this](const geometry_msgs::PoseStampedConstPtr& m) { truth_sync_.add<1>(m); }, kUnboundedQueue));
+    subs_.push_back(subscribe<std_msgs::String>(sub_nh_, topic(pnh, "sim_status"), [this](const std_msgs::StringConstPtr& m) {
       if (m->data.rfind("error", 0) == 0) finish(false, m->data);
     }, kUnboundedQueue));
     if (realtime_) {
-      subs_.push_back(subscribe<MpcPlanStamped>(nh, topic(pnh, "mpc_plan"), [this](const MpcPlanStampedConstPtr& m) {
+      subs_.push_back(subscribe<MpcPlanStamped>(sub_nh_, topic(pnh, "mpc_plan"), [this](const MpcPlanStampedConstPtr& m) {
         mpc_solves_ = static_cast<int>(m->solves);
         mpc_failures_ = static_cast<int>(m->failures);
         solve_ms_.push_back(m->solve_ms);
         iterations_.push_back(m->iterations);
       }, kUnboundedQueue));
-      subs_.push_back(subscribe<ControlLoopStats>(nh, topic(pnh, "control_stats"),
+      subs_.push_back(subscribe<ControlLoopStats>(sub_nh_, topic(pnh, "control_stats"),
                                                   [this](const ControlLoopStatsConstPtr& m) { loop_stats_ = m; },
                                                   kUnboundedQueue));
-      subs_.push_back(subscribe<ControlLoopStats>(nh, topic(pnh, "bridge_stats"),
+      subs_.push_back(subscribe<ControlLoopStats>(sub_nh_, topic(pnh, "bridge_stats"),
                                                   [this](const ControlLoopStatsConstPtr& m) { bridge_stats_ = m; },
                                                   kUnboundedQueue));
     }
     ready_pub_ = nh.advertise<std_msgs::Empty>(topic(pnh, "metrics_ready"), 1, true);
-    ready_timer_ = nh.createWallTimer(ros::WallDuration(kReadyPoll), [this](const ros::WallTimerEvent&) {
+    ready_timer_ = sub_nh_.createWallTimer(ros::WallDuration(kReadyPoll), [this](const ros::WallTimerEvent&) {
       announceWhenConnected();
     });
+    if (realtime_) {
+      spinner_ = std::make_unique<ros::AsyncSpinner>(1, &queue_);
+      spinner_->start();
+    }
   }
 
   // The sim does not wait for this node tick by tick, so it waits for this before its first tick.
@@ -229,6 +244,9 @@ class MetricsNodelet : public GraphNodelet {
 
   GraphConfig config_;
   bool realtime_ = false;
+  ros::NodeHandle sub_nh_;
+  ros::CallbackQueue queue_;
+  std::unique_ptr<ros::AsyncSpinner> spinner_;
   RunLogRow last_row_;
   bool have_last_row_ = false;
   long rows_missing_ = 0;
