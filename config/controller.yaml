@@ -10,8 +10,9 @@ control:
   max_position_error: 0.05  # m; the MPC reference starts at most this far from the robot (Cheetah-Software)
   max_plan_age: 0.1         # s, real-time mode only: the leg loop applies the newest MPC plan at the current
                             # time within it; an older plan (MPC stalled or gone) gives joint damping. Plans
-                            # come every mpc_period; 0.1 s leaves room for nine late or failed solves and is
-                            # a quarter of the 0.4 s horizon.
+                            # come every mpc_period: measured plan age p99 12-13 ms, max 19 ms (push_5kg in
+                            # real time, load 7 on 2 cores). 0.1 s leaves room for about nine late or failed
+                            # solves and is a quarter of the 0.4 s horizon.
   max_accel: 1.0            # m/s^2, the desired velocity approaches the command at most this fast
   max_yaw_accel: 2.0        # rad/s^2
 

@@ -159,6 +159,7 @@ class LegControllerNodelet : public GraphNodelet {
     s->period_p99_ms = period_.quantile(0.99);
     s->period_max_ms = period_.max();
     s->plan_age_p99_ms = plan_age_.quantile(0.99);
+    s->plan_age_max_ms = plan_age_.max();
     s->stale_plan_ticks = stale_ticks_;
     stats_pub_.publish(s);
   }

@@ -226,6 +226,7 @@ class MetricsNodelet : public GraphNodelet {
       m.extra.emplace_back("control_period_max_ms", stats.period_max_ms);
       m.extra.emplace_back("control_ticks", static_cast<double>(stats.ticks));
       m.extra.emplace_back("plan_age_ms_p99", stats.plan_age_p99_ms);
+      m.extra.emplace_back("plan_age_ms_max", stats.plan_age_max_ms);
       m.extra.emplace_back("stale_plan_ticks", static_cast<double>(stats.stale_plan_ticks));
       m.extra.emplace_back("metrics_ticks_without_controller_output", static_cast<double>(rows_missing_));
       const ControlLoopStats bridge = bridge_stats_ ? *bridge_stats_ : ControlLoopStats();
