@@ -102,3 +102,7 @@ safety:
   max_abs_yaw_rate: 2.0     # rad/s
   max_tilt: 0.8             # rad; beyond it the robot is considered fallen and goes to damping mode
   damping_kd: 3.0           # N m s/rad, joint damping in the safe mode
+  # Real time, no MPC plan younger than control.max_plan_age: every joint PD to a1.yaml's stand_pose, no
+  # feed-forward (the robot comes down on four legs and holds itself up without the MPC).
+  stand_kp: 60.0            # N m/rad
+  stand_kd: 3.0             # N m s/rad

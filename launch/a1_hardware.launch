@@ -20,6 +20,8 @@
   <!-- SCHED_FIFO for the bridge loop, the callback thread and the MPC thread where the system allows it;
        false: normal scheduling (the MPC thread at nice +5), as on a system that refuses it. -->
   <arg name="fifo" default="true"/>
+  <!-- true: mpc_node as a process of its own (e.g. to stop it and see the leg loop damp, rostest a1_sim). -->
+  <arg name="mpc_process" default="false"/>
   <arg name="controller_config" default="$(find adaptive_locomanip)/config/controller.yaml"/>
   <arg name="robot_params" default="$(find adaptive_locomanip)/config/a1.yaml"/>
   <arg name="sim_config" default="$(find adaptive_locomanip)/config/sim.yaml"/>
@@ -59,14 +61,13 @@
     <param name="num_worker_threads" value="2"/>  <!-- executor nodelet only -->
     <!-- SCHED_FIFO for the callback thread (the controller chain) where allowed: below the bridge loop's 80. -->
     <param name="realtime_priority" value="$(eval 70 if arg('executor') == 'single_thread' and arg('fifo') else 0)"/>
-    <rosparam if="$(arg has_scenario)" param="nodelets">[unitree_bridge_node/UnitreeBridgeNodelet,
-      gait_scheduler_node/GaitSchedulerNodelet, state_estimator_node/StateEstimatorNodelet,
-      adaptive_force_node/AdaptiveForceNodelet, mpc_node/MpcNodelet, leg_controller_node/LegControllerNodelet,
-      scenario_playback_node/ScenarioPlaybackNodelet, metrics_node/MetricsNodelet]</rosparam>
-    <rosparam unless="$(arg has_scenario)" param="nodelets">[unitree_bridge_node/UnitreeBridgeNodelet,
-      gait_scheduler_node/GaitSchedulerNodelet, state_estimator_node/StateEstimatorNodelet,
-      adaptive_force_node/AdaptiveForceNodelet, mpc_node/MpcNodelet, leg_controller_node/LegControllerNodelet]</rosparam>
+    <param name="nodelets" type="yaml" value="$(eval str(['unitree_bridge_node/UnitreeBridgeNodelet',
+      'gait_scheduler_node/GaitSchedulerNodelet', 'state_estimator_node/StateEstimatorNodelet',
+      'adaptive_force_node/AdaptiveForceNodelet', 'leg_controller_node/LegControllerNodelet']
+      + ([] if arg('mpc_process') else ['mpc_node/MpcNodelet'])
+      + (['scenario_playback_node/ScenarioPlaybackNodelet', 'metrics_node/MetricsNodelet'] if arg('has_scenario') else [])))"/>
   </node>
+  <node if="$(arg mpc_process)" pkg="adaptive_locomanip" type="mpc_node" name="mpc_node" output="screen"/>
 
   <rosparam command="load" file="$(find adaptive_locomanip)/config/topics.yaml" ns="unitree_bridge_node"/>
   <rosparam command="load" file="$(find adaptive_locomanip)/config/topics.yaml" ns="gait_scheduler_node"/>

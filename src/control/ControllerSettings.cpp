@@ -48,6 +48,8 @@ ControllerSettings ControllerSettings::load(const YAML::Node& root, const std::s
   s.safety.max_abs_yaw_rate = yaml::getDouble(safety, "safety", "max_abs_yaw_rate", 0.0, 20.0);
   s.safety.max_tilt = yaml::getDouble(safety, "safety", "max_tilt", 0.1, 3.2);
   s.safety.damping_kd = yaml::getDouble(safety, "safety", "damping_kd", 0.0, 50.0);
+  s.safety.stand_kp = yaml::getDouble(safety, "safety", "stand_kp", 0.0, 500.0);
+  s.safety.stand_kd = yaml::getDouble(safety, "safety", "stand_kd", 0.0, 50.0);
   return s;
 }
 

@@ -10,7 +10,9 @@ LegController::LegController(const RobotParams& params, const ControllerSettings
       swing_kp_(settings.swing.kp),
       swing_kd_(settings.swing.kd),
       stance_kd_(settings.stance_kd),
-      damping_kd_(settings.safety.damping_kd) {}
+      damping_kd_(settings.safety.damping_kd),
+      stand_kp_(settings.safety.stand_kp),
+      stand_kd_(settings.safety.stand_kd) {}
 
 void LegController::stance(int leg, const Vec12& q, const Vec12& dq, const BodyState& body,
                            const Vec3& force_world, LowCmd* cmd) const {
@@ -58,6 +60,12 @@ void LegController::swing(int leg, const Vec12& q, const BodyState& body, const 
 void LegController::damping(LowCmd* cmd) const {
   for (int i = 0; i < kNumJoints; ++i) {
     cmd->motor[i] = MotorCmd{0.0, 0.0, 0.0, damping_kd_, 0.0};
+  }
+}
+
+void LegController::stand(LowCmd* cmd) const {
+  for (int i = 0; i < kNumJoints; ++i) {
+    cmd->motor[i] = MotorCmd{params_.stand_pose[i % kJointsPerLeg], 0.0, stand_kp_, stand_kd_, 0.0};
   }
 }
 

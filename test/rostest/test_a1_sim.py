@@ -1,15 +1,19 @@
 #!/usr/bin/python3
 """a1_hardware.launch: link:=sim pushes a 5 kg box for 8 s in real time (no fall, tracking, completed, the
-real-time keys in metrics.json; timing itself is reported, never asserted: the machine may be loaded), and
-link:=sdk refuses to start without robot_ip:= and, in a build without the SDK, with it."""
+real-time keys in metrics.json; timing itself is reported, never asserted: the machine may be loaded); with
+the MPC's process stopped for 0.25 s mid-push the leg loop stands on its own and walks on once plans come
+again; link:=sdk refuses to start without robot_ip:= and, in a build without the SDK, with it."""
 import os
+import signal
 import subprocess
 import sys
+import time
 import unittest
 
+import graph_common as gc  # first: puts the devel space's messages on the path
+import rospy
 import rostest
-
-import graph_common as gc
+from adaptive_locomanip.msg import ControlLoopStats
 
 OUT = "/tmp/adaptive_locomanip_rostest/a1_sim"
 LAUNCH_TIMEOUT_S = 300
@@ -20,6 +24,16 @@ REFUSE_TIMEOUT_S = 120
 VX_RMSE_MAX = 0.06
 POS_ERR_RMSE_MAX = 0.10
 OBJECT_MOVED_MIN_M = 1.5   # 0.3 m/s from t = 1 s, the box met at about 1.5 s: about 1.9 m
+
+
+STALL_AFTER_PERIODS = 3000  # bridge periods (3 s of robot time): walking, against the box
+STALL_S = 0.25              # > control.max_plan_age (0.1 s): the leg loop must stand for about 0.15 s
+STALL_WAIT_S = 300.0
+
+
+def mpc_node_pids():
+    out = subprocess.run(["pgrep", "-f", "lib/adaptive_locomanip/mpc_node"], capture_output=True, text=True).stdout
+    return [int(p) for p in out.split()]
 
 
 def launch(args, timeout):
@@ -53,6 +67,47 @@ class A1Sim(unittest.TestCase):
         self.assertGreater(m["control_ticks"], 0)
         for key in ("control_period_p99_ms", "plan_age_ms_p99", "stale_plan_ticks"):
             self.assertIn(key, m)
+
+    def test_mpc_stall_stands_then_walks_on(self):
+        scenario = os.path.join(os.path.dirname(os.path.abspath(__file__)), "scenarios", "push_5kg_8s.yaml")
+        out_dir = os.path.join(OUT, "mpc_stall")
+        metrics = os.path.join(out_dir, "metrics.json")
+        if os.path.exists(metrics):
+            os.remove(metrics)
+        os.makedirs(OUT, exist_ok=True)
+        rospy.init_node("a1_sim_test", anonymous=True)
+        periods = [0]
+        rospy.Subscriber("/bridge/stats", ControlLoopStats, lambda m: periods.__setitem__(0, m.ticks), queue_size=1)
+        cmd = ["roslaunch", "adaptive_locomanip", "a1_hardware.launch", "link:=sim", "mpc_process:=true",
+               "scenario:=" + scenario, "out:=" + out_dir]
+        with open(os.path.join(OUT, "mpc_stall.launch.log"), "w") as log:
+            proc = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT)
+            try:
+                deadline = time.monotonic() + STALL_WAIT_S
+                while periods[0] < STALL_AFTER_PERIODS:
+                    self.assertIsNone(proc.poll(), "the launch ended before the stall")
+                    self.assertLess(time.monotonic(), deadline, "the bridge did not reach %d periods" % STALL_AFTER_PERIODS)
+                    time.sleep(0.01)
+                pids = mpc_node_pids()
+                self.assertTrue(pids, "no mpc_node process")
+                for pid in pids:
+                    os.kill(pid, signal.SIGSTOP)
+                time.sleep(STALL_S)
+                for pid in pids:
+                    os.kill(pid, signal.SIGCONT)
+                proc.wait(timeout=LAUNCH_TIMEOUT_S)
+            finally:
+                if proc.poll() is None:
+                    proc.send_signal(signal.SIGINT)
+                    proc.wait(timeout=60)
+        m = gc.read_metrics(out_dir)
+        print("MPC stalled %.2f s: stale_plan_ticks %d, fell %s, vx_rmse %.4f, object moved %.2f m"
+              % (STALL_S, m["stale_plan_ticks"], m["fell"], m["vx_rmse"], m["object_displacement_m"]))
+        self.assertTrue(m["completed"], m.get("error"))
+        self.assertGreater(m["stale_plan_ticks"], 0, "the leg loop never saw a stale plan")
+        self.assertFalse(m["fell"])
+        # Measured: 239 stand ticks, vx_rmse 0.082 over [4, 8] s (the recovery included), box moved 1.92 m.
+        self.assertGreaterEqual(m["object_displacement_m"], OBJECT_MOVED_MIN_M)
 
     def test_sdk_link_needs_robot_ip(self):
         result = launch(["link:=sdk"], REFUSE_TIMEOUT_S)

@@ -29,6 +29,8 @@ struct SafetySettings {
   double max_abs_yaw_rate = 2.0;
   double max_tilt = 0.8;
   double damping_kd = 3.0;
+  double stand_kp = 60.0;  // N m/rad: the joint-PD stand of the real-time mode's stale plan
+  double stand_kd = 3.0;   // N m s/rad
 };
 
 struct ControllerSettings {

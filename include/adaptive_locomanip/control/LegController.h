@@ -22,12 +22,15 @@ class LegController {
              LowCmd* cmd) const;
   // Safe mode: pure joint damping, no stiffness, no feed-forward.
   void damping(LowCmd* cmd) const;
+  // Stand without a plan: every joint PD to the nominal stand pose (safety.stand_kp, stand_kd), no feed-forward.
+  void stand(LowCmd* cmd) const;
 
  private:
   RobotParams params_;
   LegKinematics kinematics_;
   Vec3 swing_kp_, swing_kd_, stance_kd_;
   double damping_kd_;
+  double stand_kp_, stand_kd_;
 };
 
 }  // namespace adaptive_locomanip

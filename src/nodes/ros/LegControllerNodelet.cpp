@@ -128,9 +128,13 @@ class LegControllerNodelet : public GraphNodelet {
       cmd = stage_->update(low, est, terrain, fromMsg(*gait), fromMsg(*desired), plan.force_world);
     } else {
       ++stale_ticks_;
-      NODELET_WARN_THROTTLE(1.0, "no MPC plan younger than max_plan_age %.3f s at t=%.3f (newest %.3f s old): damping",
-                            config_.settings.max_plan_age, t, plan.age);
-      damping_->damping(&cmd);
+      NODELET_WARN_THROTTLE(1.0, "no MPC plan younger than max_plan_age %.3f s at t=%.3f (newest %.3f s old): %s",
+                            config_.settings.max_plan_age, t, plan.age, est.fallen ? "damping" : "joint-PD stand");
+      if (est.fallen) {
+        damping_->damping(&cmd);
+      } else {
+        damping_->stand(&cmd);
+      }
     }
     publishCommand(joints->header, cmd);
     cmd_pub_.publish(cmd_);
