@@ -9,7 +9,7 @@ control:
   startup_time: 0.5         # s standing in place (four-leg stance) before the gait starts
   max_position_error: 0.05  # m; the MPC reference starts at most this far from the robot (Cheetah-Software)
   max_plan_age: 0.1         # s, real-time mode only: the leg loop applies the newest MPC plan at the current
-                            # time within it; an older plan (MPC stalled or gone) gives joint damping. Plans
+                            # time within it; an older plan (MPC stalled or gone) gives safety's joint-PD stand. Plans
                             # come every mpc_period: measured plan age p99 12-13 ms, max 19 ms (push_5kg in
                             # real time, load 7 on 2 cores). 0.1 s leaves room for about nine late or failed
                             # solves and is a quarter of the 0.4 s horizon.

@@ -15,7 +15,7 @@ mpc_node:
                            # cannot starve it, and no other program preempts it while it holds a lock the loop needs
   mpc_thread_nice: 5       # real time, when SCHED_FIFO is refused: the MPC thread's nice increment (no root needed)
 leg_controller_node:
-  realtime: false          # true: never waits for the MPC; applies the newest plan at the tick's time
+  realtime: false          # true: never waits for the MPC; applies the newest plan at the tick's time (stale: stand)
 unitree_bridge_node:
   command_timeout: 0.01    # s (wall) without a new LowCmd: joint damping (issue 11's watchdog)
   startup_timeout: 60.0    # s (wall) for the controller to connect and answer the first state

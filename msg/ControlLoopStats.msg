@@ -7,4 +7,4 @@ float64 period_p99_ms     # wall-clock period between ticks, 99th percentile (0.
 float64 period_max_ms
 float64 plan_age_p99_ms   # age of the applied MPC plan at the tick (robot time), 99th percentile
 float64 plan_age_max_ms
-int64 stale_plan_ticks    # ticks with no plan younger than control.max_plan_age: joint damping
+int64 stale_plan_ticks    # ticks with no plan younger than control.max_plan_age: joint-PD stand

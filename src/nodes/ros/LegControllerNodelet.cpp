@@ -3,8 +3,8 @@
 // Lockstep (~realtime false): waits for the MPC's forces stamped with the same tick.
 // Real time (~realtime true): never waits for the MPC. Plans (mpc_plan) go into a PlanBuffer; each tick
 // takes the newest and evaluates it at the tick's own time. With no plan younger than control.max_plan_age
-// the legs get joint damping (the MPC is stalled or gone; without its balance feedback no force is safe to
-// hold, and damping is what the bridge's watchdog and the fall mode also give). No command is published
+// (the MPC is stalled or gone; without its balance feedback no force is safe to hold) every joint is held
+// by PD at the stand pose (LegController::stand), or damped once fallen. No command is published
 // before the first plan: the robot side keeps its own safe command until the controller is ready. Publishes
 // the forces it applied (ground_forces) and its own loop statistics (control_stats).
 #include <chrono>
@@ -36,7 +36,7 @@ class LegControllerNodelet : public GraphNodelet {
     config_ = loadControllerConfig(pnh);
     realtime_ = requireBool(pnh, "realtime");
     stage_ = std::make_unique<LegStage>(config_.params, config_.settings);
-    damping_ = std::make_unique<LegController>(config_.params, config_.settings);
+    safe_ = std::make_unique<LegController>(config_.params, config_.settings);
     cmd_pub_ = nh.advertise<LowCmdStamped>(topic(pnh, "low_cmd"), kQueueSize);
     joint_sub_ = subscribe<sensor_msgs::JointState>(nh, topic(pnh, "joint_state"),
                                                     [this](const sensor_msgs::JointStateConstPtr& m) {
@@ -131,9 +131,9 @@ class LegControllerNodelet : public GraphNodelet {
       NODELET_WARN_THROTTLE(1.0, "no MPC plan younger than max_plan_age %.3f s at t=%.3f (newest %.3f s old): %s",
                             config_.settings.max_plan_age, t, plan.age, est.fallen ? "damping" : "joint-PD stand");
       if (est.fallen) {
-        damping_->damping(&cmd);
+        safe_->damping(&cmd);
       } else {
-        damping_->stand(&cmd);
+        safe_->stand(&cmd);
       }
     }
     publishCommand(joints->header, cmd);
@@ -171,7 +171,7 @@ class LegControllerNodelet : public GraphNodelet {
   ControllerConfig config_;
   bool realtime_ = false;
   std::unique_ptr<LegStage> stage_;
-  std::unique_ptr<LegController> damping_;
+  std::unique_ptr<LegController> safe_;  // the stand and damping of a stale plan
   LowCmdStampedConstPtr cmd_;  // shared: zero-copy between nodelets
   ros::Publisher cmd_pub_, forces_pub_, stats_pub_;
   ros::Subscriber joint_sub_, body_sub_, gait_sub_, desired_sub_, forces_sub_, plan_sub_;
