@@ -98,3 +98,18 @@ TEST_F(SafetyTest, TippedOverRobotGoesToJointDampingAndStaysThere) {
   }
   EXPECT_EQ(c.mode(), ControlMode::SafeDamping);
 }
+
+TEST_F(SafetyTest, StandHoldsEveryJointAtTheStandPose) {
+  // The real-time mode's stale-plan command: joint PD to a1.yaml's stand_pose, no feed-forward.
+  const LegController legs(params_, settings_);
+  LowCmd cmd;
+  legs.stand(&cmd);
+  for (int i = 0; i < kNumJoints; ++i) {
+    EXPECT_DOUBLE_EQ(cmd.motor[i].q, params_.stand_pose[i % kJointsPerLeg]) << i;
+    EXPECT_DOUBLE_EQ(cmd.motor[i].dq, 0.0) << i;
+    EXPECT_DOUBLE_EQ(cmd.motor[i].kp, settings_.safety.stand_kp) << i;
+    EXPECT_DOUBLE_EQ(cmd.motor[i].kd, settings_.safety.stand_kd) << i;
+    EXPECT_DOUBLE_EQ(cmd.motor[i].tau, 0.0) << i;
+  }
+  EXPECT_GT(settings_.safety.stand_kp, 0.0);
+}
