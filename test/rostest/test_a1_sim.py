@@ -106,7 +106,8 @@ class A1Sim(unittest.TestCase):
         self.assertTrue(m["completed"], m.get("error"))
         self.assertGreater(m["stale_plan_ticks"], 0, "the leg loop never saw a stale plan")
         self.assertFalse(m["fell"])
-        # Measured: 239 stand ticks, vx_rmse 0.082 over [4, 8] s (the recovery included), box moved 1.92 m.
+        # Measured in 3 runs: 189-249 stand ticks, vx_rmse 0.067-0.082 over [4, 8] s (the recovery included),
+        # box moved 1.92-1.95 m.
         self.assertGreaterEqual(m["object_displacement_m"], OBJECT_MOVED_MIN_M)
 
     def test_sdk_link_needs_robot_ip(self):
