@@ -10,6 +10,11 @@ control:
   max_position_error: 0.1   # m; the MPC's reference anchor is re-set to at most this far from the robot and
                             # moves on with the desired velocity from there (Cheetah-Software,
                             # user/MIT_Controller/Controllers/convexMPC/ConvexMPCLocomotion.cpp: max_pos_error = .1)
+  max_plan_age: 0.1         # s, real-time mode only: the leg loop applies the newest MPC plan at the current
+                            # time within it; an older plan (MPC stalled or gone) gives safety's joint-PD stand. Plans
+                            # come every mpc_period: measured plan age p99 12-13 ms, max 19 ms (push_5kg in
+                            # real time, load 7 on 2 cores). 0.1 s leaves room for about nine late or failed
+                            # solves and is a quarter of the 0.4 s horizon.
   max_accel: 1.0            # m/s^2, the desired velocity approaches the command at most this fast
   max_yaw_accel: 2.0        # rad/s^2
 
@@ -110,3 +115,7 @@ safety:
   max_abs_yaw_rate: 0.8     # rad/s
   max_tilt: 0.8             # rad; beyond it the robot is considered fallen and goes to damping mode
   damping_kd: 3.0           # N m s/rad, joint damping in the safe mode
+  # Real time, no MPC plan younger than control.max_plan_age: every joint PD to a1.yaml's stand_pose, no
+  # feed-forward (the robot comes down on four legs and holds itself up without the MPC).
+  stand_kp: 60.0            # N m/rad
+  stand_kd: 3.0             # N m s/rad

@@ -29,6 +29,8 @@ struct SafetySettings {
   double max_abs_yaw_rate = 2.0;
   double max_tilt = 0.8;
   double damping_kd = 3.0;
+  double stand_kp = 60.0;  // N m/rad: the joint-PD stand of the real-time mode's stale plan
+  double stand_kd = 3.0;   // N m s/rad
 };
 
 struct ControllerSettings {
@@ -36,6 +38,7 @@ struct ControllerSettings {
   double mpc_period = 0.03;
   double startup_time = 0.5;
   double max_position_error = 0.1;  // m, the MPC reference anchor's largest distance from the robot
+  double max_plan_age = 0.1;         // s; real-time mode: an older MPC plan is not applied (joint-PD stand)
   TrajectorySettings trajectory;
   GaitSettings gait;
   SwingSettings swing;
@@ -52,6 +55,11 @@ struct ControllerSettings {
   // `gait_name` selects one entry of `gaits:`.
   static ControllerSettings load(const YAML::Node& root, const std::string& gait_name);
 };
+
+// config/controller.yaml (config_path) with `overrides` (same nesting; may be null), gait `gait` from its
+// `gaits:`, controller "adaptive" or "baseline" (F_b = 0, 13-state MPC). Throws ConfigError naming a bad field.
+ControllerSettings loadControllerSettings(const std::string& config_path, const YAML::Node& overrides,
+                                          const std::string& gait, const std::string& controller);
 
 // Recursively overlays `overrides` on `base`; a key absent from `base` is an error naming its path and
 // `base_file` (the file `base` came from).

@@ -54,8 +54,9 @@ class MujocoSim : public RobotIo {
   // FIFO, the motor PD law, mj_step2, mj_step1, and the sensor model's measurement of the new state.
   // Throws std::runtime_error if the simulation diverges (MuJoCo warning / NaN).
   void step();
+  void advance() override { step(); }
 
-  double time() const;
+  double time() const override;
   // object_contact: a geom welded to the trunk is within 2 mm of the object in the current state (the
   // object's contact margin, outside the solver: the physics is that of touching only).
   GroundTruth groundTruth() const;

@@ -1,6 +1,10 @@
 // metrics_node: records ground truth (t_{k+1}, after the step) against the estimate, desired state and
 // command of tick k with the runner's MetricsRecorder; at the scenario's duration writes
 // <out_dir>/metrics.json (the runner's keys) and log.csv, and shuts the graph down.
+// Real time (~realtime true): counts the MPC's solves from its plans (mpc_plan), adds the leg loop's own
+// figures (control_stats: control_period_p99_ms ...) and the bridge loop's (bridge_stats), and a tick whose controller outputs never came (the
+// loop did not answer that state) is recorded with the previous tick's outputs and counted
+// (metrics_ticks_without_controller_output).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -11,9 +15,12 @@
 
 #include <geometry_msgs/PoseStamped.h>
 #include <pluginlib/class_list_macros.hpp>
+#include <ros/callback_queue.h>
+#include <ros/spinner.h>
 #include <std_msgs/Empty.h>
 #include <std_msgs/String.h>
 
+#include "adaptive_locomanip/ControlLoopStats.h"
 #include "adaptive_locomanip/control/MpcStage.h"
 #include "adaptive_locomanip/ros/Conversions.h"
 #include "adaptive_locomanip/ros/GraphNodelet.h"
@@ -27,6 +34,11 @@ namespace ros_nodes {
 namespace fs = std::filesystem;
 
 class MetricsNodelet : public GraphNodelet {
+ public:
+  ~MetricsNodelet() override {
+    if (spinner_) spinner_->stop();
+  }
+
  private:
   void init() override {
     ros::NodeHandle& nh = getNodeHandle();
@@ -34,6 +46,7 @@ class MetricsNodelet : public GraphNodelet {
     config_ = loadGraphConfig(pnh);
     out_dir_ = requireString(pnh, "out_dir");
     log_every_ = requireInt(pnh, "log_every", 1, 1000000);
+    realtime_ = requireBool(pnh, "realtime");
     const Scenario& sc = config_.scenario;
     recorder_ = std::make_unique<MetricsRecorder>(sc.terrain, sc.window_start, sc.window_end, config_.settings.dt,
                                                   sc.object);
@@ -44,35 +57,60 @@ class MetricsNodelet : public GraphNodelet {
     log_ << std::setprecision(6);
     writeRunLogHeader(log_);
 
-    subs_.push_back(subscribe<BodyEstimate>(nh, topic(pnh, "body_estimate"),
+    // Real time: this node's callbacks run on a thread of their own at normal scheduling, off the
+    // controller chain's (real-time) callback thread; nothing is dropped (unbounded queues).
+    sub_nh_ = nh;
+    if (realtime_) sub_nh_.setCallbackQueue(&queue_);
+    subs_.push_back(subscribe<BodyEstimate>(sub_nh_, topic(pnh, "body_estimate"),
                                             [this](const BodyEstimateConstPtr& m) { tick_sync_.add<0>(m); }, kUnboundedQueue));
-    subs_.push_back(subscribe<DesiredState>(nh, topic(pnh, "desired_state"),
+    subs_.push_back(subscribe<DesiredState>(sub_nh_, topic(pnh, "desired_state"),
                                             [this](const DesiredStateConstPtr& m) { tick_sync_.add<1>(m); }, kUnboundedQueue));
-    subs_.push_back(subscribe<GaitSchedule>(nh, topic(pnh, "gait_schedule"),
+    subs_.push_back(subscribe<GaitSchedule>(sub_nh_, topic(pnh, "gait_schedule"),
                                             [this](const GaitScheduleConstPtr& m) { tick_sync_.add<2>(m); }, kUnboundedQueue));
-    subs_.push_back(subscribe<AdaptiveStateStamped>(
-        nh, topic(pnh, "adaptive_state"),
+    subs_.push_back(subscribe<AdaptiveStateStamped>(sub_nh_, topic(pnh, "adaptive_state"),
         [this](const AdaptiveStateStampedConstPtr& m) { tick_sync_.add<3>(m); }, kUnboundedQueue));
-    subs_.push_back(subscribe<geometry_msgs::WrenchStamped>(
-        nh, topic(pnh, "manipulation_force"),
+    subs_.push_back(subscribe<geometry_msgs::WrenchStamped>(sub_nh_, topic(pnh, "manipulation_force"),
         [this](const geometry_msgs::WrenchStampedConstPtr& m) { tick_sync_.add<4>(m); }, kUnboundedQueue));
     subs_.push_back(subscribe<GroundReactionForces>(
-        nh, topic(pnh, "ground_forces"), [this](const GroundReactionForcesConstPtr& m) { tick_sync_.add<5>(m); }, kUnboundedQueue));
-    subs_.push_back(subscribe<FootForces>(nh, topic(pnh, "foot_forces"),
+        sub_nh_, topic(pnh, "ground_forces"), [this](const GroundReactionForcesConstPtr& m) { tick_sync_.add<5>(m); },
+        kUnboundedQueue));
+    subs_.push_back(subscribe<FootForces>(sub_nh_, topic(pnh, "foot_forces"),
                                           [this](const FootForcesConstPtr& m) { tick_sync_.add<6>(m); }, kUnboundedQueue));
-    subs_.push_back(subscribe<nav_msgs::Odometry>(nh, topic(pnh, "ground_truth"),
+    subs_.push_back(subscribe<nav_msgs::Odometry>(sub_nh_, topic(pnh, "ground_truth"),
                                                   [this](const nav_msgs::OdometryConstPtr& m) { truth_sync_.add<0>(m); }, kUnboundedQueue));
     subs_.push_back(subscribe<geometry_msgs::PoseStamped>(
-        nh, topic(pnh, "object_pose"), [this](const geometry_msgs::PoseStampedConstPtr& m) { truth_sync_.add<1>(m); }, kUnboundedQueue));
+        sub_nh_, topic(pnh, "object_pose"),
+        [this](const geometry_msgs::PoseStampedConstPtr& m) { truth_sync_.add<1>(m); }, kUnboundedQueue));
     subs_.push_back(subscribe<ObjectContact>(
-        nh, topic(pnh, "object_contact"), [this](const ObjectContactConstPtr& m) { truth_sync_.add<2>(m); }, kUnboundedQueue));
-    subs_.push_back(subscribe<std_msgs::String>(nh, topic(pnh, "sim_status"), [this](const std_msgs::StringConstPtr& m) {
+        sub_nh_, topic(pnh, "object_contact"), [this](const ObjectContactConstPtr& m) { truth_sync_.add<2>(m); },
+        kUnboundedQueue));
+    subs_.push_back(subscribe<std_msgs::String>(sub_nh_, topic(pnh, "sim_status"), [this](const std_msgs::StringConstPtr& m) {
       if (m->data.rfind("error", 0) == 0) finish(false, m->data);
     }, kUnboundedQueue));
+    if (realtime_) {
+      subs_.push_back(subscribe<MpcPlanStamped>(sub_nh_, topic(pnh, "mpc_plan"), [this](const MpcPlanStampedConstPtr& m) {
+        // The MPC thread's own counts; solve time and iterations per plan.
+        mpc_stats_.solves = static_cast<long>(m->solves);
+        mpc_stats_.failures = static_cast<long>(m->failures);
+        mpc_stats_.solve_ms.add(m->solve_ms);
+        ++plans_received_;
+        plan_iterations_ += m->iterations;
+      }, kUnboundedQueue));
+      subs_.push_back(subscribe<ControlLoopStats>(sub_nh_, topic(pnh, "control_stats"),
+                                                  [this](const ControlLoopStatsConstPtr& m) { loop_stats_ = m; },
+                                                  kUnboundedQueue));
+      subs_.push_back(subscribe<ControlLoopStats>(sub_nh_, topic(pnh, "bridge_stats"),
+                                                  [this](const ControlLoopStatsConstPtr& m) { bridge_stats_ = m; },
+                                                  kUnboundedQueue));
+    }
     ready_pub_ = nh.advertise<std_msgs::Empty>(topic(pnh, "metrics_ready"), 1, true);
-    ready_timer_ = nh.createWallTimer(ros::WallDuration(kReadyPoll), [this](const ros::WallTimerEvent&) {
+    ready_timer_ = sub_nh_.createWallTimer(ros::WallDuration(kReadyPoll), [this](const ros::WallTimerEvent&) {
       announceWhenConnected();
     });
+    if (realtime_) {
+      spinner_ = std::make_unique<ros::AsyncSpinner>(1, &queue_);
+      spinner_->start();
+    }
   }
 
   // The sim does not wait for this node tick by tick, so it waits for this before its first tick.
@@ -109,7 +147,7 @@ class MetricsNodelet : public GraphNodelet {
     const MpcStageOutput mpc = fromMsg(*forces);
     row.ground_forces = mpc.force_world;
     for (int leg = 0; leg < kNumLegs; ++leg) row.foot_force[leg] = feet->force[leg];
-    if (mpc.fresh) {
+    if (mpc.fresh && !realtime_) {
       ++mpc_stats_.solves;
       if (mpc.status != QpStatus::Success) ++mpc_stats_.failures;
       mpc_stats_.solve_ms.add(mpc.solve_ms);
@@ -131,9 +169,15 @@ class MetricsNodelet : public GraphNodelet {
   // Records tick k once its controller outputs and the ground truth after its step are both in.
   void process() {
     while (!done_) {
-      const auto row_it = pending_.find(next_);
+      auto row_it = pending_.find(next_);
       const auto truth_it = truths_.find(next_ + 1);
-      if (row_it == pending_.end() || truth_it == truths_.end()) return;
+      if (truth_it == truths_.end()) return;
+      if (row_it == pending_.end()) {
+        // Real time: a later tick's outputs have come, so this tick's never will.
+        if (!realtime_ || !have_last_row_ || pending_.upper_bound(next_) == pending_.end()) return;
+        row_it = pending_.emplace(next_, last_row_).first;
+        ++rows_missing_;
+      }
       RunLogRow& row = row_it->second;
       row.truth = truth_it->second;
       row.t = (next_ + 1) * config_.settings.dt;
@@ -148,6 +192,8 @@ class MetricsNodelet : public GraphNodelet {
       row.forward_velocity_mean = recorder_->forwardVelocityMean();
       if (next_ % log_every_ == 0) writeRunLogRow(log_, row);
       last_adaptive_ = row.adaptive;
+      last_row_ = row;
+      have_last_row_ = true;
       pending_.erase(row_it);
       truths_.erase(truths_.begin(), truth_it);
       ++next_;
@@ -180,7 +226,22 @@ class MetricsNodelet : public GraphNodelet {
     m.mpc_solve_ms_p50 = mpc_stats_.solve_ms.percentile(0.5);
     m.mpc_solve_ms_p99 = mpc_stats_.solve_ms.percentile(0.99);
     m.mpc_solve_ms_max = mpc_stats_.solve_ms.max();
-    m.mpc_iters_mean = mpc_stats_.itersMean();
+    m.mpc_iters_mean = realtime_ ? (plans_received_ ? static_cast<double>(plan_iterations_) / plans_received_ : 0.0)
+                                 : mpc_stats_.itersMean();
+    if (realtime_) {
+      const ControlLoopStats stats = loop_stats_ ? *loop_stats_ : ControlLoopStats();
+      m.extra.emplace_back("control_period_p99_ms", stats.period_p99_ms);
+      m.extra.emplace_back("control_period_max_ms", stats.period_max_ms);
+      m.extra.emplace_back("control_ticks", static_cast<double>(stats.ticks));
+      m.extra.emplace_back("plan_age_ms_p99", stats.plan_age_p99_ms);
+      m.extra.emplace_back("plan_age_ms_max", stats.plan_age_max_ms);
+      m.extra.emplace_back("stale_plan_ticks", static_cast<double>(stats.stale_plan_ticks));
+      m.extra.emplace_back("metrics_ticks_without_controller_output", static_cast<double>(rows_missing_));
+      const ControlLoopStats bridge = bridge_stats_ ? *bridge_stats_ : ControlLoopStats();
+      m.extra.emplace_back("bridge_period_p99_ms", bridge.period_p99_ms);
+      m.extra.emplace_back("bridge_period_max_ms", bridge.period_max_ms);
+      m.extra.emplace_back("bridge_damped_periods", static_cast<double>(bridge.stale_plan_ticks));
+    }
     log_.close();
     std::ofstream(fs::path(out_dir_) / "metrics.json") << m.toJson();
     NODELET_INFO("wrote %s/metrics.json (%s, realtime factor %.2f): shutting the graph down", out_dir_.c_str(),
@@ -191,6 +252,14 @@ class MetricsNodelet : public GraphNodelet {
   static constexpr double kReadyPoll = 0.02;  // s (wall)
 
   GraphConfig config_;
+  bool realtime_ = false;
+  ros::NodeHandle sub_nh_;
+  ros::CallbackQueue queue_;
+  std::unique_ptr<ros::AsyncSpinner> spinner_;
+  RunLogRow last_row_;
+  bool have_last_row_ = false;
+  long rows_missing_ = 0;
+  ControlLoopStatsConstPtr loop_stats_, bridge_stats_;
   std::string out_dir_;
   ros::Publisher ready_pub_;
   ros::WallTimer ready_timer_;
@@ -204,6 +273,7 @@ class MetricsNodelet : public GraphNodelet {
   std::map<long, GroundTruth> truths_;
   AdaptiveState last_adaptive_;
   MpcStats mpc_stats_;
+  long plans_received_ = 0, plan_iterations_ = 0;  // real time: the plans that reached this node
   bool wall_started_ = false;
   std::chrono::steady_clock::time_point wall_start_;
   std::vector<ros::Subscriber> subs_;

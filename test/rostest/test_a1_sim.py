@@ -1,0 +1,126 @@
+#!/usr/bin/python3
+"""a1_hardware.launch: link:=sim pushes a 5 kg box for 8 s in real time (no fall, tracking, completed, the
+real-time keys in metrics.json; timing itself is reported, never asserted: the machine may be loaded); with
+the MPC's process stopped for 0.25 s mid-push the leg loop stands on its own and walks on once plans come
+again; link:=sdk refuses to start without robot_ip:= and, in a build without the SDK, with it."""
+import os
+import signal
+import subprocess
+import sys
+import time
+import unittest
+
+import graph_common as gc  # first: puts the devel space's messages on the path
+import rospy
+import rostest
+from adaptive_locomanip.msg import ControlLoopStats
+
+OUT = "/tmp/adaptive_locomanip_rostest/a1_sim"
+LAUNCH_TIMEOUT_S = 300
+REFUSE_TIMEOUT_S = 120
+# Thresholds of the lockstep push (test_pushing, push_graph: vx_rmse <= 0.05-0.06, pos_err_rmse <= 0.10) over
+# this run's window [4, 8] s. Measured in real time on the 2-core development machine, shared with other
+# jobs (load 5-6): vx_rmse 0.013-0.022, pos_err_rmse 0.013-0.016, object moved 1.92-1.93 m in 5 runs.
+VX_RMSE_MAX = 0.06
+POS_ERR_RMSE_MAX = 0.10
+OBJECT_MOVED_MIN_M = 1.5   # 0.3 m/s from t = 1 s, the box met at about 1.5 s: about 1.9 m
+
+
+STALL_AFTER_PERIODS = 3000  # bridge periods (3 s of robot time): walking, against the box
+STALL_S = 0.25              # > control.max_plan_age (0.1 s): the leg loop must stand for about 0.15 s
+STALL_WAIT_S = 300.0
+
+
+def mpc_node_pids():
+    out = subprocess.run(["pgrep", "-f", "lib/adaptive_locomanip/mpc_node"], capture_output=True, text=True).stdout
+    return [int(p) for p in out.split()]
+
+
+def launch(args, timeout):
+    cmd = ["roslaunch", "adaptive_locomanip", "a1_hardware.launch"] + args
+    return subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=timeout)
+
+
+class A1Sim(unittest.TestCase):
+    def test_sim_link_pushes_in_real_time(self):
+        scenario = os.path.join(os.path.dirname(os.path.abspath(__file__)), "scenarios", "push_5kg_8s.yaml")
+        out_dir = os.path.join(OUT, "push")
+        metrics = os.path.join(out_dir, "metrics.json")
+        if os.path.exists(metrics):
+            os.remove(metrics)
+        os.makedirs(OUT, exist_ok=True)
+        result = launch(["link:=sim", "scenario:=" + scenario, "out:=" + out_dir], LAUNCH_TIMEOUT_S)
+        with open(os.path.join(OUT, "push.launch.log"), "w") as f:
+            f.write(result.stdout)
+        self.assertTrue(os.path.exists(metrics), "no metrics.json; launch output in %s/push.launch.log" % OUT)
+        m = gc.read_metrics(out_dir)
+        print("real time: vx_rmse %.4f pos_err_rmse %.4f control_period_p99_ms %.3f (max %.3f) plan_age_ms_p99 %.2f "
+              "stale_plan_ticks %d mpc_solves %d mpc_solve_ms_p99 %.3f"
+              % (m["vx_rmse"], m["pos_err_rmse"], m["control_period_p99_ms"], m["control_period_max_ms"],
+                 m["plan_age_ms_p99"], m["stale_plan_ticks"], m["mpc_solves"], m["mpc_solve_ms_p99"]))
+        self.assertTrue(m["completed"], m.get("error"))
+        self.assertFalse(m["fell"])
+        self.assertLessEqual(m["vx_rmse"], VX_RMSE_MAX)
+        self.assertLessEqual(m["pos_err_rmse"], POS_ERR_RMSE_MAX)
+        self.assertGreaterEqual(m["object_displacement_m"], OBJECT_MOVED_MIN_M)
+        self.assertGreater(m["mpc_solves"], 0)
+        self.assertGreater(m["control_ticks"], 0)
+        for key in ("control_period_p99_ms", "plan_age_ms_p99", "stale_plan_ticks"):
+            self.assertIn(key, m)
+
+    def test_mpc_stall_stands_then_walks_on(self):
+        scenario = os.path.join(os.path.dirname(os.path.abspath(__file__)), "scenarios", "push_5kg_8s.yaml")
+        out_dir = os.path.join(OUT, "mpc_stall")
+        metrics = os.path.join(out_dir, "metrics.json")
+        if os.path.exists(metrics):
+            os.remove(metrics)
+        os.makedirs(OUT, exist_ok=True)
+        rospy.init_node("a1_sim_test", anonymous=True)
+        periods = [0]
+        rospy.Subscriber("/bridge/stats", ControlLoopStats, lambda m: periods.__setitem__(0, m.ticks), queue_size=1)
+        cmd = ["roslaunch", "adaptive_locomanip", "a1_hardware.launch", "link:=sim", "mpc_process:=true",
+               "scenario:=" + scenario, "out:=" + out_dir]
+        with open(os.path.join(OUT, "mpc_stall.launch.log"), "w") as log:
+            proc = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT)
+            try:
+                deadline = time.monotonic() + STALL_WAIT_S
+                while periods[0] < STALL_AFTER_PERIODS:
+                    self.assertIsNone(proc.poll(), "the launch ended before the stall")
+                    self.assertLess(time.monotonic(), deadline, "the bridge did not reach %d periods" % STALL_AFTER_PERIODS)
+                    time.sleep(0.01)
+                pids = mpc_node_pids()
+                self.assertTrue(pids, "no mpc_node process")
+                for pid in pids:
+                    os.kill(pid, signal.SIGSTOP)
+                time.sleep(STALL_S)
+                for pid in pids:
+                    os.kill(pid, signal.SIGCONT)
+                proc.wait(timeout=LAUNCH_TIMEOUT_S)
+            finally:
+                if proc.poll() is None:
+                    proc.send_signal(signal.SIGINT)
+                    proc.wait(timeout=60)
+        m = gc.read_metrics(out_dir)
+        print("MPC stalled %.2f s: stale_plan_ticks %d, fell %s, vx_rmse %.4f, object moved %.2f m"
+              % (STALL_S, m["stale_plan_ticks"], m["fell"], m["vx_rmse"], m["object_displacement_m"]))
+        self.assertTrue(m["completed"], m.get("error"))
+        self.assertGreater(m["stale_plan_ticks"], 0, "the leg loop never saw a stale plan")
+        self.assertFalse(m["fell"])
+        # Measured in 3 runs: 189-249 stand ticks, vx_rmse 0.067-0.082 over [4, 8] s (the recovery included),
+        # box moved 1.92-1.95 m.
+        self.assertGreaterEqual(m["object_displacement_m"], OBJECT_MOVED_MIN_M)
+
+    def test_sdk_link_needs_robot_ip(self):
+        result = launch(["link:=sdk"], REFUSE_TIMEOUT_S)
+        self.assertNotEqual(result.returncode, 0, result.stdout)
+        self.assertIn("robot_ip", result.stdout)
+
+    @unittest.skipIf(os.environ.get("UNITREE_SDK_DIR"), "a build with the SDK has the sdk link")
+    def test_sdk_link_refused_without_sdk_build(self):
+        result = launch(["link:=sdk", "robot_ip:=127.0.0.1"], REFUSE_TIMEOUT_S)
+        self.assertIn("this build has no unitree_legged_sdk", result.stdout)
+        self.assertNotIn("controller up", result.stdout)
+
+
+if __name__ == "__main__":
+    rostest.rosrun("adaptive_locomanip", "a1_sim", A1Sim, sys.argv)
