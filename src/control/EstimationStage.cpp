@@ -67,7 +67,14 @@ const EstimationOutput& EstimationStage::update(const LowState& state, const Gai
     estimator_.finishAccelCalibration();
     accel_calibrated_ = true;
   }
-  estimator_.update(state, trust, settings_.dt);
+  // The ground under each foot from the terrain plane fitted so far (the feet's last estimated positions):
+  // on a slope the stance feet are measured on the slope, not at z = 0.
+  PerLeg<double> ground;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const Vec3& foot = estimator_.state().foot_pos_world[leg];
+    ground[leg] = terrain_.heightAt(foot.x(), foot.y());
+  }
+  estimator_.update(state, trust, ground, settings_.dt);
   out_.body = external ? *external : estimator_.state();
   terrain_.update(out_.body.foot_pos_world, gait.firm);
   for (int leg = 0; leg < kNumLegs; ++leg) {

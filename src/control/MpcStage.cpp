@@ -86,6 +86,7 @@ void MpcStage::solve(const BodyState& body, const TerrainEstimator& terrain, con
     input_.foot_rel_world[leg] = foot - body.pos;
   }
   input_.F_b = F_b_world;
+  input_.ground_normal = terrain.normal();
 
   const auto start = std::chrono::steady_clock::now();
   const MpcOutput out = mpc_->solve(input_);

@@ -191,7 +191,8 @@ Eigen::Matrix<double, 18, 18> StateEstimator::covariance() const {
   return P;
 }
 
-const BodyState& StateEstimator::update(const LowState& state, const PerLeg<double>& contact_trust, double dt) {
+const BodyState& StateEstimator::update(const LowState& state, const PerLeg<double>& contact_trust,
+                                        const PerLeg<double>& ground_height, double dt) {
   // Orientation and angular velocity straight from the IMU, foot kinematics from the joint encoders.
   fillSensorState(state);
   const Mat3& R = state_.R;
@@ -234,8 +235,9 @@ const BodyState& StateEstimator::update(const LowState& state, const PerLeg<doub
     y_z(leg) = -p_rel.z();
     y_xy.row(kAxisPosRows + leg) = v_meas.head<2>().transpose();
     y_z(kAxisPosRows + leg) = v_meas.z();
-    // Flat ground at z = 0: a stance foot's sphere centre sits one foot radius above it.
-    y_z(kXyRows + leg) = trust * params_.foot_radius + (1.0 - trust) * (x_(0, 2) + p_rel.z());
+    // A stance foot's sphere centre sits one foot radius above the ground under it.
+    y_z(kXyRows + leg) =
+        trust * (ground_height[leg] + params_.foot_radius) + (1.0 - trust) * (x_(0, 2) + p_rel.z());
 
     q(2 + leg) = inflate * dt * settings_.process_noise_foot;
     r(leg) = inflate * settings_.sensor_noise_foot_pos;

@@ -19,6 +19,10 @@ constexpr int kYawState = 5;
 // warm_start_mult_bound_push).
 constexpr double kNewForceMultiplier = 1e-3;
 
+// A ground normal closer than this to horizontal (its z component, for a unit normal) is refused: no
+// walkable ground is that steep (75 deg).
+constexpr double kMinNormalZ = 0.25;
+
 bool finite(const PerLeg<Vec3>& v) {
   for (const Vec3& x : v) {
     if (!x.allFinite()) return false;
@@ -26,6 +30,17 @@ bool finite(const PerLeg<Vec3>& v) {
   return true;
 }
 }  // namespace
+
+bool groundFrame(const Vec3& normal, Mat3* R) {
+  if (!normal.allFinite() || normal.norm() == 0.0) return false;
+  const Vec3 n = normal.normalized();
+  if (n.z() < kMinNormalZ) return false;
+  const Vec3 t1 = (Vec3::UnitX() - n.x() * n).normalized();
+  R->col(0) = t1;
+  R->col(1) = n.cross(t1);
+  R->col(2) = n;
+  return true;
+}
 
 MpcSettings MpcSettings::load(const YAML::Node& node, const std::string& prefix) {
   MpcSettings s;
@@ -52,10 +67,11 @@ UnifiedMpc::UnifiedMpc(const MpcSettings& settings, const SrbModelParams& model,
   const int h = settings_.horizon;
   const int max_forces = kNumLegs * h;
   const double mu = settings_.mu;
-  rays_ << mu, mu, -mu, -mu,  //
-      mu, -mu, -mu, mu,        //
+  rays_local_ << mu, mu, -mu, -mu,  //
+      mu, -mu, -mu, mu,              //
       1.0, 1.0, 1.0, 1.0;
-  rays_gram_ = rays_.transpose() * rays_;
+  rays_ = rays_local_;
+  rays_gram_ = rays_local_.transpose() * rays_local_;
   slots_.resize(max_forces + 1);
   A_.setZero(nx, nx);
   B_.setZero(nx, kForceInputs);
@@ -217,11 +233,14 @@ QpProblem UnifiedMpc::referenceProblem() const {
   const MatX weighted = sqrt_l_.asDiagonal() * Bqp_.leftCols(n);
   VecX residual = Aqp_ * x0_aug_ - x_des_stack_;
   residual.array() *= sqrt_l_.array();
+  // Variables f_G = G' f per force: the world columns of Bqp times G (block diagonal).
+  MatX weighted_g(weighted.rows(), n);
+  for (int f = 0; f < nf; ++f) weighted_g.middleCols<3>(3 * f) = weighted.middleCols<3>(3 * f) * ground_frame_;
   QpProblem p;
-  p.H = 2.0 * weighted.transpose() * weighted;
+  p.H = 2.0 * weighted_g.transpose() * weighted_g;
   p.H = 0.5 * (p.H + p.H.transpose()).eval();
-  p.H.diagonal().array() += 2.0 * settings_.R;
-  p.g = 2.0 * weighted.transpose() * residual;
+  p.H.diagonal().array() += 2.0 * settings_.R;  // |f|^2 = |f_G|^2
+  p.g = 2.0 * weighted_g.transpose() * residual;
   p.lb.resize(n);
   p.ub.resize(n);
   p.A.setZero(4 * nf, n);
@@ -246,7 +265,7 @@ void UnifiedMpc::referenceForces(const VecX& f, std::vector<PerLeg<Vec3>>* force
   for (std::size_t k = 0; k < var_index_.size(); ++k) {
     for (int leg = 0; leg < kNumLegs; ++leg) {
       const int col = var_index_[k][leg];
-      (*forces)[k][leg] = col >= 0 ? Vec3(f.segment<3>(3 * (col / kRays))) : Vec3::Zero();
+      (*forces)[k][leg] = col >= 0 ? Vec3(ground_frame_ * f.segment<3>(3 * (col / kRays))) : Vec3::Zero();
     }
   }
 }
@@ -258,7 +277,8 @@ MpcOutput UnifiedMpc::solve(const MpcInput& in) {
   const int nx = numStates();
 
   if (static_cast<int>(in.x_des.size()) != h || static_cast<int>(in.contact.size()) != h ||
-      !in.x0.allFinite() || !finite(in.foot_rel_world) || !in.F_b.allFinite()) {
+      !in.x0.allFinite() || !finite(in.foot_rel_world) || !in.F_b.allFinite() ||
+      !groundFrame(in.ground_normal, &ground_frame_)) {
     out.status = QpStatus::InvalidInput;
     have_prev_ = false;
     return out;
@@ -273,6 +293,8 @@ MpcOutput UnifiedMpc::solve(const MpcInput& in) {
   last_input_.x0 = in.x0;
   last_input_.F_b = in.F_b;
   last_input_.foot_rel_world = in.foot_rel_world;
+  last_input_.ground_normal = in.ground_normal;
+  rays_.noalias() = ground_frame_ * rays_local_;
   for (int k = 0; k < h; ++k) {
     last_input_.x_des[k] = in.x_des[k];
     last_input_.contact[k] = in.contact[k];

@@ -28,6 +28,7 @@ using namespace adaptive_locomanip;
 namespace {
 
 constexpr double kDt = 1e-3;  // 1 kHz, as the controller runs
+const PerLeg<double> kFlatGround{{0.0, 0.0, 0.0, 0.0}};  // ground height under each foot
 
 Quat quatFromRpy(double roll, double pitch, double yaw) {
   return Quat(Eigen::AngleAxisd(yaw, Vec3::UnitZ()) * Eigen::AngleAxisd(pitch, Vec3::UnitY()) *
@@ -111,7 +112,8 @@ class DenseReferenceFilter {
     }
   }
 
-  void update(const LowState& s, const BodyState& b, const PerLeg<double>& contact_trust, double dt) {
+  void update(const LowState& s, const BodyState& b, const PerLeg<double>& contact_trust,
+              const PerLeg<double>& ground, double dt) {
     const Mat3& R = b.R;
     StateMat A = StateMat::Identity();
     A.block<3, 3>(0, 3) = dt * Mat3::Identity();
@@ -139,7 +141,7 @@ class DenseReferenceFilter {
       const Vec3 v_foot = -R * (s.gyro.cross(b.foot_pos_body[leg]) + b.foot_vel_body[leg]) + rolling[leg];
       y.segment<3>(3 * leg) = -p_rel;
       y.segment<3>(12 + 3 * leg) = trust * v_foot + (1.0 - trust) * x.segment<3>(3);
-      y(24 + leg) = trust * params_.foot_radius + (1.0 - trust) * (x(2) + p_rel.z());
+      y(24 + leg) = trust * (ground[leg] + params_.foot_radius) + (1.0 - trust) * (x(2) + p_rel.z());
       q_diag.segment<3>(6 + 3 * leg).setConstant(inflate * dt * settings_.process_noise_foot);
       r_diag.segment<3>(3 * leg).setConstant(inflate * settings_.sensor_noise_foot_pos);
       r_diag.segment<3>(12 + 3 * leg).setConstant(inflate * settings_.sensor_noise_foot_vel);
@@ -195,8 +197,10 @@ TEST_F(StateEstimatorTest, UpdateMatchesDenseReferenceFilter) {
     PerLeg<double> trust;
     for (double& t : trust) t = trust_values[static_cast<std::size_t>(rng() % trust_values.size())];
     const double dt = kDt * (1.0 + 0.5 * unit(rng));
-    const BodyState& b = est.update(s, trust, dt);
-    ref.update(s, b, trust, dt);
+    PerLeg<double> ground;
+    for (double& g : ground) g = 0.2 * unit(rng);
+    const BodyState& b = est.update(s, trust, ground, dt);
+    ref.update(s, b, trust, ground, dt);
     const StateVec x = est.filterState();
     const StateMat P = est.covariance();
     const double err_x = (x - ref.x).cwiseAbs().maxCoeff() / std::max(1.0, ref.x.cwiseAbs().maxCoeff());
@@ -224,7 +228,7 @@ TEST_F(StateEstimatorTest, StandingStillConvergesToRestAndTrueHeight) {
     est.reset(s, h0);
     EXPECT_NEAR(est.state().pos.z(), h0, 1e-12);
     EXPECT_EQ(est.state().vel, Vec3::Zero());
-    for (int k = 0; k < 1000; ++k) est.update(s, stance, kDt);
+    for (int k = 0; k < 1000; ++k) est.update(s, stance, kFlatGround, kDt);
     const BodyState& b = est.state();
     EXPECT_LT(b.vel.norm(), 1e-3) << "reset height " << h0;
     EXPECT_NEAR(b.pos.z(), height, 5e-3) << "reset height " << h0;
@@ -236,6 +240,35 @@ TEST_F(StateEstimatorTest, StandingStillConvergesToRestAndTrueHeight) {
     }
     std::printf("reset %.2f: z = %.5f |v| = %.2e\n", h0, b.pos.z(), b.vel.norm());
   }
+}
+
+// On a 12 deg slope rising along x (the feet on it, the trunk pitched with it), given the ground heights
+// under the feet, the filter converges to the true trunk height: nothing in it assumes z = 0 ground.
+TEST_F(StateEstimatorTest, StandingOnASlopeConvergesToTrueHeight) {
+  const double slope = 12.0 * M_PI / 180.0;
+  const double height = 0.3;  // trunk above the ground under it
+  const Quat quat = quatFromRpy(0.0, -slope, 0.0);
+  const Vec3 p(0.0, 0.0, height);
+  PerLeg<Vec3> feet;
+  PerLeg<double> ground;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const Vec3 hip = params_.hipPosition(leg) + Vec3(0.0, legSideY(leg) * params_.thigh_offset_y, 0.0);
+    feet[leg] = Vec3(hip.x(), hip.y(), std::tan(slope) * hip.x());  // on the slope through (0, 0, 0)
+    ground[leg] = feet[leg].z();
+  }
+  const LowState s = translatingState(0.0, p, Vec3::Zero(), quat, feet);
+  const PerLeg<double> stance{{1.0, 1.0, 1.0, 1.0}};
+  StateEstimator est(settings_, params_);
+  est.reset(s, 0.27);
+  for (int k = 0; k < 1000; ++k) est.update(s, stance, ground, kDt);
+  const BodyState& b = est.state();
+  EXPECT_NEAR(b.pos.z(), height, 5e-3);
+  for (int leg = 0; leg < kNumLegs; ++leg) EXPECT_NEAR(b.foot_pos_world[leg].z(), feet[leg].z(), 5e-3) << leg;
+  // The old flat-ground measurement (every foot at z = 0) would put the trunk between the feet's heights
+  // and tilt the fitted plane: here the front and rear feet are 7.7 cm apart in height.
+  EXPECT_GT(b.foot_pos_world[FR].z() - b.foot_pos_world[RR].z(), 0.07);
+  std::printf("slope: z = %.5f, front-rear foot rise %.4f m\n", b.pos.z(),
+              b.foot_pos_world[FR].z() - b.foot_pos_world[RR].z());
 }
 
 TEST_F(StateEstimatorTest, TranslatingTrunkVelocityConverges) {
@@ -251,7 +284,7 @@ TEST_F(StateEstimatorTest, TranslatingTrunkVelocityConverges) {
     double t = 0.0;
     for (int k = 1; k <= 500; ++k) {
       t = k * kDt;
-      est.update(translatingState(t, p0, vel, quat, feet), stance, kDt);
+      est.update(translatingState(t, p0, vel, quat, feet), stance, kFlatGround, kDt);
     }
     const BodyState& b = est.state();
     EXPECT_LT((b.vel - vel).norm(), 0.01);
@@ -271,7 +304,7 @@ TEST_F(StateEstimatorTest, OrientationReportedExactlyFromImu) {
   s.dq.setConstant(0.1);
   StateEstimator est(settings_, params_);
   est.reset(s, 0.3);
-  const BodyState& b = est.update(s, PerLeg<double>{{1.0, 1.0, 1.0, 1.0}}, kDt);
+  const BodyState& b = est.update(s, PerLeg<double>{{1.0, 1.0, 1.0, 1.0}}, kFlatGround, kDt);
   EXPECT_LT((b.R - quat.toRotationMatrix()).cwiseAbs().maxCoeff(), 1e-15);
   EXPECT_LT(std::fabs(std::fabs(b.quat.dot(quat)) - 1.0), 1e-15);
   EXPECT_NEAR(b.rpy.x(), -0.1, 1e-12);
@@ -288,7 +321,7 @@ TEST_F(StateEstimatorTest, OrientationReportedExactlyFromImu) {
   // A non-unit quaternion is normalised.
   LowState scaled = s;
   scaled.imu_quat.coeffs() *= 2.0;
-  EXPECT_LT((est.update(scaled, PerLeg<double>{{1.0, 1.0, 1.0, 1.0}}, kDt).R - quat.toRotationMatrix()).norm(), 1e-14);
+  EXPECT_LT((est.update(scaled, PerLeg<double>{{1.0, 1.0, 1.0, 1.0}}, kFlatGround, kDt).R - quat.toRotationMatrix()).norm(), 1e-14);
 }
 
 TEST_F(StateEstimatorTest, UntrustedSwingLegDoesNotDisturbVelocity) {
@@ -308,7 +341,7 @@ TEST_F(StateEstimatorTest, UntrustedSwingLegDoesNotDisturbVelocity) {
     est.reset(sensed(0.0), p0.z());
     double worst = 0.0;
     for (int k = 1; k <= 500; ++k) {
-      est.update(sensed(k * kDt), PerLeg<double>{{fr_trust, 1.0, 1.0, 1.0}}, kDt);
+      est.update(sensed(k * kDt), PerLeg<double>{{fr_trust, 1.0, 1.0, 1.0}}, kFlatGround, kDt);
       if (k >= 400) worst = std::max(worst, (est.state().vel - vel).norm());
     }
     return worst;
@@ -330,7 +363,7 @@ TEST_F(StateEstimatorTest, UpdateDoesNotAllocate) {
   const PerLeg<double> trust{{1.0, 0.0, 0.5, 1.0}};
   g_malloc_count = 0;
   g_count_mallocs = true;
-  for (int k = 0; k < 10; ++k) est.update(s, trust, kDt);
+  for (int k = 0; k < 10; ++k) est.update(s, trust, kFlatGround, kDt);
   g_count_mallocs = false;
   EXPECT_EQ(g_malloc_count, 0);
 }

@@ -283,6 +283,80 @@ TEST(UnifiedMpcTest, SteadyPushingCompensatesManipulationForce) {
   EXPECT_GT(sumForces(trot_push).x() - sumForces(trot_free).x(), 0.5 * 30.0);
 }
 
+// The terrain frame of a slope rising along x by alpha: n = (-sin a, 0, cos a), t1 = (cos a, 0, sin a)
+// (up the slope), t2 = y; on flat ground the identity, exactly.
+TEST(UnifiedMpcTest, GroundFrameOfAHandDerivedSlope) {
+  const double a = 20.0 * M_PI / 180.0;
+  Mat3 G;
+  ASSERT_TRUE(groundFrame(Vec3(-std::sin(a), 0.0, std::cos(a)), &G));
+  EXPECT_LT((G.col(0) - Vec3(std::cos(a), 0.0, std::sin(a))).norm(), 1e-15);
+  EXPECT_LT((G.col(1) - Vec3::UnitY()).norm(), 1e-15);
+  EXPECT_LT((G.col(2) - Vec3(-std::sin(a), 0.0, std::cos(a))).norm(), 1e-15);
+  ASSERT_TRUE(groundFrame(Vec3(0.0, 0.0, 2.0), &G));  // any length
+  EXPECT_EQ(G, Mat3::Identity());
+  EXPECT_FALSE(groundFrame(Vec3(1.0, 0.0, 0.0), &G));  // a wall
+  EXPECT_FALSE(groundFrame(Vec3(0.0, 0.0, -1.0), &G));
+  EXPECT_FALSE(groundFrame(Vec3::Zero(), &G));
+  EXPECT_FALSE(groundFrame(Vec3(0.0, std::nan(""), 1.0), &G));
+}
+
+namespace {
+// Standing still on a slope rising along x by `a`: feet on the slope, trunk pitched with it.
+MpcInput standingOnSlope(const MpcSettings& s, double a) {
+  MpcInput in = constantVelocityInput(s, 0.0, kAllStance);
+  in.x0[4] = -a;
+  for (SrbState& x : in.x_des) x[4] = -a;
+  for (Vec3& f : in.foot_rel_world) f.z() += std::tan(a) * f.x();
+  in.ground_normal = Vec3(-std::sin(a), 0.0, std::cos(a));
+  return in;
+}
+}  // namespace
+
+// On a 20 deg slope (tan 20 = 0.36 < mu = 0.5) standing still is feasible: the forces carry the weight
+// straight up, i.e. m g cos a along the normal and m g sin a up the slope (hand-derived), and every force
+// is inside the pyramid and the normal bounds of the terrain frame.
+TEST(UnifiedMpcTest, StandingOnASlopeUsesTheTerrainPyramid) {
+  const MpcSettings s = mpcSettings();
+  const double a = 20.0 * M_PI / 180.0;
+  const double mg = a1Model().mass * kG;
+  const Vec3 n(-std::sin(a), 0.0, std::cos(a)), t1(std::cos(a), 0.0, std::sin(a));
+  UnifiedMpc mpc = makeMpc(s);
+  const MpcOutput out = mpc.solve(standingOnSlope(s, a));
+  ASSERT_EQ(out.status, QpStatus::Success) << qpStatusName(out.status);
+  const Vec3 total = sumForces(out);
+  EXPECT_NEAR(total.dot(n), mg * std::cos(a), 0.02 * mg);
+  EXPECT_NEAR(total.dot(t1), mg * std::sin(a), 0.02 * mg);
+  EXPECT_NEAR(total.y(), 0.0, 0.5);
+  const double tol = 1e-6;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const Vec3& f = out.force_world[leg];
+    EXPECT_GE(f.dot(n), s.fz_min - tol) << leg;
+    EXPECT_LE(f.dot(n), s.fz_max + tol) << leg;
+    EXPECT_LE(std::abs(f.dot(t1)), s.mu * f.dot(n) + tol) << leg;
+    EXPECT_LE(std::abs(f.y()), s.mu * f.dot(n) + tol) << leg;
+  }
+}
+
+// On a 30 deg slope (tan 30 = 0.58 > mu = 0.5) holding still needs more friction than the pyramid
+// allows: the MPC pushes every foot up the slope at the pyramid's edge, t1.f = mu n.f. A pyramid in
+// world z (|fx| <= mu fz) would instead have allowed vertical forces that hold the robot, which on
+// ground of friction 0.5 slip.
+TEST(UnifiedMpcTest, SlopeSteeperThanThePyramidSaturatesInTheTerrainFrame) {
+  const MpcSettings s = mpcSettings();
+  const double a = 30.0 * M_PI / 180.0;
+  const Vec3 n(-std::sin(a), 0.0, std::cos(a)), t1(std::cos(a), 0.0, std::sin(a));
+  UnifiedMpc mpc = makeMpc(s);
+  const MpcOutput out = mpc.solve(standingOnSlope(s, a));
+  ASSERT_EQ(out.status, QpStatus::Success) << qpStatusName(out.status);
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const Vec3& f = out.force_world[leg];
+    EXPECT_GT(f.dot(n), s.fz_min) << leg;
+    EXPECT_NEAR(f.dot(t1) / f.dot(n), s.mu, 1e-3) << leg;
+  }
+  const Vec3 total = sumForces(out);
+  EXPECT_LT(total.x(), -1.0);  // n.f (mu cos a - sin a) < 0: not the vertical force a world pyramid gives
+}
+
 TEST(UnifiedMpcTest, FailuresReturnZeroForces) {
   const MpcSettings s = mpcSettings();
   {
@@ -430,7 +504,11 @@ TEST(UnifiedMpcTest, RepeatedSolveWithWarmStartIsConsistent) {
 TEST(UnifiedMpcTest, RaysGiveTheForcesOfTheTextbookFormulation) {
   // The production QP (ray weights) and the textbook QP (forces, pyramid rows, fz bounds) of the same
   // MPC problem, the latter solved by Ipopt's defaults, must give the same forces over the horizon.
-  for (bool pushing : {false, true}) {
+  // Flat, and on ground tilted 15 deg about y and 5 deg about x (the pyramid in the terrain frame).
+  const Vec3 tilted = (Eigen::AngleAxisd(5.0 * M_PI / 180.0, Vec3::UnitX()) *
+                       Eigen::AngleAxisd(-15.0 * M_PI / 180.0, Vec3::UnitY()) * Vec3::UnitZ());
+  for (const auto& [pushing, normal] : {std::pair<bool, Vec3>{false, Vec3::UnitZ()}, {true, Vec3::UnitZ()},
+                                        {true, tilted}}) {
     const MpcSettings s = mpcSettings();
     IpoptQpSolver* solver = nullptr;
     UnifiedMpc mpc = makeMpc(s, &solver);
@@ -439,6 +517,7 @@ TEST(UnifiedMpcTest, RaysGiveTheForcesOfTheTextbookFormulation) {
     in.contact[2] = kAllStance;
     in.x0[6] = 0.1;
     in.x0[4] = 0.04;
+    in.ground_normal = normal;
     if (pushing) in.F_b = Vec3(40, 5, 0);
     const MpcOutput out = mpc.solve(in);
     ASSERT_EQ(out.status, QpStatus::Success);

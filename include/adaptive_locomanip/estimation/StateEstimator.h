@@ -2,8 +2,9 @@
 // Floating-base state estimation from the A1's own sensors, never from simulator ground truth:
 // orientation from the IMU quaternion, body position and linear velocity from the linear Kalman filter
 // of Bledt et al. 2018 (Cheetah-Software PositionVelocityEstimator), which fuses IMU acceleration with
-// the leg kinematics of the stance feet.
-// Assumes flat ground at world z = 0: a stance foot's sphere centre is measured at z = foot_radius.
+// the leg kinematics of the stance feet. The ground is not assumed flat: a stance foot's sphere centre is
+// measured one foot radius above the ground height the caller gives for it (the terrain estimate, the
+// plane through the footholds; Cheetah's filter measures it at world z = 0, a flat-ground assumption).
 #include <string>
 
 #include <yaml-cpp/yaml.h>
@@ -30,8 +31,10 @@ class StateEstimator {
   StateEstimator(const EstimatorSettings& settings, const RobotParams& params);
   // Initial state: trunk at (0, 0, height) at rest, orientation from the first IMU reading.
   void reset(const LowState& state, double initial_height);
-  // contact_trust[leg] in [0, 1]: 1 = a stance foot fixed on the ground, 0 = swing.
-  const BodyState& update(const LowState& state, const PerLeg<double>& contact_trust, double dt);
+  // contact_trust[leg] in [0, 1]: 1 = a stance foot fixed on the ground, 0 = swing. ground_height[leg]:
+  // the height of the ground under that foot (world z of the contact point).
+  const BodyState& update(const LowState& state, const PerLeg<double>& contact_trust,
+                          const PerLeg<double>& ground_height, double dt);
   const BodyState& state() const { return state_; }
   // Start-up calibration of the accelerometer's bias: while the robot stands still, each reading's
   // specific force minus gravity (through the IMU's orientation) is averaged; finish...() makes the

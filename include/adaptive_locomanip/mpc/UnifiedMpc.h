@@ -22,7 +22,7 @@ struct MpcSettings {
   SrbState Q = SrbState::Zero();    // state weights, paper order
   double R = 1e-5;                  // force weight (same on every component)
   double mu = 0.4;                  // friction coefficient assumed by the MPC
-  double fz_min = 5.0;              // N, stance leg normal force bounds
+  double fz_min = 5.0;              // N, stance leg normal force bounds (along the ground normal)
   double fz_max = 250.0;
   bool manipulation_states = true;  // true: 16 states (unified); false: 13 states (baseline)
   // Loads from the mapping `node` whose dotted name is `prefix`; throws ConfigError naming a bad key.
@@ -35,6 +35,9 @@ struct MpcInput {
   std::vector<PerLeg<bool>> contact;             // contact table at steps 0..horizon-1
   PerLeg<Vec3> foot_rel_world{};                 // p_i - p_c, world frame, for the whole horizon
   Vec3 F_b = Vec3::Zero();                       // N, manipulation force on the object, world frame
+  // Unit normal of the ground under the feet (world frame, z > 0): the friction pyramid and the normal
+  // force bounds are in the terrain frame it defines (see groundFrame()).
+  Vec3 ground_normal = Vec3::UnitZ();
 };
 
 struct MpcOutput {
@@ -44,11 +47,17 @@ struct MpcOutput {
   int num_variables = 0;
 };
 
+// The terrain frame of a ground normal n: columns t1, t2, n, with t1 the world x axis projected onto the
+// ground plane and t2 = n x t1 (the identity on flat ground). Returns false (and leaves R) for a normal
+// that is not finite or does not point upwards.
+bool groundFrame(const Vec3& normal, Mat3* R);
+
 // The QP's decision variables: for every stance leg at every horizon step (step-major, legs in order),
-// the four non-negative weights lambda of the friction pyramid's edge rays
-//   f = sum_i lambda_i (s_i mu, t_i mu, 1),  (s, t) = (+,+), (+,-), (-,-), (-,+),   lambda >= 0,
-// which is exactly |fx| <= mu fz, |fy| <= mu fz; one general row per force keeps fz_min <= fz <= fz_max.
-// The cost is the paper's, in f: sum_k |x_k - x_des,k|^2_Q + R |f|^2.
+// the four non-negative weights lambda of the friction pyramid's edge rays in the terrain frame G of the
+// ground normal (groundFrame()),
+//   f = G sum_i lambda_i (s_i mu, t_i mu, 1),  (s, t) = (+,+), (+,-), (-,-), (-,+),   lambda >= 0,
+// which is exactly |t1.f| <= mu n.f, |t2.f| <= mu n.f; one general row per force keeps
+// fz_min <= n.f = sum lambda <= fz_max. The cost is the paper's, in f: sum_k |x_k - x_des,k|^2_Q + R |f|^2.
 class UnifiedMpc {
  public:
   static constexpr int kRays = 4;  // QP variables per stance force
@@ -66,9 +75,9 @@ class UnifiedMpc {
   // lastProblem() stands for; forces must have horizon entries.
   void horizonForces(const VecX& u, std::vector<PerLeg<Vec3>>* forces) const;
   // The last solve()'s MPC problem in the textbook formulation (Di Carlo 2018): the stance forces
-  // themselves as variables (as in condensedB()), fz_min <= fz <= fz_max as bounds, the pyramid as four
-  // rows per force. The reference the production formulation is checked against (benchmark, tests);
-  // built on demand, it allocates.
+  // themselves, in the terrain frame (f_G = G' f; on flat ground the world forces of condensedB()), as
+  // variables, fz_min <= n.f <= fz_max as bounds, the pyramid as four rows per force. The reference the
+  // production formulation is checked against (benchmark, tests); built on demand, it allocates.
   QpProblem referenceProblem() const;
   // horizonForces() for a solution of referenceProblem().
   void referenceForces(const VecX& f, std::vector<PerLeg<Vec3>>* forces) const;
@@ -112,8 +121,10 @@ class UnifiedMpc {
   std::vector<QpSlot> slots_;
   int num_forces_ = 0;
   MpcInput last_input_;
-  Eigen::Matrix<double, 3, kRays> rays_;           // the 3 x 4 block of T: the edge rays as columns
-  Eigen::Matrix<double, kRays, kRays> rays_gram_;  // rays' rays
+  Eigen::Matrix<double, 3, kRays> rays_local_;     // the edge rays in the terrain frame, as columns
+  Eigen::Matrix<double, 3, kRays> rays_;           // the 3 x 4 block of T: G rays_local_ (world frame)
+  Eigen::Matrix<double, kRays, kRays> rays_gram_;  // rays' rays (G is a rotation: frame-independent)
+  Mat3 ground_frame_ = Mat3::Identity();           // G of the last solve()
   // Preallocated work matrices (sized for every leg in stance at every step).
   MatX A_, B_, Ad_, Bd_;
   ZohWorkspace zoh_work_;
