@@ -6,6 +6,7 @@ topics:
   low_cmd: /a1/low_cmd                  # adaptive_locomanip/LowCmdStamped
   ground_truth: /ground_truth/odom      # nav_msgs/Odometry — metrics and rviz only, never a controller
   object_pose: /ground_truth/object     # geometry_msgs/PoseStamped
+  object_contact: /ground_truth/object_contact  # adaptive_locomanip/ObjectContact: the head touches the object
   cmd_vel: /cmd_vel                     # geometry_msgs/Twist, heading frame
   cmd_vel_ack: /cmd_vel_ack            # geometry_msgs/Twist, echo of the last cmd_vel the gait node took (lockstep)
   metrics_ready: /metrics/ready         # std_msgs/Empty, latched: metrics_node is connected to every input

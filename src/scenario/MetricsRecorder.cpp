@@ -50,6 +50,7 @@ std::string Metrics::toJson() const {
   os << "  \"lateral_vel_rmse\": " << num(lateral_vel_rmse) << ",\n";
   os << "  \"yaw_rate_rmse\": " << num(yaw_rate_rmse) << ",\n";
   os << "  \"object_displacement_m\": " << (has_object ? num(object_displacement_m) : "0") << ",\n";
+  if (has_object) os << "  \"object_contact_fraction\": " << num(object_contact_fraction) << ",\n";
   os << "  \"mass_hat_final\": " << num(mass_hat_final) << ",\n";
   os << "  \"theta_hat_final\": [";
   for (std::size_t i = 0; i < theta_hat_final.size(); ++i) os << (i ? ", " : "") << num(theta_hat_final[i]);
@@ -139,6 +140,7 @@ void MetricsRecorder::record(const MetricsSample& s) {
   const double pos_err = (s.truth.pos - s.desired_pos).head<2>().dot(d.head<2>().normalized()) / cos_a;
   const double est_err = (s.estimate.vel - s.truth.vel).dot(d);
   n_ += 1;
+  if (s.truth.object_contact) n_contact_ += 1;
   sum_v_err2_ += (fwd_mean_ - v_cmd) * (fwd_mean_ - v_cmd);
   sum_v_ += fwd_mean_;
   sum_v_des_ += v_cmd;
@@ -162,6 +164,7 @@ void MetricsRecorder::finish(Metrics* m) const {
     m->est_vx_rmse = std::sqrt(sum_est_err2_ / n_);
     m->lateral_vel_rmse = std::sqrt(sum_lat2_ / n_);
     m->yaw_rate_rmse = std::sqrt(sum_yaw_rate_err2_ / n_);
+    m->object_contact_fraction = n_contact_ / n_;
   } else {
     m->vx_rmse = m->vx_mean = m->pos_err_rmse = m->est_vx_rmse = std::nan("");
   }

@@ -90,6 +90,7 @@ void loadObject(const YAML::Node& node, Scenario* s) {
     }
     o.size = Vec3(v[0], v[1], v[2]);
   }
+  o.friction_given = static_cast<bool>(node["friction"]);
   o.friction = yaml::getDouble(node, "object", "friction", 0.0, 5.0, s->terrain.friction);
   if (o.friction <= 0.0) throw ConfigError("object.friction", "must be positive");
   o.x = yaml::getDouble(node, "object", "x", -1e4, 1e4, o.x);

@@ -36,6 +36,10 @@ constexpr const char* kTerrainSolref = "0.005 1";
 constexpr double kRemoveSideDistance = 10.0;  // m, where Remove puts the object, beside the robot
 constexpr int kGroundPriority = 1;
 constexpr int kObjectPriority = 2;  // object friction wins against ground, patches, slope and robot
+// An object without its own friction: the terrain geom under it wins (its friction and stiffness), so a
+// patch changes the object's sliding friction where it lies. Against the robot's geoms (priority 0 too)
+// MuJoCo mixes by taking the larger friction.
+constexpr int kGroundFrictionObjectPriority = 0;
 constexpr int kMinNconmax = 200;
 constexpr int kMinNjmax = 1000;
 // The IMU: a site of this name on the trunk (added at the trunk origin if the robot file has none) and
@@ -195,6 +199,7 @@ struct MujocoSim::Impl {
   int trunk_body = -1;
   int trunk_qadr = -1, trunk_dadr = -1;
   int object_body = -1;
+  int object_geom = -1;
   int object_qadr = -1, object_dadr = -1;
   double object_mass0 = 0.0;
   std::array<double, 3> object_inertia0{};
@@ -268,7 +273,8 @@ struct MujocoSim::Impl {
       s << "      <inertial pos=\"0 0 0\" mass=\"" << num(mm) << "\" diaginertia=\""
         << vec3(inertia.x(), inertia.y(), inertia.z()) << "\"/>\n";
       s << "      <geom name=\"object\" type=\"box\" size=\"" << vec3(0.5 * sz.x(), 0.5 * sz.y(), 0.5 * sz.z())
-        << "\" friction=\"" << fr(object.friction) << "\" priority=\"" << kObjectPriority
+        << "\" friction=\"" << fr(object.friction) << "\" priority=\""
+        << (object.friction_given ? kObjectPriority : kGroundFrictionObjectPriority)
         << "\" condim=\"3\" rgba=\"0.2 0.4 0.8 1\"/>\n";
       s << "    </body>\n";
     }
@@ -372,6 +378,7 @@ struct MujocoSim::Impl {
     quat_adr = m->sensor_adr[mj_name2id(m, mjOBJ_SENSOR, kQuatSensor)];
     if (object.enabled) {
       object_body = mj_name2id(m, mjOBJ_BODY, "object");
+      object_geom = mj_name2id(m, mjOBJ_GEOM, "object");
       const int oj = m->body_jntadr[object_body];
       object_qadr = m->jnt_qposadr[oj];
       object_dadr = m->jnt_dofadr[oj];
@@ -408,6 +415,18 @@ struct MujocoSim::Impl {
       for (int k = 0; k < mjNBIAS; ++k) m->actuator_biasprm[mjNBIAS * a + k] = 0.0;
     }
     return -1;
+  }
+
+  // True when a contact of the current state joins the object and a geom welded to the trunk (the trunk
+  // box, the head: every body rigidly attached to it, not the legs).
+  bool trunkTouchesObject() const {
+    const int trunk_weld = m->body_weldid[trunk_body];
+    for (int c = 0; c < d->ncon; ++c) {
+      const mjContact& con = d->contact[c];
+      const int other = con.geom1 == object_geom ? con.geom2 : con.geom2 == object_geom ? con.geom1 : -1;
+      if (other >= 0 && m->body_weldid[m->geom_bodyid[other]] == trunk_weld) return true;
+    }
+    return false;
   }
 
   Mat3 trunkRotation() const { return quatFromWxyz(d->qpos + trunk_qadr + 3).toRotationMatrix(); }
@@ -630,6 +649,7 @@ GroundTruth MujocoSim::groundTruth() const {
     gt.object_pos = Vec3(d->qpos[s.object_qadr], d->qpos[s.object_qadr + 1], d->qpos[s.object_qadr + 2]);
     gt.object_quat = quatFromWxyz(d->qpos + s.object_qadr + 3);
     gt.object_vel = Vec3(d->qvel[s.object_dadr], d->qvel[s.object_dadr + 1], d->qvel[s.object_dadr + 2]);
+    gt.object_contact = s.trunkTouchesObject();
   }
   return gt;
 }
@@ -654,6 +674,18 @@ std::vector<double> MujocoSim::footContactFrictions(int leg) const {
   for (int c = 0; c < d->ncon; ++c) {
     const mjContact& con = d->contact[c];
     if (con.geom1 == impl_->foot_geom[leg] || con.geom2 == impl_->foot_geom[leg]) out.push_back(con.friction[0]);
+  }
+  return out;
+}
+
+std::vector<double> MujocoSim::objectGroundFrictions() const {
+  std::vector<double> out;
+  const Impl& s = *impl_;
+  if (!s.object.enabled) return out;
+  for (int c = 0; c < s.d->ncon; ++c) {
+    const mjContact& con = s.d->contact[c];
+    const int other = con.geom1 == s.object_geom ? con.geom2 : con.geom2 == s.object_geom ? con.geom1 : -1;
+    if (other >= 0 && s.m->geom_bodyid[other] == 0) out.push_back(con.friction[0]);
   }
   return out;
 }

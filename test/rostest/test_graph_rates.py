@@ -12,7 +12,7 @@ import geometry_msgs.msg
 import nav_msgs.msg
 import sensor_msgs.msg
 from adaptive_locomanip.msg import (AdaptiveStateStamped, BodyEstimate, DesiredState, FootForces, GaitSchedule,
-                                    GroundReactionForces, LowCmdStamped)
+                                    GroundReactionForces, LowCmdStamped, ObjectContact)
 
 TICK_HZ = 1000.0        # control.dt = 1 ms
 MIN_RATE_FRACTION = 0.99
@@ -21,6 +21,7 @@ WINDOW_LENGTH = 0.5     # s of sim time measured
 TOPICS = {
     "imu": sensor_msgs.msg.Imu, "joint_state": sensor_msgs.msg.JointState, "foot_forces": FootForces,
     "ground_truth": nav_msgs.msg.Odometry, "object_pose": geometry_msgs.msg.PoseStamped,
+    "object_contact": ObjectContact,
     "body_estimate": BodyEstimate, "odom": nav_msgs.msg.Odometry, "joint_states": sensor_msgs.msg.JointState,
     "gait_schedule": GaitSchedule, "desired_state": DesiredState,
     "manipulation_force": geometry_msgs.msg.WrenchStamped, "adaptive_state": AdaptiveStateStamped,

@@ -228,6 +228,64 @@ TEST_F(MujocoSimTest, FrictionPatchFrictionIsInEffectForAFootOnIt) {
   }
 }
 
+TEST_F(MujocoSimTest, ObjectWithoutItsOwnFrictionSlidesWithTheGroundUnderIt) {
+  TerrainSpec t;
+  t.friction = 0.3;
+  FrictionPatch grass;
+  grass.x_min = 1.0;
+  grass.x_max = 3.0;
+  grass.y_min = -3.0;
+  grass.y_max = 3.0;
+  grass.friction = 0.8;
+  t.patches.push_back(grass);
+  ObjectSpec box;
+  box.enabled = true;
+  box.mass = 5.0;
+  box.friction = 1.5;  // ignored when not given: were it used, neither box would slide
+  box.friction_given = false;
+  box.y = 1.5;  // beside the robot
+  const double mg = box.mass * params_.gravity;
+  const double F = 0.55 * mg;  // between mu m g on the hardwood (0.3) and on the grass (0.8)
+  for (const double x : {0.0, 2.0}) {
+    box.x = x;
+    const double mu = t.frictionAt(x, box.y);
+    MujocoSim sim(model_, t, box, params_, settings_);
+    sim.write(standCmd());
+    run(sim, 0.2);
+    const auto mus = sim.objectGroundFrictions();
+    ASSERT_FALSE(mus.empty()) << "box at x = " << x << " not on the ground";
+    for (double m : mus) EXPECT_EQ(m, mu) << "box at x = " << x;
+    const Vec3 p0 = sim.groundTruth().object_pos;
+    sim.applyObjectForce(Vec3(F, 0, 0));
+    run(sim, 1.0);
+    const double moved = sim.groundTruth().object_pos.x() - p0.x();
+    if (mu < 0.55) {
+      EXPECT_NEAR(moved, 0.5 * (F - mu * mg) / box.mass, 0.15 * 0.5 * (F - mu * mg) / box.mass);
+    } else {
+      EXPECT_LT(std::abs(moved), 5e-3) << "on the grass the box must stay";
+    }
+  }
+}
+
+TEST_F(MujocoSimTest, ObjectContactIsTheHeadTouchingTheObject) {
+  ObjectSpec box;
+  box.enabled = true;
+  box.mass = 2.0;
+  box.friction = 0.3;
+  box.x = params_.head_offset_x + params_.head_half_size.x() + 0.5 * box.size.x() + 0.05;  // 5 cm ahead
+  box.events = {{1.5, ObjectEvent::Type::Remove, 0.0}};
+  MujocoSim sim(model_, flat_, box, params_, settings_);
+  sim.write(standCmd());
+  run(sim, 0.3);
+  EXPECT_FALSE(sim.groundTruth().object_contact) << "a box 5 cm ahead does not touch";
+  sim.applyObjectForce(Vec3(-1.5 * box.friction * box.mass * params_.gravity, 0, 0));  // slides back onto the head
+  run(sim, 1.0);
+  EXPECT_TRUE(sim.groundTruth().object_contact);
+  sim.applyObjectForce(Vec3::Zero());
+  run(sim, 0.3);  // past the Remove event
+  EXPECT_FALSE(sim.groundTruth().object_contact);
+}
+
 TEST_F(MujocoSimTest, EventsChangeMassRemoveAndPlaceTheObject) {
   ObjectSpec box;
   box.enabled = true;

@@ -67,6 +67,7 @@ struct GroundTruth {
   Vec3 object_pos = Vec3::Zero();
   Quat object_quat = Quat::Identity();
   Vec3 object_vel = Vec3::Zero();
+  bool object_contact = false;       // a geom rigidly attached to the trunk (the head) touches the object
 };
 
 // The estimated floating-base state used by all controllers.

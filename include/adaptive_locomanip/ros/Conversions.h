@@ -17,6 +17,7 @@
 #include "adaptive_locomanip/GaitSchedule.h"
 #include "adaptive_locomanip/GroundReactionForces.h"
 #include "adaptive_locomanip/LowCmdStamped.h"
+#include "adaptive_locomanip/ObjectContact.h"
 #include "adaptive_locomanip/common/Types.h"
 #include "adaptive_locomanip/control/DesiredTrajectory.h"
 #include "adaptive_locomanip/control/StageTypes.h"

@@ -23,6 +23,7 @@ struct Metrics {
   double window_start = 0.0, window_end = 0.0;
   double object_displacement_m = 0.0;
   bool has_object = false;
+  double object_contact_fraction = 0.0;  // share of the window with the trunk's geoms touching the object
   double mass_hat_final = 0.0;
   std::vector<double> theta_hat_final;
   int mpc_solves = 0, mpc_failures = 0;
@@ -73,6 +74,7 @@ class MetricsRecorder {
   std::size_t window_len_;
   // Accumulators over the metrics window.
   double sum_lat2_ = 0, sum_yaw_rate_err2_ = 0;
+  double n_contact_ = 0;
   double n_ = 0, sum_v_err2_ = 0, sum_v_ = 0, sum_v_des_ = 0, sum_pos_err2_ = 0, sum_est_err2_ = 0;
   bool fell_ = false;
   double fell_time_ = -1.0;

@@ -52,7 +52,9 @@ struct ObjectSpec {
   bool enabled = false;
   double mass = 5.0;                       // kg
   Vec3 size = Vec3(0.3, 0.4, 0.4);         // full box sizes, m
-  double friction = 0.6;                   // object-ground
+  double friction = 0.6;                   // object-ground, when friction_given
+  // false: the object slides with the friction of the ground under it (a patch's as it crosses one).
+  bool friction_given = true;
   double x = 0.6;                          // initial centre x, m
   double y = 0.0;
   std::vector<ObjectEvent> events;         // sorted by t

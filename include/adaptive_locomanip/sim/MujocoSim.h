@@ -6,8 +6,9 @@
 // metrics and visualisation only.
 //
 // Contact model: terrain geoms (ground, patches, slope) have priority 1 and the object priority 2, so a
-// foot sees the terrain's friction and the object (on the ground or against the robot) its own. Friction
-// patches are boxes whose top face is 0.5 mm above z = 0.
+// foot sees the terrain's friction and the object (on the ground or against the robot) its own. An object
+// without its own friction (ObjectSpec::friction_given false) has priority 0: it slides with the friction
+// of the terrain geom under it. Friction patches are boxes whose top face is 0.5 mm above z = 0.
 //
 // The robot's side (SimSettings): LowState comes from MuJoCo's own sensors on the trunk's `imu` site
 // (added at the trunk origin when the robot file has none): accelerometer, gyro and framequat, passed
@@ -55,6 +56,7 @@ class MujocoSim : public RobotIo {
   void step();
 
   double time() const;
+  // object_contact: a contact of the current state between the object and a geom welded to the trunk.
   GroundTruth groundTruth() const;
   double totalRobotMass() const;  // from the loaded model (for reports, never for control)
   const TerrainSpec& terrain() const;
@@ -63,6 +65,8 @@ class MujocoSim : public RobotIo {
   double objectMass() const;
   // Sliding friction coefficient of every active contact of `leg`'s foot, as MuJoCo mixed it.
   std::vector<double> footContactFrictions(int leg) const;
+  // Sliding friction coefficient of every active contact between the object and the terrain, as MuJoCo mixed it.
+  std::vector<double> objectGroundFrictions() const;
   // Physics steps taken since the last reset.
   long stepCount() const;
   // The sensor model (its biases, offsets and scale errors; for tests and reports, never for control).

@@ -62,6 +62,8 @@ class MetricsNodelet : public GraphNodelet {
                                                   [this](const nav_msgs::OdometryConstPtr& m) { truth_sync_.add<0>(m); }, kUnboundedQueue));
     subs_.push_back(subscribe<geometry_msgs::PoseStamped>(
         nh, topic(pnh, "object_pose"), [this](const geometry_msgs::PoseStampedConstPtr& m) { truth_sync_.add<1>(m); }, kUnboundedQueue));
+    subs_.push_back(subscribe<ObjectContact>(
+        nh, topic(pnh, "object_contact"), [this](const ObjectContactConstPtr& m) { truth_sync_.add<2>(m); }, kUnboundedQueue));
     subs_.push_back(subscribe<std_msgs::String>(nh, topic(pnh, "sim_status"), [this](const std_msgs::StringConstPtr& m) {
       if (m->data.rfind("error", 0) == 0) finish(false, m->data);
     }, kUnboundedQueue));
@@ -115,10 +117,12 @@ class MetricsNodelet : public GraphNodelet {
     process();
   }
 
-  void onTruth(const nav_msgs::OdometryConstPtr& odom, const geometry_msgs::PoseStampedConstPtr& object, bool repeat) {
+  void onTruth(const nav_msgs::OdometryConstPtr& odom, const geometry_msgs::PoseStampedConstPtr& object,
+               const ObjectContactConstPtr& contact, bool repeat) {
     if (repeat || done_) return;
-    truths_[tickOf(odom->header.stamp)] =
-        groundTruthFrom(*odom, config_.scenario.object.enabled ? &object->pose : nullptr);
+    GroundTruth& g = truths_[tickOf(odom->header.stamp)];
+    g = groundTruthFrom(*odom, config_.scenario.object.enabled ? &object->pose : nullptr);
+    g.object_contact = config_.scenario.object.enabled && contact->head_contact;
     process();
   }
 
@@ -211,10 +215,9 @@ class MetricsNodelet : public GraphNodelet {
                         const AdaptiveStateStampedConstPtr& a,
                         const geometry_msgs::WrenchStampedConstPtr& f, const GroundReactionForcesConstPtr& r,
                         const FootForcesConstPtr& ff, bool rep) { onTick(b, d, g, a, f, r, ff, rep); }};
-  TickSync<nav_msgs::Odometry, geometry_msgs::PoseStamped> truth_sync_{
-      [this](const nav_msgs::OdometryConstPtr& o, const geometry_msgs::PoseStampedConstPtr& p, bool r) {
-        onTruth(o, p, r);
-      }};
+  TickSync<nav_msgs::Odometry, geometry_msgs::PoseStamped, ObjectContact> truth_sync_{
+      [this](const nav_msgs::OdometryConstPtr& o, const geometry_msgs::PoseStampedConstPtr& p,
+             const ObjectContactConstPtr& c, bool r) { onTruth(o, p, c, r); }};
 };
 
 }  // namespace ros_nodes

@@ -63,6 +63,7 @@ class SimNodelet : public GraphNodelet {
     feet_pub_ = nh.advertise<FootForces>(topic(pnh, "foot_forces"), kQueueSize);
     truth_pub_ = nh.advertise<nav_msgs::Odometry>(topic(pnh, "ground_truth"), kQueueSize);
     object_pub_ = nh.advertise<geometry_msgs::PoseStamped>(topic(pnh, "object_pose"), kQueueSize);
+    contact_pub_ = nh.advertise<ObjectContact>(topic(pnh, "object_contact"), kQueueSize);
     cmd_vel_pub_ = nh.advertise<geometry_msgs::Twist>(topic(pnh, "cmd_vel"), kQueueSize);
     status_pub_ = nh.advertise<std_msgs::String>(topic(pnh, "sim_status"), 1, true);
     clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", kQueueSize);
@@ -135,6 +136,10 @@ class SimNodelet : public GraphNodelet {
     object->pose.position = toPoint(g.object_pos);
     object->pose.orientation = toQuaternion(g.object_quat);
     object_pub_.publish(object);
+    auto contact = boost::make_shared<ObjectContact>();
+    contact->header.stamp = stamp;
+    contact->head_contact = g.object_contact;
+    contact_pub_.publish(contact);
     auto imu = boost::make_shared<sensor_msgs::Imu>();
     auto joints = boost::make_shared<sensor_msgs::JointState>();
     auto feet = boost::make_shared<FootForces>();
@@ -243,7 +248,7 @@ class SimNodelet : public GraphNodelet {
   double spin_wait_ = 0.0;
   std::unique_ptr<MujocoSim> sim_;
   std::unique_ptr<LegController> damping_;
-  ros::Publisher imu_pub_, joint_pub_, feet_pub_, truth_pub_, object_pub_, cmd_vel_pub_, status_pub_, clock_pub_;
+  ros::Publisher imu_pub_, joint_pub_, feet_pub_, truth_pub_, object_pub_, contact_pub_, cmd_vel_pub_, status_pub_, clock_pub_;
   ros::NodeHandle cb_nh_;
   ros::CallbackQueue queue_;
   ros::Subscriber low_cmd_sub_, ack_sub_, metrics_ready_sub_;
