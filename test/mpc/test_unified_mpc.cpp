@@ -123,19 +123,22 @@ QpProblem denseReferenceQp(const MpcSettings& s, const MpcInput& in) {
   }
   const MatX Hf = 2.0 * (Bqp.transpose() * L.asDiagonal() * Bqp + s.R * MatX::Identity(3 * nf, 3 * nf));
   const VecX gf = 2.0 * Bqp.transpose() * L.asDiagonal() * (Aqp * x0 - x_des);
+  // The rays in the terrain frame G of the ground normal (GroundFrameOfAHandDerivedSlope checks G).
+  Mat3 G;
+  EXPECT_TRUE(groundFrame(in.ground_normal, &G));
+  Eigen::Matrix<double, 3, 4> rays;
+  rays << s.mu, s.mu, -s.mu, -s.mu,  //
+      s.mu, -s.mu, -s.mu, s.mu,      //
+      1, 1, 1, 1;
   MatX T = MatX::Zero(3 * nf, 4 * nf);
-  for (int f = 0; f < nf; ++f) {
-    T.block<3, 4>(3 * f, 4 * f) << s.mu, s.mu, -s.mu, -s.mu,  //
-        s.mu, -s.mu, -s.mu, s.mu,                             //
-        1, 1, 1, 1;
-  }
+  for (int f = 0; f < nf; ++f) T.block<3, 4>(3 * f, 4 * f) = G * rays;
   QpProblem p;
   p.H = T.transpose() * Hf * T;
   p.g = T.transpose() * gf;
   p.lb = VecX::Zero(4 * nf);
   p.ub = VecX::Constant(4 * nf, 1e20);
   p.A = MatX::Zero(nf, 4 * nf);
-  for (int f = 0; f < nf; ++f) p.A.row(f) = T.row(3 * f + 2);
+  for (int f = 0; f < nf; ++f) p.A.block<1, 4>(f, 4 * f).setOnes();  // n.f = sum of the ray weights
   p.lbA = VecX::Constant(nf, s.fz_min);
   p.ubA = VecX::Constant(nf, s.fz_max);
   return p;
@@ -617,6 +620,7 @@ TEST(UnifiedMpcTest, QpMatchesDenseReference) {
       in.x0[11] = -0.2;
       in.F_b = Vec3(25.0, -4.0, 2.0 * t);
       in.foot_rel_world[FL] += Vec3(0.02, -0.01, 0.01 * t);
+      if (t % 2 == 1) in.ground_normal = Vec3(0.2, -0.1 * t, 1.0).normalized();  // a tilted ground
       mpc.solve(in);
       const QpProblem& p = mpc.lastProblem();
       const QpProblem ref = denseReferenceQp(s, in);
