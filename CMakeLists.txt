@@ -29,6 +29,7 @@ function(adaptive_locomanip_use_tcmalloc target)
 endfunction()
 
 add_message_files(DIRECTORY msg)
+add_service_files(DIRECTORY srv)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 
 catkin_package(
@@ -119,6 +120,9 @@ if(NODE_LIB_SOURCES)
   target_include_directories(adaptive_locomanip_ros PUBLIC ${catkin_INCLUDE_DIRS})
   target_link_libraries(adaptive_locomanip_ros adaptive_locomanip_core ${catkin_LIBRARIES})
   add_dependencies(adaptive_locomanip_ros ${PROJECT_NAME}_generate_messages_cpp)
+  if(TARGET adaptive_locomanip_unitree_sdk)
+    target_link_libraries(adaptive_locomanip_ros adaptive_locomanip_unitree_sdk)  # unitree_bridge_node link:=sdk
+  endif()
   install(TARGETS adaptive_locomanip_ros LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
   install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 endif()

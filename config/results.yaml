@@ -16,7 +16,7 @@ scenarios:
   - heavy_10kg
   - push_fast
   - push_arc
-  - slope
+  - push_slope
 
 # Which part of the method buys what, on one scenario: every run differs from the first only in the
 # controller keys it overrides (the same keys as config/controller.yaml).

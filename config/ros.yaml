@@ -17,7 +17,12 @@ mpc_node:
 leg_controller_node:
   realtime: false          # true: never waits for the MPC; applies the newest plan at the tick's time (stale: stand)
 unitree_bridge_node:
-  command_timeout: 0.01    # s (wall) without a new LowCmd: joint damping (issue 11's watchdog)
+  # The safety layer (BridgeCore: mode machine, watchdogs, limits, power guard) is config/hardware.yaml.
+  hardware_config: ""      # path; a1_hardware.launch sets $(find adaptive_locomanip)/config/hardware.yaml
+  sim_command_timeout: 0.0 # s; > 0 (link sim only): replaces hardware.yaml's command watchdog, for a host
+                           # without a real-time kernel (0: hardware.yaml's 10 ms)
+  start_mode: passive      # passive (the real robot: step passive -> stand_up -> walk by ~set_mode) or walk
+                           # (link sim only: the simulated A1 is reset standing)
   startup_timeout: 60.0    # s (wall) for the controller to connect and answer the first state
   resend_period: 0.02      # s (wall) between re-sends of the first state while the controller starts (its first MPC solve)
   wait_for_metrics: false  # with a scenario (a1_hardware.launch sets it): start once metrics_node is connected

@@ -4,6 +4,8 @@ topics:
   joint_state: /a1/joint_state          # sensor_msgs/JointState (q, dq, tau; SDK motor order)
   foot_forces: /a1/foot_forces          # adaptive_locomanip/FootForces
   low_cmd: /a1/low_cmd                  # adaptive_locomanip/LowCmdStamped
+  estop: /a1/estop                      # std_msgs/Empty: the bridge damps at once, latched until ~set_mode passive
+  bridge_mode: /bridge/mode             # std_msgs/String (latched): the bridge's mode and its last safety action
   ground_truth: /ground_truth/odom      # nav_msgs/Odometry — metrics and rviz only, never a controller
   object_pose: /ground_truth/object     # geometry_msgs/PoseStamped
   object_contact: /ground_truth/object_contact  # adaptive_locomanip/ObjectContact: the head touches the object

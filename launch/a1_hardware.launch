@@ -22,6 +22,15 @@
   <arg name="fifo" default="true"/>
   <!-- true: mpc_node as a process of its own (e.g. to stop it and see the leg loop damp, rostest a1_sim). -->
   <arg name="mpc_process" default="false"/>
+  <!-- The bridge's first mode: passive on a real robot (step it with
+       `rosservice call /unitree_bridge_node/set_mode stand_up`, then `walk`); a simulated A1 is reset standing
+       and starts in walk (start_mode:=passive to rehearse the real procedure in the sim). -->
+  <arg name="start_mode" default="$(eval 'walk' if arg('link') == 'sim' else 'passive')"/>
+  <arg name="hardware_config" default="$(find adaptive_locomanip)/config/hardware.yaml"/>
+  <!-- link:=sim: the bridge's command watchdog in s (0 = hardware.yaml's 10 ms, as on the robot). 50 ms by
+       default because this graph has shown single 11-14 ms gaps between commands on a 2-core development
+       machine without a real-time kernel, which the latched 10 ms watchdog turns into a fall. -->
+  <arg name="sim_command_timeout" default="$(eval 0.05 if arg('link') == 'sim' else 0.0)"/>
   <arg name="controller_config" default="$(find adaptive_locomanip)/config/controller.yaml"/>
   <arg name="robot_params" default="$(find adaptive_locomanip)/config/a1.yaml"/>
   <arg name="sim_config" default="$(find adaptive_locomanip)/config/sim.yaml"/>
@@ -48,6 +57,9 @@
   </group>
   <rosparam command="load" file="$(find adaptive_locomanip)/config/ros.yaml"/>
   <param name="unitree_bridge_node/link" value="$(arg link)"/>
+  <param name="unitree_bridge_node/start_mode" value="$(arg start_mode)"/>
+  <param name="unitree_bridge_node/hardware_config" value="$(arg hardware_config)"/>
+  <param name="unitree_bridge_node/sim_command_timeout" value="$(arg sim_command_timeout)"/>
   <param name="unitree_bridge_node/wait_for_metrics" value="$(arg has_scenario)"/>
   <param name="mpc_node/realtime" value="true"/>
   <param name="leg_controller_node/realtime" value="true"/>

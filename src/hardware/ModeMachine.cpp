@@ -68,6 +68,10 @@ Transition ModeMachine::request(BridgeMode target, double now, const RequestCont
   return refuse(from + " -> " + to + " is not a transition");
 }
 
+void ModeMachine::startWalking() {
+  if (mode_ == BridgeMode::Passive && !estop_latched_) mode_ = BridgeMode::Walk;
+}
+
 void ModeMachine::fault() { mode_ = BridgeMode::Damping; }
 
 void ModeMachine::estop() {

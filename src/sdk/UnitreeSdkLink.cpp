@@ -53,4 +53,11 @@ void UnitreeSdkLink::write(const LowCmd& cmd) {
   impl_->udp.Send();
 }
 
+void UnitreeSdkLink::advance() {}
+
+double UnitreeSdkLink::time() const {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  return impl_->clock.seconds(impl_->state.tick);
+}
+
 }  // namespace adaptive_locomanip

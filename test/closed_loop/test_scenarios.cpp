@@ -140,9 +140,11 @@ INSTANTIATE_TEST_SUITE_P(
                s->duration = s->window_end = 14.0;
              }},
         Case{"push_fast", "push_fast", nullptr},
-        Case{"push_fast_0.55_4kg", "push_fast",
+        // 0.55 m/s (measured 0.016 / 1.0 before) is beyond safety.max_abs_vx = 0.5 since the cmd_vel limits
+        // were measured in closed loop (config/controller.yaml): the variation is in mass and speed below it.
+        Case{"push_fast_0.45_4kg", "push_fast",
              [](Scenario* s) {
-               setCommandSpeed(s, 0.55);
+               setCommandSpeed(s, 0.45);
                s->object.mass = 4.0;
                s->duration = s->window_end = 12.0;
              }}),

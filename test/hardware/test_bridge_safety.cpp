@@ -382,3 +382,23 @@ TEST_F(BridgeSafety, PowerAboveTheLimitInWalkDamps) {
   }
   EXPECT_NE(core.status().last_reason.find("power"), std::string::npos) << core.status().last_reason;
 }
+
+TEST_F(BridgeSafety, StartWalkingOnlyFromAnUnlatchedPassiveAndKeepsEveryProtection) {
+  // link:=sim resets the robot standing and starts in Walk; the protections are those of Walk.
+  BridgeCore core(settings_);
+  core.startWalking();
+  EXPECT_EQ(core.mode(), BridgeMode::Walk);
+  const LowCmd cmd = torqueCommand(1.0);
+  EXPECT_EQ(core.tick(0.0, standing(0.0), &cmd, 0.0).motor[0].tau, 1.0);
+  // The command watchdog still fires: 11 ms without a new command.
+  expectDamping(core.tick(0.011, standing(0.011), &cmd, 0.0), settings_.damping_kd);
+  EXPECT_EQ(core.mode(), BridgeMode::Damping);
+  // From the latched damping (and after an e-stop) it does nothing.
+  core.startWalking();
+  EXPECT_EQ(core.mode(), BridgeMode::Damping);
+  BridgeCore stopped(settings_);
+  stopped.estop(0.0);
+  ASSERT_TRUE(stopped.request(BridgeMode::Passive, 0.0).accepted);
+  stopped.startWalking();
+  EXPECT_EQ(stopped.mode(), BridgeMode::Walk);  // reset to Passive clears the latch: allowed again
+}

@@ -14,6 +14,8 @@ import graph_common as gc  # first: puts the devel space's messages on the path
 import rospy
 import rostest
 from adaptive_locomanip.msg import ControlLoopStats
+from adaptive_locomanip.srv import SetMode
+from std_msgs.msg import Empty, String
 
 OUT = "/tmp/adaptive_locomanip_rostest/a1_sim"
 LAUNCH_TIMEOUT_S = 300
@@ -109,6 +111,52 @@ class A1Sim(unittest.TestCase):
         # Measured in 3 runs: 189-249 stand ticks, vx_rmse 0.067-0.082 over [4, 8] s (the recovery included),
         # box moved 1.92-1.95 m.
         self.assertGreaterEqual(m["object_displacement_m"], OBJECT_MOVED_MIN_M)
+
+    def test_estop_damps_at_once_and_latches(self):
+        # The e-stop topic mid-push: the bridge damps that period, says so on /bridge/mode, and refuses walk
+        # until a reset to passive (hardware/BridgeCore.h; the protections' own numbers: test_bridge_safety).
+        scenario = os.path.join(os.path.dirname(os.path.abspath(__file__)), "scenarios", "push_5kg_8s.yaml")
+        out_dir = os.path.join(OUT, "estop")
+        os.makedirs(OUT, exist_ok=True)
+        rospy.init_node("a1_sim_test", anonymous=True)
+        periods = [0]
+        modes = []
+        rospy.Subscriber("/bridge/stats", ControlLoopStats, lambda m: periods.__setitem__(0, m.ticks), queue_size=1)
+        rospy.Subscriber("/bridge/mode", String, lambda m: modes.append(m.data), queue_size=10)
+        # Not latched: a latched e-stop would reach every later bridge of this process as it connects.
+        estop = rospy.Publisher("/a1/estop", Empty, queue_size=1)
+        cmd = ["roslaunch", "adaptive_locomanip", "a1_hardware.launch", "link:=sim", "scenario:=" + scenario,
+               "out:=" + out_dir]
+        with open(os.path.join(OUT, "estop.launch.log"), "w") as log:
+            proc = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT)
+            try:
+                deadline = time.monotonic() + STALL_WAIT_S
+                while periods[0] < STALL_AFTER_PERIODS:
+                    self.assertIsNone(proc.poll(), "the launch ended before the e-stop")
+                    self.assertLess(time.monotonic(), deadline, "the bridge did not reach %d periods" % STALL_AFTER_PERIODS)
+                    time.sleep(0.01)
+                self.assertTrue(modes and modes[-1].startswith("mode: walk"), modes)
+                while estop.get_num_connections() == 0:
+                    self.assertLess(time.monotonic(), deadline, "the bridge never subscribed to the e-stop")
+                    time.sleep(0.01)
+                estop.publish(Empty())
+                deadline = time.monotonic() + 10.0
+                while not (modes and modes[-1].startswith("mode: damping (e-stop latched)")):
+                    self.assertLess(time.monotonic(), deadline, "no damping on /bridge/mode after the e-stop: %s" % modes)
+                    time.sleep(0.01)
+                rospy.wait_for_service("/unitree_bridge_node/set_mode", timeout=10.0)
+                set_mode = rospy.ServiceProxy("/unitree_bridge_node/set_mode", SetMode)
+                walk = set_mode("walk")
+                self.assertFalse(walk.accepted)
+                self.assertIn("latched", walk.reason)
+                self.assertEqual(walk.mode, "damping")
+                self.assertTrue(set_mode("passive").accepted)
+                proc.wait(timeout=LAUNCH_TIMEOUT_S)
+            finally:
+                estop.unregister()
+                if proc.poll() is None:
+                    proc.send_signal(signal.SIGINT)
+                    proc.wait(timeout=60)
 
     def test_sdk_link_needs_robot_ip(self):
         result = launch(["link:=sdk"], REFUSE_TIMEOUT_S)

@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """The graph comes up and every periodic topic publishes once per 1 ms tick of sim time."""
 import sys
+import threading
 import time
 import unittest
 
@@ -33,10 +34,12 @@ class GraphRates(unittest.TestCase):
     def test_every_topic_at_tick_rate(self):
         names = rospy.get_param("~topics")
         stamps = {k: set() for k in TOPICS}
+        lock = threading.Lock()  # the callbacks run on rospy's threads while the counts are taken
         subs = []
         for key, msg_type in TOPICS.items():
             def cb(m, key=key):
-                stamps[key].add(m.header.stamp.to_nsec())
+                with lock:
+                    stamps[key].add(m.header.stamp.to_nsec())
             subs.append(rospy.Subscriber(names[key], msg_type, cb, queue_size=100000, tcp_nodelay=True))
         clock = []
         subs.append(rospy.Subscriber("/clock", rosgraph_msgs.msg.Clock, lambda m: clock.append(m.clock.to_sec()),
@@ -59,7 +62,8 @@ class GraphRates(unittest.TestCase):
         expected = WINDOW_LENGTH * TICK_HZ
         lo, hi = int(window[0] * 1e9), int(window[1] * 1e9)
         for key in TOPICS:
-            n = sum(1 for s in stamps[key] if lo <= s < hi)
+            with lock:
+                n = sum(1 for s in stamps[key] if lo <= s < hi)
             print("%-20s %s: %.0f Hz of sim time" % (key, names[key], n / WINDOW_LENGTH))
             self.assertGreaterEqual(n, MIN_RATE_FRACTION * expected, "%s (%s): %d stamps in the window, expected %.0f"
                                     % (key, names[key], n, expected))

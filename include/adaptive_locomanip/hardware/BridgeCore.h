@@ -43,6 +43,12 @@ class BridgeCore {
   // caller to send now rather than at its next tick.
   LowCmd estop(double now);
 
+  // ModeMachine::startWalking(): a simulated robot reset standing starts in Walk (link:=sim only).
+  void startWalking() {
+    machine_.startWalking();
+    status_.mode = machine_.mode();
+  }
+
   const BridgeStatus& status() const { return status_; }
   BridgeMode mode() const { return machine_.mode(); }
 

@@ -45,6 +45,9 @@ class ModeMachine {
   // clears the e-stop latch); anything -> Damping. Requesting the current mode is accepted and changes
   // nothing. Everything else is refused with the reason.
   Transition request(BridgeMode target, double now, const RequestContext& context);
+  // Walk without the stand-up, for a simulated robot that is reset standing (unitree_bridge_node
+  // link:=sim; the SDK link never calls it): as if passive -> stand_up -> walk had been stepped.
+  void startWalking();
   // A safety action: Damping at once.
   void fault();
   // The e-stop: Damping at once, latched until a request for Passive.

@@ -30,6 +30,10 @@ class UnitreeSdkLink : public RobotIo {
   LowState read() const override;
   // Sends `cmd` (UDP::SetSend + Send), motors in servo mode, levelFlag LOWLEVEL.
   void write(const LowCmd& cmd) override;
+  // Nothing to do: write() has sent the command and the robot runs on its own clock; the next read()
+  // receives its answer.
+  void advance() override;
+  double time() const override;  // the last read() state's time
 
  private:
   struct Impl;

@@ -12,7 +12,7 @@
 #include <pluginlib/class_list_macros.hpp>
 
 #include "adaptive_locomanip/ControlLoopStats.h"
-#include "adaptive_locomanip/common/PeriodHistogram.h"
+#include "adaptive_locomanip/common/LogHistogram.h"
 #include "adaptive_locomanip/control/LegStage.h"
 #include "adaptive_locomanip/control/PlanBuffer.h"
 #include "adaptive_locomanip/ros/Conversions.h"
@@ -23,8 +23,9 @@ namespace adaptive_locomanip {
 namespace ros_nodes {
 
 namespace {
-constexpr double kHistogramBinMs = 0.01;  // resolution of the period and plan-age quantiles
-constexpr double kHistogramMaxMs = 100.0;  // longer periods and ages count at this value
+constexpr double kHistogramMinMs = 1e-3;
+constexpr double kHistogramResolution = 0.01;  // 1 %: 0.01 ms at the 1 ms period
+constexpr double kHistogramMaxMs = 1e4;  // the exact maximum is kept beyond it
 constexpr long kStatsEvery = 100;         // ticks between control_stats messages
 }  // namespace
 
@@ -112,7 +113,7 @@ class LegControllerNodelet : public GraphNodelet {
     }
     // The period counts from the tick that sent the first command on (before it, the robot side waits).
     const auto now = std::chrono::steady_clock::now();
-    if (!repeat && cmd_) period_.record(std::chrono::duration<double, std::milli>(now - last_tick_).count());
+    if (!repeat && cmd_) period_.add(std::chrono::duration<double, std::milli>(now - last_tick_).count());
     last_tick_ = now;
     const bool new_plan = plans_->update();
     const double t = joints->header.stamp.toSec();
@@ -123,7 +124,7 @@ class LegControllerNodelet : public GraphNodelet {
     const EstimationOutput est = fromMsg(*body);
     LowCmd cmd;
     if (plan.status == PlanStatus::Fresh) {
-      plan_age_.record(plan.age * 1e3);
+      plan_age_.add(plan.age * 1e3);
       const TerrainEstimator terrain = terrainFromFootholds(config_.params.foot_radius, est.terrain_footholds);
       cmd = stage_->update(low, est, terrain, fromMsg(*gait), fromMsg(*desired), plan.force_world);
     } else {
@@ -160,9 +161,9 @@ class LegControllerNodelet : public GraphNodelet {
     auto s = boost::make_shared<ControlLoopStats>();
     s->header.stamp = stamp;
     s->ticks = ticks_;
-    s->period_p99_ms = period_.quantile(0.99);
+    s->period_p99_ms = period_.percentile(0.99);
     s->period_max_ms = period_.max();
-    s->plan_age_p99_ms = plan_age_.quantile(0.99);
+    s->plan_age_p99_ms = plan_age_.percentile(0.99);
     s->plan_age_max_ms = plan_age_.max();
     s->stale_plan_ticks = stale_ticks_;
     stats_pub_.publish(s);
@@ -184,8 +185,8 @@ class LegControllerNodelet : public GraphNodelet {
   TickSync<sensor_msgs::JointState, BodyEstimate, GaitSchedule, DesiredState> rt_sync_{
       [this](const sensor_msgs::JointStateConstPtr& j, const BodyEstimateConstPtr& b, const GaitScheduleConstPtr& g,
              const DesiredStateConstPtr& d, bool r) { onRealtimeTick(j, b, g, d, r); }};
-  PeriodHistogram period_{kHistogramBinMs, kHistogramMaxMs};
-  PeriodHistogram plan_age_{kHistogramBinMs, kHistogramMaxMs};
+  LogHistogram period_{kHistogramMinMs, kHistogramMaxMs, kHistogramResolution};
+  LogHistogram plan_age_{kHistogramMinMs, kHistogramMaxMs, kHistogramResolution};
   std::chrono::steady_clock::time_point last_tick_;
   long ticks_ = 0, stale_ticks_ = 0;
 };

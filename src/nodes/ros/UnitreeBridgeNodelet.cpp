@@ -1,9 +1,13 @@
 // unitree_bridge_node: the robot side of the real-time graph. A 1 kHz loop on the wall clock
-// (steady_clock, absolute deadlines) that, every period, takes the newest LowCmd, passes it through gate(),
-// hands it to the robot link (RobotIo), lets one period pass (advance) and publishes the state it reads
-// back (imu, joint_state, foot_forces, stamped with the robot's clock). It never waits for the controller.
+// (steady_clock, absolute deadlines) that, every period, takes the newest LowCmd, passes it through gate()
+// (the safety layer, hardware/BridgeCore.h: mode machine, watchdogs, joint/torque/power limits, from
+// config/hardware.yaml), hands it to the robot link (RobotIo), lets one period pass (advance) and publishes
+// the state it reads back (imu, joint_state, foot_forces, stamped with the robot's clock). It never waits
+// for the controller. Modes by the service ~set_mode (SetMode), the e-stop topic damps at once; the mode
+// and the last safety action are published (latched) on bridge_mode and logged.
 //   ~link sim: a MuJoCo A1 (terrain and object from /graph/scenario when it is set, else flat ground),
-//              stepped once per period; also publishes ground truth and the object pose (metrics, rviz).
+//              stepped once per period; also publishes ground truth, the object pose and its contact with
+//              the head (metrics, rviz).
 //              Before the loop starts it holds the sim and re-sends the first state until the first LowCmd
 //              comes (the robot is "switched on" once the controller is up). With a scenario it stops at
 //              `duration`.
@@ -22,10 +26,13 @@
 #include <std_msgs/String.h>
 
 #include "adaptive_locomanip/ControlLoopStats.h"
+#include "adaptive_locomanip/SetMode.h"
 #include "adaptive_locomanip/common/ConfigError.h"
-#include "adaptive_locomanip/common/PeriodHistogram.h"
+#include "adaptive_locomanip/common/LogHistogram.h"
 #include "adaptive_locomanip/common/ThreadPriority.h"
-#include "adaptive_locomanip/control/LegController.h"
+#include "adaptive_locomanip/hardware/BridgeCore.h"
+#include "adaptive_locomanip/hardware/HardwareSettings.h"
+#include "adaptive_locomanip/hardware/UnitreeSdkLink.h"
 #include "adaptive_locomanip/ros/Conversions.h"
 #include "adaptive_locomanip/ros/GraphNodelet.h"
 #include "adaptive_locomanip/sim/MujocoSim.h"
@@ -38,8 +45,9 @@ using Clock = std::chrono::steady_clock;
 // Deadlines missed by more than this many periods are dropped instead of caught up (the sim would
 // otherwise run a burst of steps with no command in between).
 constexpr int kMaxCatchUpPeriods = 10;
-constexpr double kHistogramBinMs = 0.01;
-constexpr double kHistogramMaxMs = 100.0;
+constexpr double kHistogramMinMs = 1e-3;
+constexpr double kHistogramResolution = 0.01;  // 1 %: 0.01 ms at the 1 ms period
+constexpr double kHistogramMaxMs = 1e4;  // the exact maximum is kept beyond it
 constexpr double kReportEvery = 5.0;  // s (wall) between the loop's log lines
 constexpr long kStatsEvery = 100;     // periods between bridge_stats messages
 
@@ -59,7 +67,26 @@ class UnitreeBridgeNodelet : public GraphNodelet {
     ros::NodeHandle& pnh = getPrivateNodeHandle();
     controller_ = loadControllerConfig(pnh);
     link_ = requireString(pnh, "link");
-    command_timeout_ = requireDouble(pnh, "command_timeout", 1e-3, 1.0);
+    const std::string hardware_path = requireString(pnh, "hardware_config");
+    HardwareSettings hardware;
+    try {
+      hardware = HardwareSettings::loadFile(hardware_path, controller_.params);
+    } catch (const ConfigError& e) {
+      throw ParamError("param " + pnh.resolveName("hardware_config") + ": " + hardware_path + ": " + e.what());
+    }
+    // link sim on a development machine without a real-time kernel: the controller graph's callback chain
+    // has shown single gaps of 11-14 ms between LowCmds, which the robot's 10 ms watchdog latches into
+    // damping. The simulated link may therefore be given a longer one (a1_hardware.launch: 50 ms for
+    // link:=sim); the SDK link always keeps config/hardware.yaml's.
+    const double sim_command_timeout = requireDouble(pnh, "sim_command_timeout", 0.0, 1.0);
+    if (sim_command_timeout > 0.0) {
+      if (link_ != "sim") throw ParamError("param " + pnh.resolveName("sim_command_timeout") + ": for link sim only");
+      NODELET_WARN("link sim: command watchdog %.0f ms instead of config/hardware.yaml's %.0f ms (non-real-time host)",
+                   sim_command_timeout * 1e3, hardware.watchdog.command_timeout * 1e3);
+      hardware.watchdog.command_timeout = sim_command_timeout;
+    }
+    core_ = std::make_unique<BridgeCore>(hardware);
+    const std::string start_mode = requireString(pnh, "start_mode");
     startup_timeout_ = requireDouble(pnh, "startup_timeout", 1e-3, 3600.0);
     resend_period_ = requireDouble(pnh, "resend_period", 1e-3, 60.0);
     wait_for_metrics_ = requireBool(pnh, "wait_for_metrics");
@@ -73,15 +100,29 @@ class UnitreeBridgeNodelet : public GraphNodelet {
         throw ParamError("link sdk: a scenario (" + scenario + ") is for link:=sim only");
       }
       const std::string ip = requireString(pnh, "robot_ip");
-      // The SDK link (unitree_legged_sdk's UDP LOWLEVEL, a RobotIo) is built only with UNITREE_SDK_DIR;
-      // it is constructed here, robot_ = sdk_link_.get(), when the build has it.
+#ifdef ADAPTIVE_LOCOMANIP_HAVE_UNITREE_SDK
+      try {
+        sdk_ = std::make_unique<UnitreeSdkLink>(SdkLinkSettings::make(ip, hardware.sdk), hardware.foot_force);
+      } catch (const ConfigError& e) {
+        throw ParamError("param " + pnh.resolveName("robot_ip") + ": " + e.what());
+      }
+      robot_ = sdk_.get();
+      state_ = robot_->read();
+#else
       throw ParamError("link sdk (robot_ip " + ip + "): this build has no unitree_legged_sdk (it was built without "
                        "UNITREE_SDK_DIR); rebuild with UNITREE_SDK_DIR=/path/to/unitree_legged_sdk-3.3.x, or run "
                        "link:=sim");
+#endif
     } else {
       throw ParamError("param " + pnh.resolveName("link") + ": must be sim or sdk, got '" + link_ + "'");
     }
-    damping_ = std::make_unique<LegController>(controller_.params, controller_.settings);
+    if (start_mode == "walk") {
+      // Only a simulated robot can start walking: it is reset standing. A real one lies until stepped up.
+      if (link_ != "sim") throw ParamError("param " + pnh.resolveName("start_mode") + ": walk is for link sim only");
+      core_->startWalking();
+    } else if (start_mode != "passive") {
+      throw ParamError("param " + pnh.resolveName("start_mode") + ": must be passive or walk, got '" + start_mode + "'");
+    }
 
     imu_pub_ = nh.advertise<sensor_msgs::Imu>(topic(pnh, "imu"), kQueueSize);
     joint_pub_ = nh.advertise<sensor_msgs::JointState>(topic(pnh, "joint_state"), kQueueSize);
@@ -89,9 +130,11 @@ class UnitreeBridgeNodelet : public GraphNodelet {
     if (sim_) {
       truth_pub_ = nh.advertise<nav_msgs::Odometry>(topic(pnh, "ground_truth"), kQueueSize);
       object_pub_ = nh.advertise<geometry_msgs::PoseStamped>(topic(pnh, "object_pose"), kQueueSize);
+      contact_pub_ = nh.advertise<ObjectContact>(topic(pnh, "object_contact"), kQueueSize);
     }
     status_pub_ = nh.advertise<std_msgs::String>(topic(pnh, "sim_status"), 1, true);
     stats_pub_ = nh.advertise<ControlLoopStats>(topic(pnh, "bridge_stats"), 1, true);
+    mode_pub_ = nh.advertise<std_msgs::String>(topic(pnh, "bridge_mode"), 1, true);
     // The loop thread polls its own queue: the newest command is taken at the top of every period.
     cb_nh_ = nh;
     cb_nh_.setCallbackQueue(&queue_);
@@ -102,6 +145,29 @@ class UnitreeBridgeNodelet : public GraphNodelet {
     });
     metrics_ready_sub_ = subscribe<std_msgs::Empty>(cb_nh_, topic(pnh, "metrics_ready"),
                                                     [this](const std_msgs::EmptyConstPtr&) { metrics_ready_ = true; });
+    // The mode service and the e-stop run on the loop's own queue (BridgeCore is used by one thread).
+    estop_sub_ = subscribe<std_msgs::Empty>(cb_nh_, topic(pnh, "estop"), [this](const std_msgs::EmptyConstPtr&) {
+      if (robot_ != nullptr) robot_->write(core_->estop(seconds(Clock::now())));
+      publishMode();
+    });
+    ros::NodeHandle service_nh(pnh);
+    service_nh.setCallbackQueue(&queue_);
+    mode_srv_ = service_nh.advertiseService<SetMode::Request, SetMode::Response>(
+        "set_mode", [this](SetMode::Request& req, SetMode::Response& res) {
+          BridgeMode target;
+          if (!parseMode(req.mode, &target)) {
+            res.accepted = false;
+            res.reason = "unknown mode '" + req.mode + "' (passive, stand_up, walk, damping)";
+          } else {
+            const Transition t = core_->request(target, seconds(Clock::now()));
+            res.accepted = t.accepted;
+            res.reason = t.reason;
+          }
+          res.mode = modeName(core_->mode());
+          publishMode();
+          return true;
+        });
+    publishMode();
     worker_ = std::thread([this] { run(); });
   }
 
@@ -131,13 +197,28 @@ class UnitreeBridgeNodelet : public GraphNodelet {
     nh.setParam("/graph/robot_mass_sim_kg", sim_->totalRobotMass());
   }
 
-  // The one place where a command is checked before it reaches the robot: with no command received for
-  // command_timeout (wall), joint damping. (The safety layer's mode machine and limits go here.)
-  LowCmd gate(const LowCmd& cmd, const LowState& /*state*/, double now) const {
-    if (have_cmd_ && now - received_at_ <= command_timeout_) return cmd;
-    LowCmd safe;
-    damping_->damping(&safe);
-    return safe;
+  // The one place where a command is checked before it reaches the robot: the safety layer.
+  LowCmd gate(const LowCmd& cmd, const LowState& state, double now) {
+    const LowCmd out = core_->tick(now, state, have_cmd_ ? &cmd : nullptr, received_at_);
+    const BridgeStatus& st = core_->status();
+    if (st.mode != published_mode_ || st.last_reason_time != published_reason_time_) publishMode();
+    return out;
+  }
+
+  // Latched on bridge_mode, and logged: every mode change and safety action leaves a record.
+  void publishMode() {
+    const BridgeStatus& st = core_->status();
+    std_msgs::String m;
+    m.data = std::string("mode: ") + modeName(st.mode) + (st.estop_latched ? " (e-stop latched)" : "") +
+             (st.last_reason.empty() ? "" : "; last safety action: " + st.last_reason);
+    if (st.mode == BridgeMode::Damping) {
+      NODELET_WARN("%s", m.data.c_str());
+    } else {
+      NODELET_INFO("%s", m.data.c_str());
+    }
+    mode_pub_.publish(m);
+    published_mode_ = st.mode;
+    published_reason_time_ = st.last_reason_time;
   }
 
   template <class Done>
@@ -169,6 +250,10 @@ class UnitreeBridgeNodelet : public GraphNodelet {
       object->pose.position = toPoint(g.object_pos);
       object->pose.orientation = toQuaternion(g.object_quat);
       object_pub_.publish(object);
+      auto contact = boost::make_shared<ObjectContact>();
+      contact->header.stamp = stamp;
+      contact->head_contact = g.object_contact;
+      contact_pub_.publish(contact);
     }
     feet_pub_.publish(feet);
     joint_pub_.publish(joints);
@@ -181,7 +266,7 @@ class UnitreeBridgeNodelet : public GraphNodelet {
     auto s = boost::make_shared<ControlLoopStats>();
     s->header.stamp = ros::Time(robot_->time());
     s->ticks = periods;
-    s->period_p99_ms = period_ms_.quantile(0.99);
+    s->period_p99_ms = period_ms_.percentile(0.99);
     s->period_max_ms = period_ms_.max();
     s->stale_plan_ticks = damped;
     stats_pub_.publish(s);
@@ -228,13 +313,13 @@ class UnitreeBridgeNodelet : public GraphNodelet {
       queue_.callAvailable(ros::WallDuration(0));
       const Clock::time_point now = Clock::now();
       if (k > 0) {
-        period_ms_.record(std::chrono::duration<double, std::milli>(now - last).count());
-        wake_late_ms_.record(std::chrono::duration<double, std::milli>(now - next).count());
+        period_ms_.add(std::chrono::duration<double, std::milli>(now - last).count());
+        wake_late_ms_.add(std::chrono::duration<double, std::milli>(now - next).count());
       }
       last = now;
       const double now_s = seconds(now);
       const LowCmd cmd = gate(received_, state_, now_s);
-      if (now_s - received_at_ > command_timeout_) ++damped;
+      if (core_->mode() != BridgeMode::Walk) ++damped;
       robot_->write(cmd);
       try {
         robot_->advance();
@@ -247,14 +332,13 @@ class UnitreeBridgeNodelet : public GraphNodelet {
       if ((k + 1) % kStatsEvery == 0) publishStats(k + 1, damped);
       if (ticks_ > 0 && k + 1 >= ticks_) break;
       if (now - report > std::chrono::seconds(static_cast<int>(kReportEvery))) {
-        NODELET_INFO("bridge loop: %ld periods, p99 %.3f ms, max %.3f ms, %ld deadlines dropped, %ld ticks damped "
-                     "(no command for %.0f ms)", k, period_ms_.quantile(0.99), period_ms_.max(), dropped, damped,
-                     command_timeout_ * 1e3);
+        NODELET_INFO("bridge loop: %ld periods, p99 %.3f ms, max %.3f ms, %ld deadlines dropped, %ld ticks not in "
+                     "walk", k, period_ms_.percentile(0.99), period_ms_.max(), dropped, damped);
         report = now;
       }
       next += period;
       const Clock::time_point after = Clock::now();
-      work_ms_.record(std::chrono::duration<double, std::milli>(after - now).count());
+      work_ms_.add(std::chrono::duration<double, std::milli>(after - now).count());
       if (after - next > kMaxCatchUpPeriods * period) {
         dropped += (after - next) / period;
         next = after;
@@ -263,8 +347,8 @@ class UnitreeBridgeNodelet : public GraphNodelet {
     }
     NODELET_INFO("bridge loop done: period p99 %.3f ms, max %.3f ms over %ld periods (work p99 %.3f ms, max %.3f; "
                  "woken late p99 %.3f ms, max %.3f); %ld deadlines dropped, %ld ticks damped",
-                 period_ms_.quantile(0.99), period_ms_.max(), static_cast<long>(period_ms_.count()),
-                 work_ms_.quantile(0.99), work_ms_.max(), wake_late_ms_.quantile(0.99), wake_late_ms_.max(), dropped,
+                 period_ms_.percentile(0.99), period_ms_.max(), static_cast<long>(period_ms_.count()),
+                 work_ms_.percentile(0.99), work_ms_.max(), wake_late_ms_.percentile(0.99), wake_late_ms_.max(), dropped,
                  damped);
     finish("finished");
   }
@@ -273,26 +357,33 @@ class UnitreeBridgeNodelet : public GraphNodelet {
 
   ControllerConfig controller_;
   std::string link_;
-  double command_timeout_ = 0.0, startup_timeout_ = 0.0, resend_period_ = 0.0, period_ = 0.0;
+  double startup_timeout_ = 0.0, resend_period_ = 0.0, period_ = 0.0;
   bool wait_for_metrics_ = false;
   int priority_ = 0;
   long ticks_ = 0;  // with a scenario: its duration in periods; else 0 (run until shut down)
   std::unique_ptr<MujocoSim> sim_;
+#ifdef ADAPTIVE_LOCOMANIP_HAVE_UNITREE_SDK
+  std::unique_ptr<UnitreeSdkLink> sdk_;
+#endif
   RobotIo* robot_ = nullptr;
-  std::unique_ptr<LegController> damping_;
-  ros::Publisher imu_pub_, joint_pub_, feet_pub_, truth_pub_, object_pub_, status_pub_, stats_pub_;
+  std::unique_ptr<BridgeCore> core_;
+  BridgeMode published_mode_ = BridgeMode::Passive;
+  double published_reason_time_ = -1.0;
+  ros::Publisher imu_pub_, joint_pub_, feet_pub_, truth_pub_, object_pub_, contact_pub_, status_pub_, stats_pub_,
+      mode_pub_;
   ros::NodeHandle cb_nh_;
   ros::CallbackQueue queue_;
-  ros::Subscriber low_cmd_sub_, metrics_ready_sub_;
+  ros::Subscriber low_cmd_sub_, metrics_ready_sub_, estop_sub_;
+  ros::ServiceServer mode_srv_;
   // The loop thread's own (its callback queue runs on it).
   LowCmd received_;
   double received_at_ = -1e9;
   bool have_cmd_ = false;
   bool metrics_ready_ = false;
   LowState state_;
-  PeriodHistogram period_ms_{kHistogramBinMs, kHistogramMaxMs};
-  PeriodHistogram work_ms_{kHistogramBinMs, kHistogramMaxMs};       // one period's work, before the sleep
-  PeriodHistogram wake_late_ms_{kHistogramBinMs, kHistogramMaxMs};  // wake-up after the deadline
+  LogHistogram period_ms_{kHistogramMinMs, kHistogramMaxMs, kHistogramResolution};
+  LogHistogram work_ms_{kHistogramMinMs, kHistogramMaxMs, kHistogramResolution};       // one period's work, before the sleep
+  LogHistogram wake_late_ms_{kHistogramMinMs, kHistogramMaxMs, kHistogramResolution};  // wake-up after the deadline
   std::atomic<bool> stop_{false};
   std::thread worker_;
 };
