@@ -10,19 +10,9 @@
 
 #include "adaptive_locomanip/common/LogHistogram.h"
 
+#include "MallocCounter.h"
+
 using namespace adaptive_locomanip;
-
-extern "C" void* __libc_malloc(std::size_t size);
-
-namespace {
-long g_allocations = 0;
-bool g_counting = false;
-}  // namespace
-
-extern "C" void* malloc(std::size_t size) {
-  if (g_counting) ++g_allocations;
-  return __libc_malloc(size);
-}
 
 TEST(LogHistogram, EmptyIsZero) {
   LogHistogram h(1e-3, 1e3, 0.01);

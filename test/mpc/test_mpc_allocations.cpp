@@ -9,19 +9,9 @@
 #include "adaptive_locomanip/common/YamlLoad.h"
 #include "adaptive_locomanip/mpc/UnifiedMpc.h"
 
+#include "../common/MallocCounter.h"
+
 using namespace adaptive_locomanip;
-
-extern "C" void* __libc_malloc(std::size_t size);
-
-namespace {
-long g_allocations = 0;
-bool g_counting = false;
-}  // namespace
-
-extern "C" void* malloc(std::size_t size) {
-  if (g_counting) ++g_allocations;
-  return __libc_malloc(size);
-}
 
 namespace {
 

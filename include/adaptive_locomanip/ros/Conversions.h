@@ -6,6 +6,7 @@
 #include <geometry_msgs/Twist.h>
 #include <geometry_msgs/Vector3.h>
 #include <geometry_msgs/WrenchStamped.h>
+#include <geometry_msgs/PoseStamped.h>
 #include <nav_msgs/Odometry.h>
 #include <sensor_msgs/Imu.h>
 #include <sensor_msgs/JointState.h>
@@ -77,6 +78,15 @@ void fromMsg(const MpcPlanStamped& msg, MpcPlan* plan);
 
 // Ground truth (sim) as REP-105 odometry of the trunk, and back (for metrics).
 nav_msgs::Odometry toOdometry(const GroundTruth& truth);
+
+// The simulator's ground truth as the graph's messages (metrics, rviz), all stamped `stamp`: the trunk's
+// odometry, the object's pose and whether it touches the head. Shared pointers: zero-copy to nodelets.
+struct TruthMsgs {
+  nav_msgs::OdometryPtr odom;
+  geometry_msgs::PoseStampedPtr object;
+  ObjectContactPtr contact;
+};
+TruthMsgs toTruthMsgs(const GroundTruth& truth, const ros::Time& stamp);
 GroundTruth groundTruthFrom(const nav_msgs::Odometry& odom, const geometry_msgs::Pose* object);
 
 }  // namespace ros_nodes

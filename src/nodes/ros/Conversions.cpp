@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include <boost/make_shared.hpp>
+
 namespace adaptive_locomanip {
 namespace ros_nodes {
 
@@ -330,6 +332,21 @@ void fromMsg(const MpcPlanStamped& m, MpcPlan* plan) {
   plan->iterations = m.iterations;
   plan->solves = m.solves;
   plan->failures = m.failures;
+}
+
+TruthMsgs toTruthMsgs(const GroundTruth& g, const ros::Time& stamp) {
+  TruthMsgs t;
+  t.odom = boost::make_shared<nav_msgs::Odometry>(toOdometry(g));
+  t.odom->header.stamp = stamp;
+  t.object = boost::make_shared<geometry_msgs::PoseStamped>();
+  t.object->header.stamp = stamp;
+  t.object->header.frame_id = kOdomFrame;
+  t.object->pose.position = toPoint(g.object_pos);
+  t.object->pose.orientation = toQuaternion(g.object_quat);
+  t.contact = boost::make_shared<ObjectContact>();
+  t.contact->header.stamp = stamp;
+  t.contact->head_contact = g.object_contact;
+  return t;
 }
 
 nav_msgs::Odometry toOdometry(const GroundTruth& g) {

@@ -240,20 +240,10 @@ class UnitreeBridgeNodelet : public GraphNodelet {
     toMsgs(state_, imu.get(), joints.get(), feet.get());
     imu->header.stamp = joints->header.stamp = feet->header.stamp = stamp;
     if (sim_) {
-      const GroundTruth g = sim_->groundTruth();
-      auto odom = boost::make_shared<nav_msgs::Odometry>(toOdometry(g));
-      odom->header.stamp = stamp;
-      truth_pub_.publish(odom);
-      auto object = boost::make_shared<geometry_msgs::PoseStamped>();
-      object->header.stamp = stamp;
-      object->header.frame_id = kOdomFrame;
-      object->pose.position = toPoint(g.object_pos);
-      object->pose.orientation = toQuaternion(g.object_quat);
-      object_pub_.publish(object);
-      auto contact = boost::make_shared<ObjectContact>();
-      contact->header.stamp = stamp;
-      contact->head_contact = g.object_contact;
-      contact_pub_.publish(contact);
+      const TruthMsgs truth = toTruthMsgs(sim_->groundTruth(), stamp);
+      truth_pub_.publish(truth.odom);
+      object_pub_.publish(truth.object);
+      contact_pub_.publish(truth.contact);
     }
     feet_pub_.publish(feet);
     joint_pub_.publish(joints);
