@@ -45,6 +45,14 @@ YAML::Node loadFile(const std::string& path) {
   return root;
 }
 
+void checkKeys(const YAML::Node& node, const std::string& prefix, const std::set<std::string>& allowed) {
+  if (!node || !node.IsMap()) throw ConfigError(prefix.empty() ? "<root>" : prefix, "expected a mapping");
+  for (const auto& kv : node) {
+    const std::string key = kv.first.as<std::string>();
+    if (!allowed.count(key)) throw ConfigError(join(prefix, key), "unknown key");
+  }
+}
+
 YAML::Node child(const YAML::Node& node, const std::string& prefix, const std::string& key) {
   if (!node || !node.IsMap()) throw ConfigError(prefix.empty() ? "<root>" : prefix, "expected a mapping");
   YAML::Node c = node[key];

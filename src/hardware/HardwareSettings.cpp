@@ -17,13 +17,7 @@ constexpr double kMaxPower = 20000.0;      // W; 12 motors x 33.5 N m x 21 rad/s
 constexpr double kMinRawSpan = 1e-6;       // raw units between the air and stand readings of a foot
 constexpr int kMaxPort = 65535;
 
-void checkKeys(const YAML::Node& node, const std::string& prefix, const std::set<std::string>& allowed) {
-  if (!node || !node.IsMap()) throw ConfigError(prefix, "expected a mapping");
-  for (const auto& kv : node) {
-    const std::string key = kv.first.as<std::string>();
-    if (!allowed.count(key)) throw ConfigError(yaml::join(prefix, key), "unknown key");
-  }
-}
+using yaml::checkKeys;
 
 Vec3 vec3(const std::vector<double>& v) { return Vec3(v[0], v[1], v[2]); }
 

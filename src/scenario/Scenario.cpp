@@ -14,13 +14,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-void checkKeys(const YAML::Node& node, const std::string& prefix, const std::set<std::string>& allowed) {
-  if (!node.IsMap()) throw ConfigError(prefix.empty() ? "<root>" : prefix, "expected a mapping");
-  for (const auto& kv : node) {
-    const std::string key = kv.first.as<std::string>();
-    if (!allowed.count(key)) throw ConfigError(yaml::join(prefix, key), "unknown key");
-  }
-}
+using yaml::checkKeys;
 
 constexpr double kDeg = M_PI / 180.0;
 

@@ -15,13 +15,7 @@ constexpr double kLatencyStepTolerance = 1e-6;
 constexpr double kMaxLatency = 1.0;  // s; far beyond any real bus, and a FIFO of 1000 commands
 constexpr int kMaxSeed = std::numeric_limits<int>::max();
 
-void checkKeys(const YAML::Node& node, const std::string& prefix, const std::set<std::string>& allowed) {
-  if (!node || !node.IsMap()) throw ConfigError(prefix, "expected a mapping");
-  for (const auto& kv : node) {
-    const std::string key = kv.first.as<std::string>();
-    if (!allowed.count(key)) throw ConfigError(yaml::join(prefix, key), "unknown key");
-  }
-}
+using yaml::checkKeys;
 
 double nonNegative(const YAML::Node& node, const std::string& prefix, const std::string& key) {
   return yaml::getDouble(node, prefix, key, 0.0, yaml::kInf);

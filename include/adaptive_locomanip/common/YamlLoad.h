@@ -4,6 +4,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <limits>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,10 @@ Vec3 getVec3(const YAML::Node& node, const std::string& prefix, const std::strin
              double min = -kInf, double max = kInf);
 std::vector<double> getVector(const YAML::Node& node, const std::string& prefix, const std::string& key,
                               std::size_t size, double min = -kInf, double max = kInf);
+
+// Throws ConfigError naming the first key of the mapping `node` (dotted name `prefix`, "" for the root)
+// that is not in `allowed`, or `prefix` when `node` is not a mapping.
+void checkKeys(const YAML::Node& node, const std::string& prefix, const std::set<std::string>& allowed);
 
 // Checks a scalar that came from elsewhere (a ROS param, a message field).
 double checkRange(double value, const std::string& name, double min, double max);
