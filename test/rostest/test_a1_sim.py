@@ -44,6 +44,16 @@ def launch(args, timeout):
 
 
 class A1Sim(unittest.TestCase):
+    def wait_for_periods(self, proc, periods, before):
+        """Waits until the bridge has run STALL_AFTER_PERIODS periods (periods[0], from /bridge/stats) while
+        the launch `proc` is still up; returns the deadline, for the waits that follow."""
+        deadline = time.monotonic() + STALL_WAIT_S
+        while periods[0] < STALL_AFTER_PERIODS:
+            self.assertIsNone(proc.poll(), "the launch ended before " + before)
+            self.assertLess(time.monotonic(), deadline, "the bridge did not reach %d periods" % STALL_AFTER_PERIODS)
+            time.sleep(0.01)
+        return deadline
+
     def test_sim_link_pushes_in_real_time(self):
         scenario = os.path.join(os.path.dirname(os.path.abspath(__file__)), "scenarios", "push_5kg_8s.yaml")
         out_dir = os.path.join(OUT, "push")
@@ -85,11 +95,7 @@ class A1Sim(unittest.TestCase):
         with open(os.path.join(OUT, "mpc_stall.launch.log"), "w") as log:
             proc = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT)
             try:
-                deadline = time.monotonic() + STALL_WAIT_S
-                while periods[0] < STALL_AFTER_PERIODS:
-                    self.assertIsNone(proc.poll(), "the launch ended before the stall")
-                    self.assertLess(time.monotonic(), deadline, "the bridge did not reach %d periods" % STALL_AFTER_PERIODS)
-                    time.sleep(0.01)
+                deadline = self.wait_for_periods(proc, periods, "the stall")
                 pids = mpc_node_pids()
                 self.assertTrue(pids, "no mpc_node process")
                 for pid in pids:
@@ -130,11 +136,7 @@ class A1Sim(unittest.TestCase):
         with open(os.path.join(OUT, "estop.launch.log"), "w") as log:
             proc = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT)
             try:
-                deadline = time.monotonic() + STALL_WAIT_S
-                while periods[0] < STALL_AFTER_PERIODS:
-                    self.assertIsNone(proc.poll(), "the launch ended before the e-stop")
-                    self.assertLess(time.monotonic(), deadline, "the bridge did not reach %d periods" % STALL_AFTER_PERIODS)
-                    time.sleep(0.01)
+                deadline = self.wait_for_periods(proc, periods, "the e-stop")
                 self.assertTrue(modes and modes[-1].startswith("mode: walk"), modes)
                 while estop.get_num_connections() == 0:
                     self.assertLess(time.monotonic(), deadline, "the bridge never subscribed to the e-stop")
