@@ -32,47 +32,63 @@ double percentile(std::vector<double> v, double p) {
 
 std::string Metrics::toJson() const {
   std::ostringstream os;
+  writeJson(os, "");
+  return os.str();
+}
+
+// One level of keys at `indent` + two spaces, in braces; the robots section nests one level deeper.
+void Metrics::writeJson(std::ostream& os, const std::string& indent) const {
+  const std::string in = indent + "  ";
   os << "{\n";
-  os << "  \"scenario\": \"" << scenario << "\",\n";
-  os << "  \"controller\": \"" << controller << "\",\n";
-  os << "  \"completed\": " << (completed ? "true" : "false") << ",\n";
-  os << "  \"fell\": " << (fell ? "true" : "false") << ",\n";
-  os << "  \"fell_time_s\": " << (fell ? num(fell_time) : "null") << ",\n";
-  os << "  \"sim_time_s\": " << num(sim_time_s) << ",\n";
-  os << "  \"wall_time_s\": " << num(wall_time_s) << ",\n";
-  os << "  \"realtime_factor\": " << num(realtime_factor) << ",\n";
-  os << "  \"window\": [" << num(window_start) << ", " << num(window_end) << "],\n";
-  os << "  \"vx_des\": " << num(vx_des) << ",\n";
-  os << "  \"vx_rmse\": " << num(vx_rmse) << ",\n";
-  os << "  \"vx_mean\": " << num(vx_mean) << ",\n";
-  os << "  \"pos_err_rmse\": " << num(pos_err_rmse) << ",\n";
-  os << "  \"est_vx_rmse\": " << num(est_vx_rmse) << ",\n";
-  os << "  \"lateral_vel_rmse\": " << num(lateral_vel_rmse) << ",\n";
-  os << "  \"yaw_rate_rmse\": " << num(yaw_rate_rmse) << ",\n";
-  os << "  \"object_displacement_m\": " << (has_object ? num(object_displacement_m) : "0") << ",\n";
-  if (has_object) os << "  \"object_contact_fraction\": " << num(object_contact_fraction) << ",\n";
-  os << "  \"mass_hat_final\": " << num(mass_hat_final) << ",\n";
-  os << "  \"theta_hat_final\": [";
+  os << in << "\"scenario\": \"" << scenario << "\",\n";
+  os << in << "\"controller\": \"" << controller << "\",\n";
+  os << in << "\"completed\": " << (completed ? "true" : "false") << ",\n";
+  os << in << "\"fell\": " << (fell ? "true" : "false") << ",\n";
+  os << in << "\"fell_time_s\": " << (fell ? num(fell_time) : "null") << ",\n";
+  os << in << "\"sim_time_s\": " << num(sim_time_s) << ",\n";
+  os << in << "\"wall_time_s\": " << num(wall_time_s) << ",\n";
+  os << in << "\"realtime_factor\": " << num(realtime_factor) << ",\n";
+  os << in << "\"window\": [" << num(window_start) << ", " << num(window_end) << "],\n";
+  os << in << "\"vx_des\": " << num(vx_des) << ",\n";
+  os << in << "\"vx_rmse\": " << num(vx_rmse) << ",\n";
+  os << in << "\"vx_mean\": " << num(vx_mean) << ",\n";
+  os << in << "\"pos_err_rmse\": " << num(pos_err_rmse) << ",\n";
+  os << in << "\"est_vx_rmse\": " << num(est_vx_rmse) << ",\n";
+  os << in << "\"lateral_vel_rmse\": " << num(lateral_vel_rmse) << ",\n";
+  os << in << "\"yaw_rate_rmse\": " << num(yaw_rate_rmse) << ",\n";
+  os << in << "\"object_displacement_m\": " << (has_object ? num(object_displacement_m) : "0") << ",\n";
+  if (has_object) os << in << "\"object_contact_fraction\": " << num(object_contact_fraction) << ",\n";
+  if (has_object && has_push_force) os << in << "\"object_push_force_n\": " << num(object_push_force_n) << ",\n";
+  os << in << "\"mass_hat_final\": " << num(mass_hat_final) << ",\n";
+  os << in << "\"theta_hat_final\": [";
   for (std::size_t i = 0; i < theta_hat_final.size(); ++i) os << (i ? ", " : "") << num(theta_hat_final[i]);
   os << "],\n";
-  os << "  \"events\": [";
+  os << in << "\"events\": [";
   for (std::size_t i = 0; i < events.size(); ++i) {
     const EventMetric& e = events[i];
-    os << (i ? ",\n    " : "\n    ") << "{\"t\": " << num(e.t) << ", \"kind\": \"" << e.kind << "\", \"vx_min\": " << num(e.vx_min)
+    os << (i ? ",\n" : "\n") << in << "  {\"t\": " << num(e.t) << ", \"kind\": \"" << e.kind << "\", \"vx_min\": " << num(e.vx_min)
        << ", \"vx_max\": " << num(e.vx_max) << ", \"recovery_time_s\": " << num(e.recovery_time_s) << "}";
   }
-  os << (events.empty() ? "],\n" : "\n  ],\n");
-  os << "  \"mpc_solves\": " << mpc_solves << ",\n";
-  os << "  \"mpc_solve_ms_p50\": " << num(mpc_solve_ms_p50) << ",\n";
-  os << "  \"mpc_solve_ms_p99\": " << num(mpc_solve_ms_p99) << ",\n";
-  os << "  \"mpc_solve_ms_max\": " << num(mpc_solve_ms_max) << ",\n";
-  os << "  \"mpc_iters_mean\": " << num(mpc_iters_mean) << ",\n";
-  os << "  \"mpc_failures\": " << mpc_failures << ",\n";
-  os << "  \"robot_mass_sim_kg\": " << num(robot_mass_sim_kg);
-  for (const auto& kv : extra) os << ",\n  \"" << kv.first << "\": " << num(kv.second);
-  if (!error.empty()) os << ",\n  \"error\": \"" << error << "\"";
-  os << "\n}\n";
-  return os.str();
+  os << (events.empty() ? "],\n" : "\n" + in + "],\n");
+  os << in << "\"mpc_solves\": " << mpc_solves << ",\n";
+  os << in << "\"mpc_solve_ms_p50\": " << num(mpc_solve_ms_p50) << ",\n";
+  os << in << "\"mpc_solve_ms_p99\": " << num(mpc_solve_ms_p99) << ",\n";
+  os << in << "\"mpc_solve_ms_max\": " << num(mpc_solve_ms_max) << ",\n";
+  os << in << "\"mpc_iters_mean\": " << num(mpc_iters_mean) << ",\n";
+  os << in << "\"mpc_failures\": " << mpc_failures << ",\n";
+  os << in << "\"robot_mass_sim_kg\": " << num(robot_mass_sim_kg);
+  for (const auto& kv : extra) os << ",\n" << in << "\"" << kv.first << "\": " << num(kv.second);
+  if (!error.empty()) os << ",\n" << in << "\"error\": \"" << error << "\"";
+  if (!robots.empty()) {
+    os << ",\n" << in << "\"robots\": {";
+    for (std::size_t i = 0; i < robots.size(); ++i) {
+      os << (i ? ",\n" : "\n") << in << "  \"" << robots[i].robot << "\": ";
+      robots[i].writeJson(os, in + "  ");
+    }
+    os << "\n" << in << "}";
+  }
+  os << "\n" << indent << "}";
+  if (indent.empty()) os << "\n";
 }
 
 MetricsRecorder::MetricsRecorder(const TerrainSpec& terrain, double window_start, double window_end, double dt,
@@ -154,6 +170,10 @@ void MetricsRecorder::record(const MetricsSample& s) {
   const double est_err = (s.estimate.vel - s.truth.vel).dot(d);
   n_ += 1;
   if (s.truth.object_contact) n_contact_ += 1;
+  if (s.truth.has_push_force) {
+    n_push_ += 1;
+    sum_push_ += s.truth.object_push_force.dot(d);
+  }
   sum_v_err2_ += (fwd_mean_ - v_cmd) * (fwd_mean_ - v_cmd);
   sum_v_ += fwd_mean_;
   sum_v_des_ += v_cmd;
@@ -179,6 +199,8 @@ void MetricsRecorder::finish(Metrics* m) const {
     m->lateral_vel_rmse = std::sqrt(sum_lat2_ / n_);
     m->yaw_rate_rmse = std::sqrt(sum_yaw_rate_err2_ / n_);
     m->object_contact_fraction = n_contact_ / n_;
+    m->has_push_force = n_push_ > 0;
+    m->object_push_force_n = n_push_ > 0 ? sum_push_ / n_push_ : 0.0;
   } else {
     m->vx_rmse = m->vx_mean = m->pos_err_rmse = m->est_vx_rmse = std::nan("");
   }

@@ -1,6 +1,7 @@
 #include "adaptive_locomanip/scenario/Scenario.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -18,12 +19,14 @@ using yaml::checkKeys;
 
 constexpr double kDeg = M_PI / 180.0;
 
-void loadCommand(const YAML::Node& node, Scenario* s) {
-  if (!node.IsSequence()) throw ConfigError("command", "expected a list of {t, vx, vy, yaw_rate}");
+// `field`: the list's dotted name ("command", "robots[1].command").
+std::vector<CommandSegment> loadCommand(const YAML::Node& node, const std::string& field) {
+  if (!node.IsSequence()) throw ConfigError(field, "expected a list of {t, vx, vy, yaw_rate}");
+  std::vector<CommandSegment> out;
   VelocityCommand cur;
   double last_t = -1.0;
   for (std::size_t i = 0; i < node.size(); ++i) {
-    const std::string p = "command[" + std::to_string(i) + "]";
+    const std::string p = field + "[" + std::to_string(i) + "]";
     checkKeys(node[i], p, {"t", "vx", "vy", "yaw_rate"});
     CommandSegment seg;
     seg.t = yaml::getDouble(node[i], p, "t", 0.0, 1e6);
@@ -33,7 +36,51 @@ void loadCommand(const YAML::Node& node, Scenario* s) {
     cur.vy = yaml::getDouble(node[i], p, "vy", -10.0, 10.0, cur.vy);
     cur.yaw_rate = yaml::getDouble(node[i], p, "yaw_rate", -20.0, 20.0, cur.yaw_rate);
     seg.cmd = cur;
-    s->command.push_back(seg);
+    out.push_back(seg);
+  }
+  return out;
+}
+
+// Names become MuJoCo prefixes (`<name>/`) and ROS namespaces: a letter, then letters, digits, '_'.
+bool isPlainName(const std::string& n) {
+  if (n.empty() || !std::isalpha(static_cast<unsigned char>(n[0]))) return false;
+  return std::all_of(n.begin(), n.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
+}
+
+void loadRobots(const YAML::Node& node, Scenario* s) {
+  if (!node.IsSequence() || node.size() == 0)
+    throw ConfigError("robots", "expected a non-empty list of {name, x, y, yaw_deg, command}");
+  s->robots.clear();
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    const std::string p = "robots[" + std::to_string(i) + "]";
+    checkKeys(node[i], p, {"name", "x", "y", "yaw_deg", "command"});
+    ScenarioRobot r;
+    if (!node[i]["name"]) throw ConfigError(p + ".name", "required key is missing");
+    r.placement.name = yaml::getString(node[i], p, "name");
+    if (!isPlainName(r.placement.name))
+      throw ConfigError(p + ".name", "must start with a letter and hold only letters, digits and '_', got '" +
+                                         r.placement.name + "'");
+    if (!names.insert(r.placement.name).second)
+      throw ConfigError(p + ".name", "'" + r.placement.name + "' is given twice");
+    r.placement.x = yaml::getDouble(node[i], p, "x", -1e4, 1e4, 0.0);
+    r.placement.y = yaml::getDouble(node[i], p, "y", -1e4, 1e4, 0.0);
+    r.placement.yaw = yaml::getDouble(node[i], p, "yaw_deg", -360.0, 360.0, 0.0) * kDeg;
+    if (node[i]["command"]) {
+      r.command = loadCommand(node[i]["command"], p + ".command");
+      r.own_command = true;
+    }
+    s->robots.push_back(r);
+  }
+}
+
+void warnLateCommands(const std::vector<CommandSegment>& command, const std::string& field, Scenario* s) {
+  for (std::size_t i = 0; i < command.size(); ++i) {
+    if (command[i].t >= s->duration) {
+      s->warnings.push_back(field + "[" + std::to_string(i) + "].t: " + std::to_string(command[i].t) +
+                            " s is not before the end of the run (duration " + std::to_string(s->duration) +
+                            " s): never applied");
+    }
   }
 }
 
@@ -125,7 +172,7 @@ void loadObject(const YAML::Node& node, Scenario* s) {
 
 }  // namespace
 
-VelocityCommand Scenario::commandAt(double t) const {
+VelocityCommand commandAt(const std::vector<CommandSegment>& command, double t) {
   VelocityCommand c;
   for (const auto& seg : command) {
     if (seg.t <= t + 1e-12) c = seg.cmd;
@@ -133,11 +180,17 @@ VelocityCommand Scenario::commandAt(double t) const {
   return c;
 }
 
+std::vector<RobotPlacement> Scenario::placements() const {
+  std::vector<RobotPlacement> out;
+  for (const auto& r : robots) out.push_back(r.placement);
+  return out;
+}
+
 Scenario Scenario::load(const std::string& path, const std::string& default_robot_model) {
   const YAML::Node root = yaml::loadFile(path);
   if (!root.IsMap()) throw ConfigError(path, "a scenario file must be a YAML mapping");
   checkKeys(root, "", {"name", "duration", "robot_model", "gait", "command", "terrain", "object", "controller",
-                       "sim", "metrics"});
+                       "sim", "metrics", "robots"});
   Scenario s;
   s.path = path;
   s.name = root["name"] ? yaml::getString(root, "", "name") : fs::path(path).stem().string();
@@ -161,7 +214,7 @@ Scenario Scenario::load(const std::string& path, const std::string& default_robo
   }
   if (root["gait"]) s.gait = yaml::getString(root, "", "gait");
 
-  if (root["command"]) loadCommand(root["command"], &s);
+  if (root["command"]) s.command = loadCommand(root["command"], "command");
   if (root["terrain"]) loadTerrain(root["terrain"], &s);
   if (root["object"]) loadObject(root["object"], &s);
   if (root["controller"]) {
@@ -175,12 +228,17 @@ Scenario Scenario::load(const std::string& path, const std::string& default_robo
   if (root["command"] && s.command.empty()) {
     s.warnings.push_back("command: empty list: the robot only stands");
   }
-  for (std::size_t i = 0; i < s.command.size(); ++i) {
-    if (s.command[i].t >= s.duration) {
-      s.warnings.push_back("command[" + std::to_string(i) + "].t: " + std::to_string(s.command[i].t) +
-                           " s is not before the end of the run (duration " + std::to_string(s.duration) +
-                           " s): never applied");
-    }
+  warnLateCommands(s.command, "command", &s);
+  if (root["robots"]) {
+    loadRobots(root["robots"], &s);
+    s.robots_given = true;
+  }
+  for (std::size_t i = 0; i < s.robots.size(); ++i) {
+    const ScenarioRobot& r = s.robots[i];
+    if (!r.own_command) continue;
+    const std::string field = "robots[" + std::to_string(i) + "].command";
+    if (r.command.empty()) s.warnings.push_back(field + ": empty list: the robot only stands");
+    warnLateCommands(r.command, field, &s);
   }
   for (std::size_t i = 0; i < s.object.events.size(); ++i) {
     if (s.object.events[i].t >= s.duration) {

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <memory>
 
 #include "adaptive_locomanip/common/PackagePaths.h"
 #include "adaptive_locomanip/common/Rotation.h"
@@ -54,9 +55,16 @@ SimSettings ScenarioRunner::simSettings(const Scenario& scenario, const RunOptio
 
 namespace {
 
-BodyState bodyStateFromTruth(const GroundTruth& g, const LowState& low, const LegKinematics& kin) {
+// Every robot's controller starts its odometry where the robot stands: the estimator's horizontal origin
+// is its reset position and its heading the IMU's (world) heading, so a robot's estimates and desired
+// trajectory are the world's shifted by its start position. Metrics and logs are in the world frame.
+Vec3 startOffset(const RobotPlacement& p) { return Vec3(p.x, p.y, 0.0); }
+
+Vec3 toWorld(const Vec3& v, const Vec3& offset) { return offset.isZero() ? v : Vec3(v + offset); }
+
+BodyState bodyStateFromTruth(const GroundTruth& g, const LowState& low, const LegKinematics& kin, const Vec3& offset) {
   BodyState b;
-  b.pos = g.pos;
+  b.pos = offset.isZero() ? g.pos : Vec3(g.pos - offset);
   b.vel = g.vel;
   b.quat = g.quat;
   b.R = g.quat.toRotationMatrix();
@@ -68,6 +76,33 @@ BodyState bodyStateFromTruth(const GroundTruth& g, const LowState& low, const Le
   return b;
 }
 
+// One robot of the run: its own controller (adaptive layer, MPC, estimator), metrics and log.
+struct RobotRun {
+  RobotRun(const RobotParams& params, const ControllerSettings& settings, const Scenario& scenario)
+      : controller(params, settings),
+        recorder(scenario.terrain, scenario.window_start, scenario.window_end, settings.dt, scenario.object) {}
+  LocomotionController controller;
+  MetricsRecorder recorder;
+  std::ofstream log;
+  VelocityCommand current{};
+  Vec3 offset = Vec3::Zero();
+  PerLeg<double> foot_force{};  // as the controller saw them this tick (log.csv)
+  Metrics metrics;
+};
+
+// The command list's first bad command as a ConfigError naming it (`field`[i].vx ...).
+void validateCommands(LocomotionController& controller, const std::vector<CommandSegment>& command,
+                      const std::string& field) {
+  for (std::size_t i = 0; i < command.size(); ++i) {
+    try {
+      controller.setCommand(command[i].cmd);
+    } catch (const ConfigError& e) {
+      throw ConfigError(field + "[" + std::to_string(i) + "]." + e.field().substr(e.field().find('.') + 1),
+                        std::string(e.what()).substr(e.field().size() + 2));
+    }
+  }
+}
+
 }  // namespace
 
 Metrics ScenarioRunner::run(const Scenario& scenario, const RunOptions& options) {
@@ -76,36 +111,45 @@ Metrics ScenarioRunner::run(const Scenario& scenario, const RunOptions& options)
       RobotParams::load(options.robot_params_path.empty() ? defaultRobotParamsPath() : options.robot_params_path);
 
   const SimSettings sim_settings = simSettings(scenario, options, params);
-  MujocoSim sim(scenario.robot_model, scenario.terrain, scenario.object, params, sim_settings);
+  const std::size_t n_robots = scenario.robots.size();
+  if (n_robots == 0) throw ConfigError("robots", "the scenario has no robot");
+  if (n_robots > 1 && (options.command_filter || options.on_mpc_problem)) {
+    throw ConfigError("robots", "a command filter or MPC recorder runs with one robot only, the scenario has " +
+                                    std::to_string(n_robots));
+  }
+  MujocoSim sim(scenario.robot_model, scenario.terrain, scenario.object, params, sim_settings, scenario.placements());
   sim.reset();
 
-  LocomotionController controller(params, settings);
-  // Validate every command against the controller's limits before running.
-  for (std::size_t i = 0; i < scenario.command.size(); ++i) {
-    try {
-      controller.setCommand(scenario.command[i].cmd);
-    } catch (const ConfigError& e) {
-      throw ConfigError("command[" + std::to_string(i) + "]." + e.field().substr(e.field().find('.') + 1),
-                        std::string(e.what()).substr(e.field().size() + 2));
-    }
+  std::vector<std::unique_ptr<RobotRun>> robots;
+  for (std::size_t r = 0; r < n_robots; ++r) {
+    robots.push_back(std::make_unique<RobotRun>(params, settings, scenario));
+    RobotRun& rr = *robots.back();
+    // Validate every command against the controller's limits before running.
+    validateCommands(rr.controller, scenario.robotCommand(r),
+                     scenario.robots[r].own_command ? "robots[" + std::to_string(r) + "].command" : "command");
+    rr.offset = startOffset(scenario.robots[r].placement);
+    rr.controller.reset(sim.read(static_cast<int>(r)));  // the controller side sees only its robot's LowState
   }
-  RobotIo& robot = sim;  // the controller side sees the robot only through this
-  controller.reset(robot.read());
 
-  std::ofstream log;
   if (!options.out_dir.empty()) {
     fs::create_directories(options.out_dir);
-    log.open(fs::path(options.out_dir) / "log.csv");
-    log << std::setprecision(6);
-    writeRunLogHeader(log);
+    for (std::size_t r = 0; r < n_robots; ++r) {
+      // log.csv is the first robot's (CONTRACT.md); the others' are log_<name>.csv beside it.
+      const std::string file = r == 0 ? "log.csv" : "log_" + scenario.robots[r].placement.name + ".csv";
+      robots[r]->log.open(fs::path(options.out_dir) / file);
+      robots[r]->log << std::setprecision(6);
+      writeRunLogHeader(robots[r]->log);
+    }
   }
 
-  Metrics m;
-  m.scenario = scenario.name;
-  m.controller = options.controller;
-  m.has_object = scenario.object.enabled;
-  m.robot_mass_sim_kg = sim.totalRobotMass();
-  MetricsRecorder recorder(scenario.terrain, scenario.window_start, scenario.window_end, settings.dt, scenario.object);
+  for (std::size_t r = 0; r < n_robots; ++r) {
+    Metrics& m = robots[r]->metrics;
+    m.scenario = scenario.name;
+    m.controller = options.controller;
+    m.has_object = scenario.object.enabled;
+    m.robot_mass_sim_kg = sim.totalRobotMass(static_cast<int>(r));
+    m.robot = scenario.robots[r].placement.name;
+  }
 
   if (options.state_source != "estimator" && options.state_source != "ground_truth") {
     throw ConfigError("--state-source", "must be estimator or ground_truth");
@@ -114,78 +158,99 @@ Metrics ScenarioRunner::run(const Scenario& scenario, const RunOptions& options)
   const LegKinematics kinematics(params);
   const long ticks = std::lround(scenario.duration / settings.dt);
   const auto wall_start = std::chrono::steady_clock::now();
-  VelocityCommand current{};
   long tick = 0;
+  bool completed = false;
+  std::string error;
   try {
     for (; tick < ticks; ++tick) {
       const double t = tick * settings.dt;
-      const VelocityCommand c = scenario.commandAt(t);
-      if (c.vx != current.vx || c.vy != current.vy || c.yaw_rate != current.yaw_rate) {
-        controller.setCommand(c);
-        current = c;
+      for (std::size_t r = 0; r < n_robots; ++r) {
+        RobotRun& rr = *robots[r];
+        const int id = static_cast<int>(r);
+        const VelocityCommand c = scenario.commandAt(t, r);
+        if (c.vx != rr.current.vx || c.vy != rr.current.vy || c.yaw_rate != rr.current.yaw_rate) {
+          rr.controller.setCommand(c);
+          rr.current = c;
+        }
+        const long solves_before = rr.controller.mpcStats().solves;
+        const LowState low = sim.read(id);
+        rr.foot_force = low.foot_force;
+        BodyState truth_state;
+        if (use_truth) truth_state = bodyStateFromTruth(sim.groundTruth(id), low, kinematics, rr.offset);
+        const LowCmd cmd = rr.controller.update(low, use_truth ? &truth_state : nullptr);
+        if (options.on_mpc_problem && rr.controller.mpcStats().solves != solves_before) {
+          options.on_mpc_problem(rr.controller.mpc());
+        }
+        sim.write(id, options.command_filter ? options.command_filter(t, low, cmd) : cmd);
       }
-      const long solves_before = controller.mpcStats().solves;
-      const LowState low = robot.read();
-      BodyState truth_state;
-      if (use_truth) truth_state = bodyStateFromTruth(sim.groundTruth(), low, kinematics);
-      const LowCmd cmd = controller.update(low, use_truth ? &truth_state : nullptr);
-      if (options.on_mpc_problem && controller.mpcStats().solves != solves_before) {
-        options.on_mpc_problem(controller.mpc());
-      }
-      robot.write(options.command_filter ? options.command_filter(t, low, cmd) : cmd);
-      robot.advance();
+      sim.advance();
 
-      MetricsSample sample;
-      sample.t = sim.time();
-      sample.truth = sim.groundTruth();
-      sample.estimate = controller.estimate();
-      sample.desired_pos = controller.desired().position();
-      sample.desired_yaw = controller.desired().yaw();
-      sample.command = current;
-      recorder.record(sample);
+      for (std::size_t r = 0; r < n_robots; ++r) {
+        RobotRun& rr = *robots[r];
+        const LocomotionController& controller = rr.controller;
+        MetricsSample sample;
+        sample.t = sim.time();
+        sample.truth = sim.groundTruth(static_cast<int>(r));
+        sample.estimate = controller.estimate();
+        sample.estimate.pos = toWorld(sample.estimate.pos, rr.offset);
+        sample.desired_pos = toWorld(controller.desired().position(), rr.offset);
+        sample.desired_yaw = controller.desired().yaw();
+        sample.command = rr.current;
+        rr.recorder.record(sample);
 
-      if (log.is_open() && tick % options.log_every == 0) {
-        RunLogRow row;
-        row.t = sample.t;
-        row.truth = sample.truth;
-        row.forward_velocity_mean = recorder.forwardVelocityMean();
-        row.estimate = sample.estimate;
-        row.desired.position = sample.desired_pos;
-        row.desired.yaw = sample.desired_yaw;
-        row.desired.velocity = controller.desired().velocity();
-        row.desired.command = current;
-        row.adaptive = controller.adaptiveState();
-        row.F_b_world = controller.manipulationForceWorld();
-        row.ground_forces = controller.groundForces();
-        row.contact = controller.contact();
-        row.foot_force = low.foot_force;
-        row.fallen = controller.mode() != ControlMode::Walking;
-        writeRunLogRow(log, row);
+        if (rr.log.is_open() && tick % options.log_every == 0) {
+          RunLogRow row;
+          row.t = sample.t;
+          row.truth = sample.truth;
+          row.forward_velocity_mean = rr.recorder.forwardVelocityMean();
+          row.estimate = sample.estimate;
+          row.desired.position = sample.desired_pos;
+          row.desired.yaw = sample.desired_yaw;
+          row.desired.velocity = controller.desired().velocity();
+          row.desired.command = rr.current;
+          row.adaptive = controller.adaptiveState();
+          row.F_b_world = controller.manipulationForceWorld();
+          row.ground_forces = controller.groundForces();
+          row.contact = controller.contact();
+          row.foot_force = rr.foot_force;
+          row.fallen = controller.mode() != ControlMode::Walking;
+          writeRunLogRow(rr.log, row);
+        }
       }
     }
-    m.completed = true;
+    completed = true;
   } catch (const std::runtime_error& e) {
-    m.completed = false;
-    m.error = e.what();
+    error = e.what();
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
 
-  m.sim_time_s = tick * settings.dt;
-  m.wall_time_s = wall;
-  m.realtime_factor = wall > 0.0 ? m.sim_time_s / wall : 0.0;
-  recorder.finish(&m);
-  const AdaptiveState& a = controller.adaptiveState();
-  m.mass_hat_final = a.m_hat;
-  for (int i = 0; i < 3; ++i) {
-    if (settings.adaptive.active_axes[i] > 0.5) m.theta_hat_final.push_back(a.theta_hat[i]);
+  for (std::size_t r = 0; r < n_robots; ++r) {
+    RobotRun& rr = *robots[r];
+    Metrics& m = rr.metrics;
+    m.completed = completed;
+    m.error = error;
+    m.sim_time_s = tick * settings.dt;
+    m.wall_time_s = wall;
+    m.realtime_factor = wall > 0.0 ? m.sim_time_s / wall : 0.0;
+    rr.recorder.finish(&m);
+    const AdaptiveState& a = rr.controller.adaptiveState();
+    m.mass_hat_final = a.m_hat;
+    for (int i = 0; i < 3; ++i) {
+      if (settings.adaptive.active_axes[i] > 0.5) m.theta_hat_final.push_back(a.theta_hat[i]);
+    }
+    const MpcStats& st = rr.controller.mpcStats();
+    m.mpc_solves = st.solves;
+    m.mpc_failures = st.failures;
+    m.mpc_solve_ms_p50 = st.solve_ms.percentile(0.5);
+    m.mpc_solve_ms_p99 = st.solve_ms.percentile(0.99);
+    m.mpc_solve_ms_max = st.solve_ms.max();
+    m.mpc_iters_mean = st.itersMean();
   }
-  const MpcStats& st = controller.mpcStats();
-  m.mpc_solves = st.solves;
-  m.mpc_failures = st.failures;
-  m.mpc_solve_ms_p50 = st.solve_ms.percentile(0.5);
-  m.mpc_solve_ms_p99 = st.solve_ms.percentile(0.99);
-  m.mpc_solve_ms_max = st.solve_ms.max();
-  m.mpc_iters_mean = st.itersMean();
+  // The first robot's keys at the top level; with `robots:` every robot's under "robots" (CONTRACT.md).
+  Metrics m = robots.front()->metrics;
+  if (scenario.robots_given) {
+    for (const auto& rr : robots) m.robots.push_back(rr->metrics);
+  }
 
   if (!options.out_dir.empty()) {
     std::ofstream(fs::path(options.out_dir) / "metrics.json") << m.toJson();

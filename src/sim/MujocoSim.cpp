@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <deque>
@@ -181,6 +182,66 @@ std::string withImuSite(const std::string& text) {
   return out;
 }
 
+// Attributes naming an element of the robot: its own name and MJCF's references to the robot's bodies,
+// joints, geoms, sites, tendons and actuators. Default classes, meshes, materials, textures and height
+// fields stay shared by every copy of the robot (they are assets, not parts).
+bool isTagEnd(char c) { return c == '>' || c == '/' || std::isspace(static_cast<unsigned char>(c)); }
+
+std::string prefixNames(const std::string& text, const std::string& prefix) {
+  static const std::regex attr(
+      R"re(\b(name|joint|joint1|joint2|jointinparent|body|body1|body2|geom|geom1|geom2|site|sidesite|slidersite|cranksite|objname|refname|tendon|tendon1|tendon2|actuator|target)(\s*=\s*")([^"]*)")re");
+  std::string out;
+  std::smatch m;
+  auto begin = text.cbegin();
+  while (std::regex_search(begin, text.cend(), m, attr)) {
+    out.append(begin, m[0].first);
+    out += m[1].str() + m[2].str() + (m[3].length() > 0 ? prefix : "") + m[3].str() + "\"";
+    begin = m[0].second;
+  }
+  out.append(begin, text.cend());
+  return out;
+}
+
+// Calls f(open, contentBegin, contentEnd, closeEnd) for every <tag ...>...</tag> section (top-level MJCF
+// sections do not nest in themselves); self-closing <tag/> sections are skipped. Returns the text with each
+// section replaced by what f returns. Plain string search: libstdc++'s recursive regex overflows its stack on
+// a match as long as a robot's worldbody.
+template <class F>
+std::string rewriteSections(const std::string& text, const std::string& tag, F f) {
+  const std::string open = "<" + tag, close = "</" + tag + ">";
+  std::string out;
+  std::size_t pos = 0;
+  for (std::size_t a = text.find(open); a != std::string::npos; a = text.find(open, a + 1)) {
+    if (a < pos || a + open.size() >= text.size() || !isTagEnd(text[a + open.size()])) continue;
+    const std::size_t tagEnd = text.find('>', a);
+    if (tagEnd == std::string::npos) throw std::runtime_error("MujocoSim: unterminated <" + tag + "> tag");
+    if (text[tagEnd - 1] == '/') continue;
+    const std::size_t b = text.find(close, tagEnd);
+    if (b == std::string::npos) throw std::runtime_error("MujocoSim: <" + tag + "> without " + close);
+    out.append(text, pos, a - pos);
+    out += f(text.substr(a, tagEnd + 1 - a), text.substr(tagEnd + 1, b - tagEnd - 1));
+    pos = b + close.size();
+  }
+  out.append(text, pos, std::string::npos);
+  return out;
+}
+
+// The robot's parts once per prefix, names prefixed (`a1_left/trunk`, `a1_left/FR_hip_joint`, ...): the
+// sections that hold parts or refer to them are repeated inside themselves; keyframes (one robot's qpos)
+// are dropped.
+std::string replicateRobot(const std::string& text, const std::vector<std::string>& prefixes) {
+  std::string out = text;
+  for (const char* tag : {"worldbody", "actuator", "sensor", "contact", "equality", "tendon"}) {
+    const std::string close = std::string("</") + tag + ">";
+    out = rewriteSections(out, tag, [&](const std::string& openTag, const std::string& content) {
+      std::string copies;
+      for (const auto& p : prefixes) copies += prefixNames(content, p);
+      return openTag + copies + close;
+    });
+  }
+  return rewriteSections(out, "keyframe", [](const std::string&, const std::string&) { return std::string(); });
+}
+
 // Rotation of a body resting on the ground with heading `yaw`, tilted onto the slope at x.
 Mat3 restingRotation(const TerrainSpec& t, double x, double y, double yaw) {
   const double a = t.slopeAngleAt(x, y);
@@ -190,6 +251,27 @@ Mat3 restingRotation(const TerrainSpec& t, double x, double y, double yaw) {
 Quat quatFromWxyz(const mjtNum* q) { return Quat(q[0], q[1], q[2], q[3]).normalized(); }
 
 }  // namespace
+
+// One robot of the scene: where its parts are in the model and what its motors and sensors hold.
+struct RobotSlot {
+  RobotPlacement placement;
+  std::string prefix;  // of its MuJoCo names: "" with one robot, else "<name>/"
+  int trunk_body = -1;
+  int trunk_qadr = -1, trunk_dadr = -1;
+  std::array<int, kNumJoints> qadr{}, dadr{}, actuator{};  // actuator -1: torque through qfrc_applied
+  PerLeg<int> foot_geom{};
+  int accel_adr = -1, gyro_adr = -1, quat_adr = -1;  // sensordata addresses
+  Quat imu_in_trunk = Quat::Identity();               // the imu site's orientation in the trunk frame
+
+  std::optional<SensorModel> sensors;
+  LowCmd cmd;                    // the latest write()
+  std::deque<LowCmd> in_flight;  // latencySteps() commands on their way to the motors, oldest first
+  Vec12 tau_applied = Vec12::Zero();
+  Vec3 accel_body = Vec3::Zero();     // specific force over the last step, trunk axes
+  PerLeg<double> foot_force{};        // contact normal forces over the last step
+  Vec3 object_push_force = Vec3::Zero();  // its geoms' contact force on the object over the last step
+  LowState measured;                  // what read() returns
+};
 
 struct MujocoSim::Impl {
   TerrainSpec terrain;
@@ -202,27 +284,14 @@ struct MujocoSim::Impl {
   mjModel* m = nullptr;
   mjData* d = nullptr;
 
-  int trunk_body = -1;
-  int trunk_qadr = -1, trunk_dadr = -1;
+  std::vector<RobotSlot> robots;
   int object_body = -1;
   int object_geom = -1;
   int object_qadr = -1, object_dadr = -1;
   double object_mass0 = 0.0;
   std::array<double, 3> object_inertia0{};
 
-  std::array<int, kNumJoints> qadr{}, dadr{}, actuator{};  // actuator -1: torque through qfrc_applied
-  PerLeg<int> foot_geom{};
-  int accel_adr = -1, gyro_adr = -1, quat_adr = -1;  // sensordata addresses
-  Quat imu_in_trunk = Quat::Identity();               // the imu site's orientation in the trunk frame
-
   std::optional<MotorModel> motor;
-  std::optional<SensorModel> sensors;
-  LowCmd cmd;                    // the latest write()
-  std::deque<LowCmd> in_flight;  // latencySteps() commands on their way to the motors, oldest first
-  Vec12 tau_applied = Vec12::Zero();
-  Vec3 accel_body = Vec3::Zero();     // specific force over the last step, trunk axes
-  PerLeg<double> foot_force{};        // contact normal forces over the last step
-  LowState measured;                  // what read() returns
   Vec3 object_force = Vec3::Zero();
   long steps = 0;
 
@@ -231,6 +300,13 @@ struct MujocoSim::Impl {
     if (m) mj_deleteModel(m);
   }
 
+  const RobotSlot& robot(int r) const {
+    if (r < 0 || r >= static_cast<int>(robots.size()))
+      throw std::out_of_range("MujocoSim: robot index " + std::to_string(r) + " out of range");
+    return robots[r];
+  }
+  RobotSlot& robot(int r) { return const_cast<RobotSlot&>(static_cast<const Impl*>(this)->robot(r)); }
+
   double groundHeight(double x, double y) const {
     double h = terrain.heightAt(x, y);
     for (const auto& p : terrain.patches)
@@ -238,10 +314,11 @@ struct MujocoSim::Impl {
     return h;
   }
 
-  std::string sceneBlock(const std::string& robotText) const {
+  std::string sceneBlock(const std::string& robotText, bool hasImu) const {
     std::ostringstream s;
-    const int nconmax = std::max(kMinNconmax, maxIntAttribute(robotText, "size", "nconmax"));
-    const int njmax = std::max(kMinNjmax, maxIntAttribute(robotText, "size", "njmax"));
+    const int copies = static_cast<int>(robots.size());
+    const int nconmax = copies * std::max(kMinNconmax, maxIntAttribute(robotText, "size", "nconmax"));
+    const int njmax = copies * std::max(kMinNjmax, maxIntAttribute(robotText, "size", "njmax"));
     s << "\n  <!-- scene added by MujocoSim -->\n";
     s << "  <size nconmax=\"" << nconmax << "\" njmax=\"" << njmax << "\"/>\n";
     s << "  <worldbody>\n";
@@ -286,11 +363,14 @@ struct MujocoSim::Impl {
       s << "    </body>\n";
     }
     s << "  </worldbody>\n";
-    if (!hasImuSite(robotText)) return s.str();  // no trunk to put it on: findParts says so
+    if (!hasImu) return s.str();  // no trunk to put it on: findParts says so
     s << "  <sensor>\n";
-    s << "    <accelerometer name=\"" << kAccelSensor << "\" site=\"" << kImuSite << "\"/>\n";
-    s << "    <gyro name=\"" << kGyroSensor << "\" site=\"" << kImuSite << "\"/>\n";
-    s << "    <framequat name=\"" << kQuatSensor << "\" objtype=\"site\" objname=\"" << kImuSite << "\"/>\n";
+    for (const RobotSlot& r : robots) {
+      const std::string site = r.prefix + kImuSite;
+      s << "    <accelerometer name=\"" << r.prefix << kAccelSensor << "\" site=\"" << site << "\"/>\n";
+      s << "    <gyro name=\"" << r.prefix << kGyroSensor << "\" site=\"" << site << "\"/>\n";
+      s << "    <framequat name=\"" << r.prefix << kQuatSensor << "\" objtype=\"site\" objname=\"" << site << "\"/>\n";
+    }
     s << "  </sensor>\n";
     return s.str();
   }
@@ -302,9 +382,15 @@ struct MujocoSim::Impl {
     text = inlineIncludes(text, modelDir, 0);
     text = absolutizeAssetDirs(text, modelDir);
     text = withImuSite(text);
+    const bool hasImu = hasImuSite(text);
+    if (robots.size() > 1) {
+      std::vector<std::string> prefixes;
+      for (const RobotSlot& r : robots) prefixes.push_back(r.prefix);
+      text = replicateRobot(text, prefixes);
+    }
     const auto close = text.rfind("</mujoco>");
     if (close == std::string::npos) throw std::runtime_error("MujocoSim: " + mjcfPath + " has no </mujoco>");
-    text.insert(close, sceneBlock(text));
+    text.insert(close, sceneBlock(text, hasImu));
 
     char tmpl[] = "/tmp/adaptive_locomanip_sceneXXXXXX.xml";
     const int fd = mkstemps(tmpl, 4);
@@ -330,6 +416,8 @@ struct MujocoSim::Impl {
     m->opt.impratio = settings.impratio;
   }
 
+  int id(mjtObj type, const std::string& name) const { return mj_name2id(m, type, name.c_str()); }
+
   void findParts(const std::string& mjcfPath) {
     const int ground = mj_name2id(m, mjOBJ_GEOM, "ground");
     const int slope = mj_name2id(m, mjOBJ_GEOM, "slope");
@@ -339,29 +427,44 @@ struct MujocoSim::Impl {
         m->geom_conaffinity[g] = 0;
       }
     }
-    trunk_body = mj_name2id(m, mjOBJ_BODY, "trunk");
-    if (trunk_body < 0) throw std::runtime_error("MujocoSim: " + mjcfPath + " has no body 'trunk'");
-    const int tj = m->body_jntadr[trunk_body];
-    if (m->body_jntnum[trunk_body] < 1 || m->jnt_type[tj] != mjJNT_FREE)
-      throw std::runtime_error("MujocoSim: body 'trunk' in " + mjcfPath + " has no free joint");
-    trunk_qadr = m->jnt_qposadr[tj];
-    trunk_dadr = m->jnt_dofadr[tj];
+    for (RobotSlot& r : robots) findRobotParts(mjcfPath, &r);
+    if (object.enabled) {
+      object_body = mj_name2id(m, mjOBJ_BODY, "object");
+      object_geom = mj_name2id(m, mjOBJ_GEOM, "object");
+      const int oj = m->body_jntadr[object_body];
+      object_qadr = m->jnt_qposadr[oj];
+      object_dadr = m->jnt_dofadr[oj];
+      object_mass0 = m->body_mass[object_body];
+      for (int k = 0; k < 3; ++k) object_inertia0[k] = m->body_inertia[3 * object_body + k];
+    }
+  }
+
+  void findRobotParts(const std::string& mjcfPath, RobotSlot* rp) {
+    RobotSlot& r = *rp;
+    const std::string& p = r.prefix;
+    r.trunk_body = id(mjOBJ_BODY, p + "trunk");
+    if (r.trunk_body < 0) throw std::runtime_error("MujocoSim: " + mjcfPath + " has no body '" + p + "trunk'");
+    const int tj = m->body_jntadr[r.trunk_body];
+    if (m->body_jntnum[r.trunk_body] < 1 || m->jnt_type[tj] != mjJNT_FREE)
+      throw std::runtime_error("MujocoSim: body '" + p + "trunk' in " + mjcfPath + " has no free joint");
+    r.trunk_qadr = m->jnt_qposadr[tj];
+    r.trunk_dadr = m->jnt_dofadr[tj];
 
     const char* jointNames[kJointsPerLeg] = {"hip", "thigh", "calf"};
     for (int leg = 0; leg < kNumLegs; ++leg) {
       for (int k = 0; k < kJointsPerLeg; ++k) {
         const int i = kJointsPerLeg * leg + k;
-        const std::string name = std::string(legName(leg)) + "_" + jointNames[k] + "_joint";
-        const int j = mj_name2id(m, mjOBJ_JOINT, name.c_str());
+        const std::string name = p + legName(leg) + "_" + jointNames[k] + "_joint";
+        const int j = id(mjOBJ_JOINT, name);
         if (j < 0) throw std::runtime_error("MujocoSim: " + mjcfPath + " has no joint '" + name + "'");
         if (m->jnt_type[j] != mjJNT_HINGE)
           throw std::runtime_error("MujocoSim: joint '" + name + "' in " + mjcfPath + " is not a hinge");
-        qadr[i] = m->jnt_qposadr[j];
-        dadr[i] = m->jnt_dofadr[j];
-        actuator[i] = bindActuator(j);
+        r.qadr[i] = m->jnt_qposadr[j];
+        r.dadr[i] = m->jnt_dofadr[j];
+        r.actuator[i] = bindActuator(j);
       }
-      const std::string calf = std::string(legName(leg)) + "_calf";
-      const int cb = mj_name2id(m, mjOBJ_BODY, calf.c_str());
+      const std::string calf = p + legName(leg) + "_calf";
+      const int cb = id(mjOBJ_BODY, calf);
       if (cb < 0) throw std::runtime_error("MujocoSim: " + mjcfPath + " has no body '" + calf + "'");
       int best = -1;
       double bestDist = -1.0;
@@ -374,24 +477,15 @@ struct MujocoSim::Impl {
         }
       }
       if (best < 0) throw std::runtime_error("MujocoSim: body '" + calf + "' in " + mjcfPath + " has no sphere foot geom");
-      foot_geom[leg] = best;
+      r.foot_geom[leg] = best;
     }
-    const int site = mj_name2id(m, mjOBJ_SITE, kImuSite);
-    if (site < 0 || m->site_bodyid[site] != trunk_body)
-      throw std::runtime_error("MujocoSim: site 'imu' in " + mjcfPath + " is not on body 'trunk'");
-    imu_in_trunk = quatFromWxyz(m->site_quat + 4 * site);
-    accel_adr = m->sensor_adr[mj_name2id(m, mjOBJ_SENSOR, kAccelSensor)];
-    gyro_adr = m->sensor_adr[mj_name2id(m, mjOBJ_SENSOR, kGyroSensor)];
-    quat_adr = m->sensor_adr[mj_name2id(m, mjOBJ_SENSOR, kQuatSensor)];
-    if (object.enabled) {
-      object_body = mj_name2id(m, mjOBJ_BODY, "object");
-      object_geom = mj_name2id(m, mjOBJ_GEOM, "object");
-      const int oj = m->body_jntadr[object_body];
-      object_qadr = m->jnt_qposadr[oj];
-      object_dadr = m->jnt_dofadr[oj];
-      object_mass0 = m->body_mass[object_body];
-      for (int k = 0; k < 3; ++k) object_inertia0[k] = m->body_inertia[3 * object_body + k];
-    }
+    const int site = id(mjOBJ_SITE, p + kImuSite);
+    if (site < 0 || m->site_bodyid[site] != r.trunk_body)
+      throw std::runtime_error("MujocoSim: site '" + p + kImuSite + "' in " + mjcfPath + " is not on body '" + p + "trunk'");
+    r.imu_in_trunk = quatFromWxyz(m->site_quat + 4 * site);
+    r.accel_adr = m->sensor_adr[id(mjOBJ_SENSOR, p + kAccelSensor)];
+    r.gyro_adr = m->sensor_adr[id(mjOBJ_SENSOR, p + kGyroSensor)];
+    r.quat_adr = m->sensor_adr[id(mjOBJ_SENSOR, p + kQuatSensor)];
   }
 
   // A plain motor (gain 1, no bias, gear 1, control range covering the limit) takes the torque as ctrl;
@@ -425,9 +519,9 @@ struct MujocoSim::Impl {
   }
 
   // True when a contact of the current state (within kObjectTouchDistance) joins the object and a geom
-  // welded to the trunk (the trunk box, the head: every body rigidly attached to it, not the legs).
-  bool trunkTouchesObject() const {
-    const int trunk_weld = m->body_weldid[trunk_body];
+  // welded to robot r's trunk (the trunk box, the head: every body rigidly attached to it, not the legs).
+  bool trunkTouchesObject(const RobotSlot& r) const {
+    const int trunk_weld = m->body_weldid[r.trunk_body];
     for (int c = 0; c < d->ncon; ++c) {
       const mjContact& con = d->contact[c];
       const int other = con.geom1 == object_geom ? con.geom2 : con.geom2 == object_geom ? con.geom1 : -1;
@@ -436,7 +530,7 @@ struct MujocoSim::Impl {
     return false;
   }
 
-  Mat3 trunkRotation() const { return quatFromWxyz(d->qpos + trunk_qadr + 3).toRotationMatrix(); }
+  Mat3 trunkRotation(const RobotSlot& r) const { return quatFromWxyz(d->qpos + r.trunk_qadr + 3).toRotationMatrix(); }
 
   void placeObject(double x, double y, double yaw) {
     const Mat3 R = restingRotation(terrain, x, y, yaw);
@@ -451,10 +545,12 @@ struct MujocoSim::Impl {
     for (int k = 0; k < 6; ++k) d->qvel[object_dadr + k] = 0.0;
   }
 
+  // Remove and PlaceAhead act relative to the first robot.
   void applyEvent(const ObjectEvent& e) {
     if (!object.enabled) return;
-    const Vec3 pos(d->qpos[trunk_qadr], d->qpos[trunk_qadr + 1], d->qpos[trunk_qadr + 2]);
-    const double yaw = rpyFromRotation(trunkRotation()).z();
+    const RobotSlot& r = robots.front();
+    const Vec3 pos(d->qpos[r.trunk_qadr], d->qpos[r.trunk_qadr + 1], d->qpos[r.trunk_qadr + 2]);
+    const double yaw = rpyFromRotation(trunkRotation(r)).z();
     const Mat3 Rz = rotationZ(yaw);
     switch (e.type) {
       case ObjectEvent::Type::AddMass: {
@@ -488,43 +584,71 @@ struct MujocoSim::Impl {
     }
     next_event = 0;
     steps = 0;
-    tau_applied.setZero();
-    cmd = LowCmd{};
-    in_flight.assign(settings.latencySteps(), LowCmd{});
-    mjtNum* base = d->qpos + trunk_qadr;
-    base[0] = 0.0;
-    base[1] = 0.0;
-    base[2] = 0.0;
-    base[3] = 1.0;
-    base[4] = base[5] = base[6] = 0.0;
-    for (int i = 0; i < kNumJoints; ++i) d->qpos[qadr[i]] = params.stand_pose[i % kJointsPerLeg];
+    for (RobotSlot& r : robots) {
+      r.tau_applied.setZero();
+      r.cmd = LowCmd{};
+      r.in_flight.assign(settings.latencySteps(), LowCmd{});
+      mjtNum* base = d->qpos + r.trunk_qadr;
+      base[0] = r.placement.x;
+      base[1] = r.placement.y;
+      base[2] = 0.0;
+      base[3] = std::cos(0.5 * r.placement.yaw);
+      base[4] = base[5] = 0.0;
+      base[6] = std::sin(0.5 * r.placement.yaw);
+      for (int i = 0; i < kNumJoints; ++i) d->qpos[r.qadr[i]] = params.stand_pose[i % kJointsPerLeg];
+    }
     if (settings.initial_height > 0.0) {
-      base[2] = groundHeight(0.0, 0.0) + settings.initial_height;
+      for (RobotSlot& r : robots) d->qpos[r.trunk_qadr + 2] = groundHeight(r.placement.x, r.placement.y) + settings.initial_height;
     } else {
       mj_kinematics(m, d);
-      double lift = -std::numeric_limits<double>::infinity();
-      for (int leg = 0; leg < kNumLegs; ++leg) {
-        const int g = foot_geom[leg];
-        const mjtNum* p = d->geom_xpos + 3 * g;
-        lift = std::max(lift, groundHeight(p[0], p[1]) + m->geom_size[3 * g] - p[2]);
+      for (RobotSlot& r : robots) {
+        double lift = -std::numeric_limits<double>::infinity();
+        for (int leg = 0; leg < kNumLegs; ++leg) {
+          const int g = r.foot_geom[leg];
+          const mjtNum* p = d->geom_xpos + 3 * g;
+          lift = std::max(lift, groundHeight(p[0], p[1]) + m->geom_size[3 * g] - p[2]);
+        }
+        d->qpos[r.trunk_qadr + 2] = lift;
       }
-      base[2] = lift;
     }
     if (object.enabled) placeObject(object.x, object.y, 0.0);
     applyObjectForce();
     mj_forward(m, d);
-    accel_body = trunkRotation().transpose() * -Vec3(m->opt.gravity[0], m->opt.gravity[1], m->opt.gravity[2]);
-    foot_force = contactNormalForces();
-    sensors->reset();
-    measured = sensors->measure(idealState());
+    const Vec3 up = -Vec3(m->opt.gravity[0], m->opt.gravity[1], m->opt.gravity[2]);
+    for (RobotSlot& r : robots) {
+      r.accel_body = trunkRotation(r).transpose() * up;
+      r.foot_force = contactNormalForces(r);
+      r.object_push_force = objectPushForce(r);
+      r.sensors->reset();
+      r.measured = r.sensors->measure(idealState(r));
+    }
   }
 
-  PerLeg<double> contactNormalForces() const {
+  // The force robot r's geoms exert on the object in the current contacts (world frame): MuJoCo's
+  // contact force acts on geom2 along the frame's normal (from geom1 to geom2).
+  Vec3 objectPushForce(const RobotSlot& r) const {
+    Vec3 sum = Vec3::Zero();
+    if (!object.enabled) return sum;
+    const int root = m->body_rootid[r.trunk_body];
+    for (int c = 0; c < d->ncon; ++c) {
+      const mjContact& con = d->contact[c];
+      const int other = con.geom1 == object_geom ? con.geom2 : con.geom2 == object_geom ? con.geom1 : -1;
+      if (other < 0 || m->body_rootid[m->geom_bodyid[other]] != root) continue;
+      mjtNum f[6];
+      mj_contactForce(m, d, c, f);
+      Vec3 world = Vec3::Zero();
+      for (int k = 0; k < 3; ++k) world += f[k] * Vec3(con.frame[3 * k], con.frame[3 * k + 1], con.frame[3 * k + 2]);
+      sum += con.geom2 == object_geom ? world : Vec3(-world);
+    }
+    return sum;
+  }
+
+  PerLeg<double> contactNormalForces(const RobotSlot& r) const {
     PerLeg<double> out{};
     for (int leg = 0; leg < kNumLegs; ++leg) {
       for (int c = 0; c < d->ncon; ++c) {
         const mjContact& con = d->contact[c];
-        if (con.geom1 != foot_geom[leg] && con.geom2 != foot_geom[leg]) continue;
+        if (con.geom1 != r.foot_geom[leg] && con.geom2 != r.foot_geom[leg]) continue;
         mjtNum f[6];
         mj_contactForce(m, d, c, f);
         out[leg] += f[0];
@@ -536,18 +660,18 @@ struct MujocoSim::Impl {
   Vec3 sensorVec3(int adr) const { return Vec3(d->sensordata[adr], d->sensordata[adr + 1], d->sensordata[adr + 2]); }
 
   // The exact LowState: sensors in trunk axes, true joints, the torque the motors applied.
-  LowState idealState() const {
+  LowState idealState(const RobotSlot& r) const {
     LowState st;
     st.time = d->time;
-    st.imu_quat = (quatFromWxyz(d->sensordata + quat_adr) * imu_in_trunk.conjugate()).normalized();
-    st.gyro = imu_in_trunk * sensorVec3(gyro_adr);
-    st.accel = accel_body;
+    st.imu_quat = (quatFromWxyz(d->sensordata + r.quat_adr) * r.imu_in_trunk.conjugate()).normalized();
+    st.gyro = r.imu_in_trunk * sensorVec3(r.gyro_adr);
+    st.accel = r.accel_body;
     for (int i = 0; i < kNumJoints; ++i) {
-      st.q[i] = d->qpos[qadr[i]];
-      st.dq[i] = d->qvel[dadr[i]];
+      st.q[i] = d->qpos[r.qadr[i]];
+      st.dq[i] = d->qvel[r.dadr[i]];
     }
-    st.tau = tau_applied;
-    st.foot_force = foot_force;
+    st.tau = r.tau_applied;
+    st.foot_force = r.foot_force;
     return st;
   }
 
@@ -566,6 +690,24 @@ struct MujocoSim::Impl {
       throw std::runtime_error("MuJoCo contact/constraint buffer full at t=" + num(t) + " (raise <size nconmax/njmax>)");
   }
 
+  void applyMotors(RobotSlot& r) {
+    r.in_flight.push_back(r.cmd);
+    const LowCmd due = r.in_flight.front();
+    r.in_flight.pop_front();
+    for (int i = 0; i < kNumJoints; ++i) {
+      const MotorCmd& c = due.motor[i];
+      const double q = d->qpos[r.qadr[i]], dq = d->qvel[r.dadr[i]];
+      const double tc = motor->clamp(c.kp * (c.q - q) + c.kd * (c.dq - dq) + c.tau, dq);
+      r.tau_applied[i] = tc;
+      if (r.actuator[i] >= 0) {
+        d->ctrl[r.actuator[i]] = tc;
+        d->qfrc_applied[r.dadr[i]] = 0.0;
+      } else {
+        d->qfrc_applied[r.dadr[i]] = tc;
+      }
+    }
+  }
+
   void step() {
     const double dt = m->opt.timestep;
     const double tOld = d->time;
@@ -577,21 +719,7 @@ struct MujocoSim::Impl {
     }
     if (changed) mj_step1(m, d);  // an event moved the object or changed its mass: redo positions
 
-    in_flight.push_back(cmd);
-    const LowCmd due = in_flight.front();
-    in_flight.pop_front();
-    for (int i = 0; i < kNumJoints; ++i) {
-      const MotorCmd& c = due.motor[i];
-      const double q = d->qpos[qadr[i]], dq = d->qvel[dadr[i]];
-      const double tc = motor->clamp(c.kp * (c.q - q) + c.kd * (c.dq - dq) + c.tau, dq);
-      tau_applied[i] = tc;
-      if (actuator[i] >= 0) {
-        d->ctrl[actuator[i]] = tc;
-        d->qfrc_applied[dadr[i]] = 0.0;
-      } else {
-        d->qfrc_applied[dadr[i]] = tc;
-      }
-    }
+    for (RobotSlot& r : robots) applyMotors(r);
     applyObjectForce();
 
     mj_step2(m, d);
@@ -599,21 +727,29 @@ struct MujocoSim::Impl {
     checkDiverged(tOld);
     // mj_step2 computed accelerations, contact forces and the accelerometer for the state before
     // integration: the step just taken. Kept before mj_step1 replaces the contacts.
-    accel_body = imu_in_trunk * sensorVec3(accel_adr);
-    foot_force = contactNormalForces();
+    for (RobotSlot& r : robots) {
+      r.accel_body = r.imu_in_trunk * sensorVec3(r.accel_adr);
+      r.foot_force = contactNormalForces(r);
+      r.object_push_force = objectPushForce(r);
+    }
     mj_step1(m, d);
     checkDiverged(tNew);
-    measured = sensors->measure(idealState());
+    for (RobotSlot& r : robots) r.measured = r.sensors->measure(idealState(r));
   }
 };
 
 MujocoSim::MujocoSim(const std::string& mjcf_path, const TerrainSpec& terrain, const ObjectSpec& object,
                      const RobotParams& params, const SimSettings& settings)
+    : MujocoSim(mjcf_path, terrain, object, params, settings, {RobotPlacement{}}) {}
+
+MujocoSim::MujocoSim(const std::string& mjcf_path, const TerrainSpec& terrain, const ObjectSpec& object,
+                     const RobotParams& params, const SimSettings& settings, const std::vector<RobotPlacement>& robots)
     : impl_(std::make_unique<Impl>()) {
   if (!(settings.timestep > 0.0) || !std::isfinite(settings.timestep))
     throw std::runtime_error("MujocoSim: settings.timestep must be positive");
   if (!(settings.torque_limit > 0.0))
     throw std::runtime_error("MujocoSim: settings.torque_limit must be positive");
+  if (robots.empty()) throw std::runtime_error("MujocoSim: the scene needs at least one robot");
   impl_->terrain = terrain;
   impl_->object = object;
   impl_->params = params;
@@ -622,7 +758,21 @@ MujocoSim::MujocoSim(const std::string& mjcf_path, const TerrainSpec& terrain, c
       std::abs(settings.latencySteps() * settings.timestep - settings.command_latency) > 1e-6 * settings.timestep)
     throw std::runtime_error("MujocoSim: settings.command_latency must be a positive multiple of the timestep");
   impl_->motor.emplace(settings.torque_limit, settings.motor);
-  impl_->sensors.emplace(settings.noise, settings.sensor_noise, settings.seed, settings.timestep);
+  for (std::size_t i = 0; i < robots.size(); ++i) {
+    const RobotPlacement& pl = robots[i];
+    if (pl.name.empty() || pl.name.find('/') != std::string::npos || pl.name.find('"') != std::string::npos)
+      throw std::runtime_error("MujocoSim: robot name '" + pl.name + "' must be non-empty without '/' or '\"'");
+    for (std::size_t j = 0; j < i; ++j)
+      if (robots[j].name == pl.name) throw std::runtime_error("MujocoSim: robot name '" + pl.name + "' given twice");
+    if (!std::isfinite(pl.x) || !std::isfinite(pl.y) || !std::isfinite(pl.yaw))
+      throw std::runtime_error("MujocoSim: robot '" + pl.name + "' has a non-finite placement");
+    RobotSlot r;
+    r.placement = pl;
+    r.prefix = robots.size() > 1 ? pl.name + "/" : "";
+    // Each robot its own noise: the seed, then seed + 1, ... (the first robot's is the one-robot scene's).
+    r.sensors.emplace(settings.noise, settings.sensor_noise, settings.seed + i, settings.timestep);
+    impl_->robots.push_back(std::move(r));
+  }
   impl_->events = object.events;
   std::stable_sort(impl_->events.begin(), impl_->events.end(),
                    [](const ObjectEvent& a, const ObjectEvent& b) { return a.t < b.t; });
@@ -635,36 +785,47 @@ MujocoSim::~MujocoSim() = default;
 
 void MujocoSim::reset() { impl_->reset(); }
 
-LowState MujocoSim::read() const { return impl_->measured; }
+int MujocoSim::robotCount() const { return static_cast<int>(impl_->robots.size()); }
 
-void MujocoSim::write(const LowCmd& cmd) { impl_->cmd = cmd; }
+const RobotPlacement& MujocoSim::placement(int robot) const { return impl_->robot(robot).placement; }
+
+const std::string& MujocoSim::namePrefix(int robot) const { return impl_->robot(robot).prefix; }
+
+LowState MujocoSim::read(int robot) const { return impl_->robot(robot).measured; }
+
+void MujocoSim::write(int robot, const LowCmd& cmd) { impl_->robot(robot).cmd = cmd; }
 
 void MujocoSim::step() { impl_->step(); }
 
 double MujocoSim::time() const { return impl_->d->time; }
 
-GroundTruth MujocoSim::groundTruth() const {
+GroundTruth MujocoSim::groundTruth(int robot) const {
   const Impl& s = *impl_;
+  const RobotSlot& r = s.robot(robot);
   const mjData* d = s.d;
   GroundTruth gt;
-  gt.pos = Vec3(d->qpos[s.trunk_qadr], d->qpos[s.trunk_qadr + 1], d->qpos[s.trunk_qadr + 2]);
-  gt.quat = quatFromWxyz(d->qpos + s.trunk_qadr + 3);
-  gt.vel = Vec3(d->qvel[s.trunk_dadr], d->qvel[s.trunk_dadr + 1], d->qvel[s.trunk_dadr + 2]);
-  gt.omega_body = Vec3(d->qvel[s.trunk_dadr + 3], d->qvel[s.trunk_dadr + 4], d->qvel[s.trunk_dadr + 5]);
+  gt.pos = Vec3(d->qpos[r.trunk_qadr], d->qpos[r.trunk_qadr + 1], d->qpos[r.trunk_qadr + 2]);
+  gt.quat = quatFromWxyz(d->qpos + r.trunk_qadr + 3);
+  gt.vel = Vec3(d->qvel[r.trunk_dadr], d->qvel[r.trunk_dadr + 1], d->qvel[r.trunk_dadr + 2]);
+  gt.omega_body = Vec3(d->qvel[r.trunk_dadr + 3], d->qvel[r.trunk_dadr + 4], d->qvel[r.trunk_dadr + 5]);
   if (s.object.enabled) {
     gt.has_object = true;
     gt.object_pos = Vec3(d->qpos[s.object_qadr], d->qpos[s.object_qadr + 1], d->qpos[s.object_qadr + 2]);
     gt.object_quat = quatFromWxyz(d->qpos + s.object_qadr + 3);
     gt.object_vel = Vec3(d->qvel[s.object_dadr], d->qvel[s.object_dadr + 1], d->qvel[s.object_dadr + 2]);
-    gt.object_contact = s.trunkTouchesObject();
+    gt.object_contact = s.trunkTouchesObject(r);
+    gt.has_push_force = true;
+    gt.object_push_force = r.object_push_force;
   }
   return gt;
 }
 
-double MujocoSim::totalRobotMass() const {
+double MujocoSim::totalRobotMass(int robot) const {
+  const Impl& s = *impl_;
+  const int root = s.m->body_rootid[s.robot(robot).trunk_body];
   double sum = 0.0;
-  for (int b = 1; b < impl_->m->nbody; ++b)
-    if (b != impl_->object_body) sum += impl_->m->body_mass[b];
+  for (int b = 1; b < s.m->nbody; ++b)
+    if (s.m->body_rootid[b] == root) sum += s.m->body_mass[b];
   return sum;
 }
 
@@ -674,13 +835,14 @@ double MujocoSim::objectMass() const {
   return impl_->object.enabled ? impl_->m->body_mass[impl_->object_body] : 0.0;
 }
 
-std::vector<double> MujocoSim::footContactFrictions(int leg) const {
+std::vector<double> MujocoSim::footContactFrictions(int leg, int robot) const {
   if (leg < 0 || leg >= kNumLegs) throw std::runtime_error("MujocoSim: leg index " + std::to_string(leg) + " out of range");
   std::vector<double> out;
   const mjData* d = impl_->d;
+  const int foot = impl_->robot(robot).foot_geom[leg];
   for (int c = 0; c < d->ncon; ++c) {
     const mjContact& con = d->contact[c];
-    if (con.geom1 == impl_->foot_geom[leg] || con.geom2 == impl_->foot_geom[leg]) out.push_back(con.friction[0]);
+    if (con.geom1 == foot || con.geom2 == foot) out.push_back(con.friction[0]);
   }
   return out;
 }
@@ -700,7 +862,7 @@ std::vector<double> MujocoSim::objectGroundFrictions() const {
 
 long MujocoSim::stepCount() const { return impl_->steps; }
 
-const SensorModel& MujocoSim::sensorModel() const { return *impl_->sensors; }
+const SensorModel& MujocoSim::sensorModel(int robot) const { return *impl_->robot(robot).sensors; }
 
 void MujocoSim::applyObjectForce(const Vec3& force) {
   impl_->object_force = force;

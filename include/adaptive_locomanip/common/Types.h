@@ -68,6 +68,10 @@ struct GroundTruth {
   Quat object_quat = Quat::Identity();
   Vec3 object_vel = Vec3::Zero();
   bool object_contact = false;       // a geom rigidly attached to the trunk (the head) touches the object
+  // The force this robot's geoms (head, trunk, legs) exert on the object over the last step, world, N
+  // (the simulator's contact forces; has_push_force false where no simulator measured it, e.g. the graph).
+  bool has_push_force = false;
+  Vec3 object_push_force = Vec3::Zero();
 };
 
 // The estimated floating-base state used by all controllers.

@@ -3,6 +3,7 @@
 // (CONTRACT.md): tracking along the commanded direction (along the slope on a slope) with a 0.5 s
 // moving mean of the forward velocity, position error, estimator error, fall detection.
 #include <deque>
+#include <ostream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -26,6 +27,10 @@ struct Metrics {
   double object_displacement_m = 0.0;
   bool has_object = false;
   double object_contact_fraction = 0.0;  // share of the window with the trunk's geoms touching the object
+  // Mean force the robot exerts on the object along the commanded direction over the window, N (the
+  // simulator's contacts; written only when measured: the in-process runner, not the graph).
+  bool has_push_force = false;
+  double object_push_force_n = 0.0;
   double mass_hat_final = 0.0;
   std::vector<double> theta_hat_final;
   std::vector<EventMetric> events;  // velocity dip and recovery per scenario event (EventMetrics.h)
@@ -35,8 +40,15 @@ struct Metrics {
   std::string error;  // why the run did not complete, if it did not
   // Further figures of one kind of run (real time: control_period_p99_ms ...), written after the others.
   std::vector<std::pair<std::string, double>> extra;
+  std::string robot;            // the robot's name (the key of its entry under "robots")
+  // With `robots:` in the scenario: every robot's metrics (the first one's are also the top level's);
+  // toJson writes them as "robots": {name: {...same keys...}}.
+  std::vector<Metrics> robots;
 
   std::string toJson() const;
+
+ private:
+  void writeJson(std::ostream& os, const std::string& indent) const;
 };
 
 // Linear-interpolated p-quantile (p in [0, 1]) of the values; 0 for none.
@@ -83,6 +95,7 @@ class MetricsRecorder {
   // Accumulators over the metrics window.
   double sum_lat2_ = 0, sum_yaw_rate_err2_ = 0;
   double n_contact_ = 0;
+  double n_push_ = 0, sum_push_ = 0;
   double n_ = 0, sum_v_err2_ = 0, sum_v_ = 0, sum_v_des_ = 0, sum_pos_err2_ = 0, sum_est_err2_ = 0;
   bool fell_ = false;
   double fell_time_ = -1.0;

@@ -48,6 +48,14 @@ struct ObjectEvent {
   double value = 0.0;  // kg for AddMass, gap in m for PlaceAhead
 };
 
+// One robot of a scene: its name (MuJoCo prefixes its body/joint/actuator/sensor names with `<name>/` when
+// the scene has several robots; the ROS graph puts its nodes under `/<name>/`) and where its trunk starts.
+struct RobotPlacement {
+  std::string name = "a1";
+  double x = 0.0, y = 0.0;  // m, world
+  double yaw = 0.0;         // rad
+};
+
 struct ObjectSpec {
   bool enabled = false;
   double mass = 5.0;                       // kg

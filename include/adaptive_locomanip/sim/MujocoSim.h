@@ -22,6 +22,14 @@
 // forces are those of the step that led to it (MuJoCo computes accelerations in mj_step2, for the state
 // before integration): the specific force and the contact normal forces the robot felt on its way there.
 // After reset the robot is at rest and the accelerometer reads gravity reversed (+g up when level).
+//
+// Several robots (RobotPlacement list): the robot file's parts once per robot in one scene, every body,
+// joint, geom, site, actuator and sensor name prefixed `<name>/` (`a1_left/trunk`, `a1_left/FR_hip_joint`);
+// default classes and assets are shared. With one robot the names are the file's own and the scene is the
+// single-robot scene exactly. Each robot has its own command FIFO, motors and sensor model (seed, seed + 1,
+// ...); robots' geoms collide with the ground and the object but not with each other (the A1 files'
+// contype/conaffinity). The accessors without a robot index are robot 0's (RobotIo: the first robot);
+// object events that place the object (remove, place_ahead) act relative to the first robot.
 #include <memory>
 #include <string>
 #include <vector>
@@ -38,42 +46,57 @@ namespace adaptive_locomanip {
 class MujocoSim : public RobotIo {
  public:
   // Throws std::runtime_error with a one-line reason if the model cannot be loaded or lacks a named part.
+  // One robot, `a1` at the origin.
   MujocoSim(const std::string& mjcf_path, const TerrainSpec& terrain, const ObjectSpec& object,
             const RobotParams& params, const SimSettings& settings);
+  // One robot per placement (at least one, names unique, without '/'), each standing at its (x, y, yaw).
+  MujocoSim(const std::string& mjcf_path, const TerrainSpec& terrain, const ObjectSpec& object,
+            const RobotParams& params, const SimSettings& settings, const std::vector<RobotPlacement>& robots);
   ~MujocoSim() override;
   MujocoSim(const MujocoSim&) = delete;
   MujocoSim& operator=(const MujocoSim&) = delete;
 
-  // Standing pose (params.stand_pose), trunk level at initial height, at rest, t = 0; the command FIFO
-  // holds zero commands, the sensor model is re-seeded (same seed: the same run again).
+  // Every robot in the standing pose (params.stand_pose) at its placement, trunk level at initial height,
+  // at rest, t = 0; the command FIFOs hold zero commands, the sensor models are re-seeded (same seed: the
+  // same run again).
   void reset();
 
-  LowState read() const override;  // what the sensors measured at the current state
-  void write(const LowCmd& cmd) override;  // held until the next write; applied command_latency later
-  // One physics step: applies scenario object events due at the new time, takes the command due from the
-  // FIFO, the motor PD law, mj_step2, mj_step1, and the sensor model's measurement of the new state.
-  // Throws std::runtime_error if the simulation diverges (MuJoCo warning / NaN).
+  int robotCount() const;
+  const RobotPlacement& placement(int robot) const;
+  const std::string& namePrefix(int robot) const;  // of its MuJoCo names: "" with one robot, else "<name>/"
+
+  // Robot `robot` (0 .. robotCount() - 1; std::out_of_range otherwise).
+  LowState read(int robot) const;              // what its sensors measured at the current state
+  void write(int robot, const LowCmd& cmd);    // held until its next write; applied command_latency later
+  LowState read() const override { return read(0); }
+  void write(const LowCmd& cmd) override { write(0, cmd); }
+  // One physics step of the whole scene: applies scenario object events due at the new time, takes each
+  // robot's command due from its FIFO, the motor PD law, mj_step2, mj_step1, and each sensor model's
+  // measurement of the new state. Throws std::runtime_error if the simulation diverges (MuJoCo warning / NaN).
   void step();
   void advance() override { step(); }
 
   double time() const override;
-  // object_contact: a geom welded to the trunk is within 2 mm of the object in the current state (the
-  // object's contact margin, outside the solver: the physics is that of touching only).
-  GroundTruth groundTruth() const;
-  double totalRobotMass() const;  // from the loaded model (for reports, never for control)
+  // object_contact: a geom welded to that robot's trunk is within 2 mm of the object in the current state
+  // (the object's contact margin, outside the solver: the physics is that of touching only).
+  GroundTruth groundTruth(int robot) const;
+  GroundTruth groundTruth() const { return groundTruth(0); }
+  // The bodies of that robot's tree, from the loaded model (for reports, never for control).
+  double totalRobotMass(int robot) const;
+  double totalRobotMass() const { return totalRobotMass(0); }
   const TerrainSpec& terrain() const;
 
   // Mass of the scenario object now (after AddMass events), kg; 0 when the scenario has no object.
   double objectMass() const;
   // Sliding friction coefficient of every active contact of `leg`'s foot, as MuJoCo mixed it.
-  std::vector<double> footContactFrictions(int leg) const;
+  std::vector<double> footContactFrictions(int leg, int robot = 0) const;
   // Sliding friction coefficient of every contact between the object and the terrain in the solver, as
   // MuJoCo mixed it.
   std::vector<double> objectGroundFrictions() const;
   // Physics steps taken since the last reset.
   long stepCount() const;
   // The sensor model (its biases, offsets and scale errors; for tests and reports, never for control).
-  const SensorModel& sensorModel() const;
+  const SensorModel& sensorModel(int robot = 0) const;
 
   // TEST / EXPERIMENT HOOK, never used by controllers: an external force (world frame, N) applied at the
   // object's centre of mass at every step until changed; Vec3::Zero() removes it. Ignored without object.
