@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -198,6 +199,78 @@ TEST(Scenario, BadControllerOverridesAndCommandsAreRefusedBeforeRunning) {
   }
   o.controller = "fancy";
   EXPECT_THROW(ScenarioRunner::controllerSettings(s2, o), ConfigError);
+}
+
+TEST(ScenarioRobots, WithoutRobotsOneA1AtTheOriginHasTheScenarioCommand) {
+  const Scenario s = Scenario::load(writeScenario("duration: 5\ncommand: [{t: 1.0, vx: 0.3}]\n"),
+                                    ScenarioRunner::defaultRobotModelPath());
+  EXPECT_FALSE(s.robots_given);
+  ASSERT_EQ(s.robots.size(), 1u);
+  EXPECT_EQ(s.robots[0].placement.name, "a1");
+  EXPECT_EQ(s.robots[0].placement.x, 0.0);
+  EXPECT_EQ(s.robots[0].placement.y, 0.0);
+  EXPECT_EQ(s.robots[0].placement.yaw, 0.0);
+  EXPECT_FALSE(s.robots[0].own_command);
+  EXPECT_DOUBLE_EQ(s.commandAt(2.0, 0).vx, 0.3);
+}
+
+TEST(ScenarioRobots, LoadsTheContractExampleAndOwnCommands) {
+  const Scenario s = Scenario::load(writeScenario(R"(
+duration: 5
+command: [{t: 0.0, vx: 0.0}, {t: 1.0, vx: 0.3}]
+robots:
+  - {name: a1_left,  x: 0.0, y: -0.3, yaw_deg: 0.0}
+  - {name: a1_right, x: 0.5, y: 0.3, yaw_deg: 90.0, command: [{t: 0.0, vx: 0.1}, {t: 2.0, yaw_rate: 0.2}]}
+)"),
+                                    ScenarioRunner::defaultRobotModelPath());
+  EXPECT_TRUE(s.robots_given);
+  ASSERT_EQ(s.robots.size(), 2u);
+  EXPECT_EQ(s.robots[0].placement.name, "a1_left");
+  EXPECT_DOUBLE_EQ(s.robots[0].placement.y, -0.3);
+  EXPECT_EQ(s.robots[1].placement.name, "a1_right");
+  EXPECT_DOUBLE_EQ(s.robots[1].placement.x, 0.5);
+  EXPECT_NEAR(s.robots[1].placement.yaw, M_PI / 2, 1e-12);  // degrees in the file
+  // The first robot follows the scenario's command, the second its own (fields carried over as in command:).
+  EXPECT_DOUBLE_EQ(s.commandAt(1.5, 0).vx, 0.3);
+  EXPECT_DOUBLE_EQ(s.commandAt(1.5, 1).vx, 0.1);
+  EXPECT_DOUBLE_EQ(s.commandAt(2.5, 1).vx, 0.1);
+  EXPECT_DOUBLE_EQ(s.commandAt(2.5, 1).yaw_rate, 0.2);
+  EXPECT_EQ(&s.robotCommand(0), &s.command);  // not a copy: a test that edits `command` edits robot 0's
+  ASSERT_EQ(s.placements().size(), 2u);
+  EXPECT_EQ(s.placements()[1].name, "a1_right");
+}
+
+TEST(ScenarioRobots, BadRobotsAreRefusedNamingTheField) {
+  expectRefused("duration: 5\nrobots: []\n", "robots");
+  expectRefused("duration: 5\nrobots: {name: a}\n", "robots");
+  expectRefused("duration: 5\nrobots: [{x: 0.0}]\n", "robots[0].name");
+  expectRefused("duration: 5\nrobots: [{name: a}, {name: a}]\n", "robots[1].name");
+  expectRefused("duration: 5\nrobots: [{name: a/b}]\n", "robots[0].name");
+  expectRefused("duration: 5\nrobots: [{name: 1a}]\n", "robots[0].name");
+  expectRefused("duration: 5\nrobots: [{name: a, x: .nan}]\n", "robots[0].x");
+  expectRefused("duration: 5\nrobots: [{name: a}, {name: b, yaw_deg: 400}]\n", "robots[1].yaw_deg");
+  expectRefused("duration: 5\nrobots: [{name: a, z: 1}]\n", "robots[0].z");
+  expectRefused("duration: 5\nrobots: [{name: a, command: [{t: 0.0, vx: .nan}]}]\n", "robots[0].command[0].vx");
+  expectRefused("duration: 5\nrobots: [{name: a, command: [{t: 2.0}, {t: 1.0}]}]\n", "robots[0].command[1].t");
+  // A command beyond the controller's limits is refused before running, naming the robot's list.
+  const Scenario s = Scenario::load(
+      writeScenario("duration: 1\nrobots: [{name: a}, {name: b, command: [{t: 0, vx: 9.0}]}]\n"),
+      ScenarioRunner::defaultRobotModelPath());
+  try {
+    ScenarioRunner::run(s, RunOptions{});
+    ADD_FAILURE() << "out-of-range command accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("robots[1].command[0].vx", 0), 0u) << e.what();
+  }
+}
+
+TEST(ScenarioRobots, LateOrEmptyOwnCommandsAreWarnedAbout) {
+  const Scenario s = Scenario::load(
+      writeScenario("duration: 5\nrobots: [{name: a, command: []}, {name: b, command: [{t: 6.0, vx: 0.1}]}]\n"),
+      ScenarioRunner::defaultRobotModelPath());
+  ASSERT_EQ(s.warnings.size(), 2u);
+  EXPECT_EQ(s.warnings[0].rfind("robots[0].command: empty list", 0), 0u) << s.warnings[0];
+  EXPECT_EQ(s.warnings[1].rfind("robots[1].command[0].t", 0), 0u) << s.warnings[1];
 }
 
 namespace {
