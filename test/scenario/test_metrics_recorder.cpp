@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include <yaml-cpp/yaml.h>
+
 #include "adaptive_locomanip/scenario/MetricsRecorder.h"
 
 using namespace adaptive_locomanip;
@@ -101,4 +103,60 @@ TEST(EventMetrics, TerrainChangesUnderRobotAndObjectAreEventsAndNoRecoveryIsNaN)
   ASSERT_EQ(own_ev.size(), 1u);
   EXPECT_EQ(own_ev[0].kind, "friction_under_robot");
   EXPECT_EQ(own_ev[0].recovery_time_s, 0.0) << "never left the band";
+}
+
+TEST(MetricsRecorder, PushForceIsTheWindowMeanAlongTheCommandAndOnlyWhenMeasured) {
+  // Window [1, 3] s, command along +x: 10 N up to 2 s, 30 N after (and 5 N across, not counted): 1001
+  // samples of 10 N and 1000 of 30 N in the window -> 40010 / 2001 = 19.995 N.
+  MetricsRecorder r(TerrainSpec{}, 1.0, 3.0, kDt);
+  MetricsRecorder unmeasured(TerrainSpec{}, 1.0, 3.0, kDt);
+  for (long k = 1; k <= 3000; ++k) {
+    const double t = k * kDt;
+    MetricsSample s = sample(t, 0.3, 0.3, true);
+    unmeasured.record(s);
+    s.truth.has_push_force = true;
+    s.truth.object_push_force = Vec3(t <= 2.0 ? 10.0 : 30.0, 5.0, 0.0);
+    r.record(s);
+  }
+  Metrics m, u;
+  m.has_object = u.has_object = true;
+  r.finish(&m);
+  unmeasured.finish(&u);
+  EXPECT_TRUE(m.has_push_force);
+  EXPECT_NEAR(m.object_push_force_n, 40010.0 / 2001.0, 1e-9);
+  EXPECT_NE(m.toJson().find("\"object_push_force_n\": 19.995,"), std::string::npos) << m.toJson();
+  EXPECT_FALSE(u.has_push_force);
+  EXPECT_EQ(u.toJson().find("object_push_force_n"), std::string::npos);  // the graph measures none
+}
+
+TEST(MetricsJson, RobotsSectionHoldsEveryRobotsKeysUnderItsName) {
+  Metrics left, right;
+  left.scenario = right.scenario = "two";
+  left.robot = "a1_left";
+  right.robot = "a1_right";
+  left.vx_rmse = 0.01;
+  right.vx_rmse = 0.02;
+  right.events.push_back(EventMetric{1.0, "remove", 0.1, 0.3, 0.5});
+  Metrics top = left;
+  const std::string alone = top.toJson();
+  EXPECT_EQ(alone.find("robots"), std::string::npos);  // without robots: the one-robot file
+  top.robots = {left, right};
+  const std::string json = top.toJson();
+  // JSON is YAML: parse it back.
+  const YAML::Node n = YAML::Load(json);
+  ASSERT_TRUE(n.IsMap());
+  EXPECT_DOUBLE_EQ(n["vx_rmse"].as<double>(), 0.01);
+  ASSERT_TRUE(n["robots"].IsMap());
+  EXPECT_EQ(n["robots"].size(), 2u);
+  EXPECT_DOUBLE_EQ(n["robots"]["a1_left"]["vx_rmse"].as<double>(), 0.01);
+  EXPECT_DOUBLE_EQ(n["robots"]["a1_right"]["vx_rmse"].as<double>(), 0.02);
+  EXPECT_EQ(n["robots"]["a1_right"]["events"][0]["kind"].as<std::string>(), "remove");
+  // Every top-level key of a one-robot file is in each robot's entry.
+  const YAML::Node one = YAML::Load(alone);
+  for (const auto& kv : one) {
+    const std::string key = kv.first.as<std::string>();
+    EXPECT_TRUE(n["robots"]["a1_right"][key]) << key;
+  }
+  // The top level without its robots section is the one-robot file.
+  EXPECT_EQ(json.substr(0, json.find(",\n  \"robots\"")) + "\n}\n", alone);
 }
