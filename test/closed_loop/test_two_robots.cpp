@@ -128,3 +128,27 @@ TEST(TwoRobots, AnotherBoxSpeedSpacingAndStart) {
   const Metrics m = runTwo(s);
   expectBothPushTheBoxTogether(s, m, Expected{s.duration - 1.3, 0.2});
 }
+
+TEST(TwoRobots, APlacedAndTurnedRobotTracksAsAtTheOrigin) {
+  // One robot given by robots: away from the origin and facing +y walks as the default robot does: its
+  // controller's odometry starts where it stands, the metrics are in the world frame. Measured the same to
+  // the printed digits: vx_rmse 0.0066, vx_mean 0.3052, pos_err_rmse 0.0179, est_vx_rmse 0.0023, lateral
+  // 0.0020 at both places (a frame mix-up, e.g. the desired position not shifted, gives pos_err_rmse ~2 m).
+  Scenario s = loadScenario("trot");
+  s.duration = 6.0;
+  s.window_start = 3.0;
+  s.window_end = 6.0;
+  const Metrics origin = test::runScenario(s, "adaptive");
+  s.robots_given = true;
+  s.robots[0].placement = RobotPlacement{"a1_placed", 1.0, -2.0, M_PI / 2};
+  const Metrics placed = test::runScenario(s, "adaptive");
+  ASSERT_TRUE(placed.completed) << placed.error;
+  ASSERT_EQ(placed.robots.size(), 1u);
+  EXPECT_EQ(placed.robots[0].robot, "a1_placed");
+  EXPECT_FALSE(placed.fell);
+  EXPECT_NEAR(placed.vx_mean, origin.vx_mean, 0.005);
+  EXPECT_NEAR(placed.vx_rmse, origin.vx_rmse, 0.003);
+  EXPECT_NEAR(placed.pos_err_rmse, origin.pos_err_rmse, 0.01);
+  EXPECT_NEAR(placed.est_vx_rmse, origin.est_vx_rmse, 0.003);
+  EXPECT_NEAR(placed.lateral_vel_rmse, origin.lateral_vel_rmse, 0.005);
+}

@@ -262,6 +262,17 @@ TEST(ScenarioRobots, BadRobotsAreRefusedNamingTheField) {
   } catch (const ConfigError& e) {
     EXPECT_EQ(std::string(e.what()).rfind("robots[1].command[0].vx", 0), 0u) << e.what();
   }
+  // A command filter (a safety layer in the loop) is one robot's: refused with several.
+  RunOptions filtered;
+  filtered.command_filter = [](double, const LowState&, const LowCmd& c) { return c; };
+  try {
+    ScenarioRunner::run(Scenario::load(writeScenario("duration: 1\nrobots: [{name: a}, {name: b}]\n"),
+                                       ScenarioRunner::defaultRobotModelPath()),
+                        filtered);
+    ADD_FAILURE() << "command filter with two robots accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("robots:", 0), 0u) << e.what();
+  }
 }
 
 TEST(ScenarioRobots, LateOrEmptyOwnCommandsAreWarnedAbout) {

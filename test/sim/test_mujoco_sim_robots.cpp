@@ -2,9 +2,12 @@
 // `<name>/`), moves as the one-robot scene's robot does, carries its own mass and reports its own push on the
 // object; a one-robot placement list is the one-robot scene bit for bit; bad robot lists and indices are refused.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -200,4 +203,45 @@ TEST_F(MujocoSimRobotsTest, OtherRobotFilesReplicateToo) {
     run(two, 0.5);
     for (int r = 0; r < 2; ++r) EXPECT_GT(two.groundTruth(r).pos.z(), 0.2);
   }
+}
+
+TEST_F(MujocoSimRobotsTest, ARobotFileWithDefaultsSensorsExclusionsAndAKeyframeReplicates) {
+  // What Menagerie-style files hold beyond mjcf/a1.xml: default classes (shared, not prefixed), its own
+  // floor (repeated, and disabled like the one-robot scene's), a contact exclusion and a sensor naming its
+  // parts (prefixed with them), a keyframe (one robot's: dropped).
+  std::ifstream in(model_);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string text = ss.str();
+  const auto insertAfter = [&](const std::string& anchor, const std::string& what) {
+    const auto at = text.find(anchor);
+    ASSERT_NE(at, std::string::npos) << anchor;
+    text.insert(at + anchor.size(), what);
+  };
+  insertAfter("<size nconmax=\"200\" njmax=\"1000\"/>",
+              "\n  <default><default class=\"leg\"><joint armature=\"0.01\"/></default></default>");
+  insertAfter("<worldbody>", "\n    <geom name=\"floor\" type=\"plane\" size=\"5 5 0.1\"/>");
+  insertAfter("</actuator>",
+              "\n  <contact><exclude body1=\"trunk\" body2=\"FR_hip\"/></contact>"
+              "\n  <sensor><jointpos name=\"fr_hip_pos\" joint=\"FR_hip_joint\"/></sensor>"
+              "\n  <keyframe><key name=\"home\" time=\"0\"/></keyframe>");
+  const auto joint = text.find("name=\"FR_hip_joint\"");
+  ASSERT_NE(joint, std::string::npos);
+  text.insert(joint, "class=\"leg\" ");
+  const std::string path = "/tmp/mujoco_sim_robots_rich_" + std::to_string(::getpid()) + ".xml";
+  std::ofstream(path) << text;
+  {
+    MujocoSim one(path, flat_, none_, params_, settings_);
+    MujocoSim two(path, flat_, none_, params_, settings_, kTwo);
+    writeAll(two, standCmd());
+    one.write(standCmd());
+    run(two, 0.5);
+    run(one, 0.5);
+    for (int r = 0; r < 2; ++r) {
+      SCOPED_TRACE(kTwo[r].name);
+      EXPECT_NEAR(two.groundTruth(r).pos.z(), one.groundTruth().pos.z(), 1e-6);  // stands on our ground only
+      EXPECT_NEAR(two.totalRobotMass(r), one.totalRobotMass(), 1e-9);
+    }
+  }
+  std::remove(path.c_str());
 }
