@@ -58,7 +58,6 @@ void Metrics::writeJson(std::ostream& os, const std::string& indent) const {
   os << in << "\"yaw_rate_rmse\": " << num(yaw_rate_rmse) << ",\n";
   os << in << "\"object_displacement_m\": " << (has_object ? num(object_displacement_m) : "0") << ",\n";
   if (has_object) os << in << "\"object_contact_fraction\": " << num(object_contact_fraction) << ",\n";
-  if (has_object && has_push_force) os << in << "\"object_push_force_n\": " << num(object_push_force_n) << ",\n";
   os << in << "\"mass_hat_final\": " << num(mass_hat_final) << ",\n";
   os << in << "\"theta_hat_final\": [";
   for (std::size_t i = 0; i < theta_hat_final.size(); ++i) os << (i ? ", " : "") << num(theta_hat_final[i]);

@@ -105,7 +105,7 @@ TEST(EventMetrics, TerrainChangesUnderRobotAndObjectAreEventsAndNoRecoveryIsNaN)
   EXPECT_EQ(own_ev[0].recovery_time_s, 0.0) << "never left the band";
 }
 
-TEST(MetricsRecorder, PushForceIsTheWindowMeanAlongTheCommandAndOnlyWhenMeasured) {
+TEST(MetricsRecorder, PushForceIsTheWindowMeanAlongTheCommandWhenMeasured) {
   // Window [1, 3] s, command along +x: 10 N up to 2 s, 30 N after (and 5 N across, not counted): 1001
   // samples of 10 N and 1000 of 30 N in the window -> 40010 / 2001 = 19.995 N.
   MetricsRecorder r(TerrainSpec{}, 1.0, 3.0, kDt);
@@ -124,9 +124,9 @@ TEST(MetricsRecorder, PushForceIsTheWindowMeanAlongTheCommandAndOnlyWhenMeasured
   unmeasured.finish(&u);
   EXPECT_TRUE(m.has_push_force);
   EXPECT_NEAR(m.object_push_force_n, 40010.0 / 2001.0, 1e-9);
-  EXPECT_NE(m.toJson().find("\"object_push_force_n\": 19.995,"), std::string::npos) << m.toJson();
-  EXPECT_FALSE(u.has_push_force);
-  EXPECT_EQ(u.toJson().find("object_push_force_n"), std::string::npos);  // the graph measures none
+  EXPECT_FALSE(u.has_push_force);  // the graph measures none
+  // metrics.json keeps the keys the graph writes too.
+  EXPECT_EQ(m.toJson().find("object_push_force_n"), std::string::npos);
 }
 
 TEST(MetricsJson, RobotsSectionHoldsEveryRobotsKeysUnderItsName) {

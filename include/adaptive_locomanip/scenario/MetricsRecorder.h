@@ -28,7 +28,8 @@ struct Metrics {
   bool has_object = false;
   double object_contact_fraction = 0.0;  // share of the window with the trunk's geoms touching the object
   // Mean force the robot exerts on the object along the commanded direction over the window, N (the
-  // simulator's contacts; written only when measured: the in-process runner, not the graph).
+  // simulator's contacts, measured by the in-process runner only). Not in metrics.json: the runner and the
+  // graph write the same keys (rostest push_graph compares them).
   bool has_push_force = false;
   double object_push_force_n = 0.0;
   double mass_hat_final = 0.0;
