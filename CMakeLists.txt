@@ -156,6 +156,14 @@ if(CATKIN_ENABLE_TESTING)
       ${catkin_INCLUDE_DIRS})
     add_dependencies(test_unitree_layout ${PROJECT_NAME}_generate_messages_cpp)
   endif()
+  # test/ros/: the nodes' ROS-side helpers (Conversions), no ROS master needed.
+  file(GLOB ROS_UNIT_TESTS CONFIGURE_DEPENDS test/ros/test_*.cpp)
+  foreach(src ${ROS_UNIT_TESTS})
+    get_filename_component(name ${src} NAME_WE)
+    target_include_directories(${name} PRIVATE ${catkin_INCLUDE_DIRS})
+    target_link_libraries(${name} adaptive_locomanip_ros ${catkin_LIBRARIES})
+    add_dependencies(${name} ${PROJECT_NAME}_generate_messages_cpp)
+  endforeach()
   # The tools' tests run the tools themselves (test/common/RunCommand.h).
   if(TARGET test_bench_mpc)
     add_dependencies(test_bench_mpc bench_mpc)
@@ -173,5 +181,5 @@ foreach(t ${INSTALLED_EXECUTABLES})
 endforeach()
 install(DIRECTORY config mjcf urdf launch rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY test/models DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/test)
-install(PROGRAMS scripts/plot_scenario scripts/plot_run.py scripts/compare_metrics.py
+install(PROGRAMS scripts/plot_scenario scripts/plot_run.py scripts/compare_metrics.py scripts/record_graph scripts/play_graph
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -89,4 +89,8 @@
   <rosparam command="load" file="$(find adaptive_locomanip)/config/topics.yaml" ns="leg_controller_node"/>
   <rosparam command="load" file="$(find adaptive_locomanip)/config/topics.yaml" ns="scenario_playback_node"/>
   <rosparam command="load" file="$(find adaptive_locomanip)/config/topics.yaml" ns="metrics_node"/>
+
+  <!-- The robot's tf tree from the estimator's joint_states (as in sim.launch). -->
+  <param name="robot_description" textfile="$(find adaptive_locomanip)/urdf/a1.urdf"/>
+  <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher"/>
 </launch>

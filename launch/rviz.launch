@@ -15,20 +15,27 @@
   <!-- Start the rviz window (false: only robot_description, tf and markers, e.g. for a bag or a remote rviz). -->
   <arg name="gui" default="true"/>
   <arg name="rviz_config" default="$(find adaptive_locomanip)/rviz/adaptive_locomanip.rviz"/>
+  <!-- robot_description and robot_state_publisher here (sim.launch runs its own: false). -->
+  <arg name="robot_state_publisher" default="true"/>
+  <!-- The robot's tf prefix (sim.launch ns:=NAME passes NAME): frames NAME/odom, NAME/trunk, ... -->
+  <arg name="tf_prefix" default=""/>
+  <arg name="frame_prefix" value="$(eval arg('tf_prefix').strip('/') + '/' if arg('tf_prefix').strip('/') else '')"/>
 
-  <param name="robot_description" textfile="$(find adaptive_locomanip)/urdf/a1.urdf"/>
-
-  <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher">
-    <param name="publish_frequency" value="$(arg marker_rate)"/>
-  </node>
+  <group if="$(arg robot_state_publisher)">
+    <param name="robot_description" textfile="$(find adaptive_locomanip)/urdf/a1.urdf"/>
+    <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher">
+      <param name="publish_frequency" value="$(arg marker_rate)"/>
+    </node>
+  </group>
 
   <node pkg="adaptive_locomanip" type="visualization_node" name="visualization_node" output="screen" required="false">
     <rosparam command="load" file="$(find adaptive_locomanip)/config/topics.yaml"/>
     <param name="scenario" value="$(arg scenario)" if="$(eval arg('scenario') != '')"/>
     <param name="robot_params" value="$(find adaptive_locomanip)/config/a1.yaml"/>
-    <param name="fixed_frame" value="odom"/>
-    <param name="base_frame" value="trunk"/>
-    <rosparam param="foot_frames">[FR_foot, FL_foot, RR_foot, RL_foot]</rosparam>
+    <param name="fixed_frame" value="$(arg frame_prefix)odom"/>
+    <param name="base_frame" value="$(arg frame_prefix)base"/>  <!-- the URDF root (odom -> base tf) -->
+    <rosparam param="foot_frames" subst_value="true">[$(arg frame_prefix)FR_foot, $(arg frame_prefix)FL_foot,
+      $(arg frame_prefix)RR_foot, $(arg frame_prefix)RL_foot]</rosparam>
     <param name="publish_odom_tf" value="$(arg publish_odom_tf)"/>
     <param name="publish_rate" value="$(arg marker_rate)"/>
     <param name="max_wall_rate" value="$(arg max_wall_rate)"/>
@@ -38,5 +45,5 @@
     <param name="path_min_spacing" value="0.01"/>          <!-- m: 2000 points cover >= 20 m of path -->
   </node>
 
-  <node pkg="rviz" type="rviz" name="rviz" args="-d $(arg rviz_config)" if="$(arg gui)"/>
+  <node pkg="rviz" type="rviz" name="rviz" args="-d $(arg rviz_config) -f $(arg frame_prefix)odom" if="$(arg gui)"/>
 </launch>

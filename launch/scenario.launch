@@ -1,7 +1,8 @@
 <?xml version="1.0"?>
 <!-- CONTRACT: roslaunch adaptive_locomanip scenario.launch scenario:=PATH [controller:=adaptive|baseline]
      [out:=DIR] [rviz:=false]. Runs the scenario through the ROS graph headless and in lockstep, as fast as
-     possible, writes DIR/metrics.json (default results/<scenario>/) and shuts down at `duration`. -->
+     possible, writes DIR/metrics.json (default results/<scenario>/) and shuts down at `duration`.
+     Extensions (sim.launch): ns:=NAME (the robot's namespace and tf prefix), record:=true [bag:=PATH]. -->
 <launch>
   <arg name="scenario"/>
   <arg name="controller" default="adaptive"/>
@@ -10,6 +11,9 @@
   <arg name="nodelets" default="true"/>
   <arg name="executor" default="single_thread"/>
   <arg name="real_time_factor" default="0.0"/>
+  <arg name="ns" default=""/>
+  <arg name="record" default="false"/>
+  <arg name="bag" default=""/>
   <include file="$(find adaptive_locomanip)/launch/sim.launch">
     <arg name="scenario" value="$(arg scenario)"/>
     <arg name="controller" value="$(arg controller)"/>
@@ -18,5 +22,8 @@
     <arg name="nodelets" value="$(arg nodelets)"/>
     <arg name="executor" value="$(arg executor)"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
+    <arg name="ns" value="$(arg ns)"/>
+    <arg name="record" value="$(arg record)"/>
+    <arg name="bag" value="$(arg bag)"/>
   </include>
 </launch>

@@ -22,7 +22,18 @@
   <arg name="scenario_stem" value="$(eval arg('scenario').split('/')[-1].rsplit('.', 1)[0])"/>
   <arg name="out_dir" value="$(eval (arg('out') if arg('out').startswith('/') else env('PWD') + '/' + arg('out')) if arg('out') != '' else env('PWD') + '/results/' + arg('scenario_stem'))"/>
 
+  <!-- The robot's namespace: "" (default) keeps the global names (/a1/imu, /graph/..., frames odom, trunk);
+       ns:=NAME puts every node, topic and param under /NAME/ and prefixes the frames with NAME/ (tf_prefix,
+       as robot_state_publisher applies it). /clock and /use_sim_time stay global: one clock for all. -->
+  <arg name="ns" default=""/>
+  <!-- record:=true: rosbag record of the graph's topics (scripts/record_graph) into `bag`. -->
+  <arg name="record" default="false"/>
+  <arg name="bag" default=""/>  <!-- "": OUT_DIR/graph.bag; relative: from the current folder -->
+  <arg name="bag_path" value="$(eval arg('out_dir') + '/graph.bag' if arg('bag') == '' else (arg('bag') if arg('bag').startswith('/') else env('PWD') + '/' + arg('bag')))"/>
+
   <param name="/use_sim_time" value="true"/>
+  <group ns="$(arg ns)">
+  <param name="tf_prefix" value="$(arg ns)" if="$(eval arg('ns') != '')"/>
   <group ns="graph">
     <param name="scenario" value="$(arg scenario_path)"/>
     <param name="controller" value="$(arg controller)"/>
@@ -75,7 +86,19 @@
     <arg name="nodelets" value="$(arg nodelets)"/>
   </include>
 
+  <!-- The robot's tf tree (base -> trunk -> legs, feet, imu_link) from the estimator's joint_states, always:
+       bags and remote tools get the links too, not only rviz. -->
+  <param name="robot_description" textfile="$(find adaptive_locomanip)/urdf/a1.urdf"/>
+  <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher"/>
+
+  <node if="$(arg record)" pkg="adaptive_locomanip" type="record_graph" name="recorder" args="$(arg bag_path)"
+        output="screen"/>
+  <param name="sim_node/wait_for_recorder" value="$(eval ('/' + arg('ns') if arg('ns') else '') + '/recorder' if arg('record') else '')"/>
+
   <include file="$(find adaptive_locomanip)/launch/rviz.launch" if="$(arg rviz)">
     <arg name="scenario" value="$(arg scenario)"/>
+    <arg name="robot_state_publisher" value="false"/>
+    <arg name="tf_prefix" value="$(arg ns)"/>
   </include>
+  </group>
 </launch>

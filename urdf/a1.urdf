@@ -3,6 +3,12 @@
   <material name="body"><color rgba="0.25 0.25 0.28 1"/></material>
   <material name="leg"><color rgba="0.6 0.6 0.62 1"/></material>
   <material name="foot"><color rgba="0.1 0.1 0.1 1"/></material>
+  <link name="base"/>
+  <joint name="floating_base" type="fixed">
+    <parent link="base"/>
+    <child link="trunk"/>
+    <origin xyz="0 0 0" rpy="0 0 0"/>
+  </joint>
   <link name="trunk">
     <inertial>
       <origin xyz="0 0.0041 -0.0005" rpy="0 0 0"/>
@@ -23,6 +29,12 @@
       </geometry>
     </collision>
   </link>
+  <link name="imu_link"/>
+  <joint name="imu_joint" type="fixed">
+    <parent link="trunk"/>
+    <child link="imu_link"/>
+    <origin xyz="0 0 0" rpy="0 0 0"/>
+  </joint>
   <link name="head">
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>

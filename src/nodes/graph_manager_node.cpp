@@ -1,5 +1,5 @@
 // graph_manager_node: a nodelet manager that loads the graph's nodelets itself, in-process, from
-// ~nodelets ["name/Class", ...] (adaptive_locomanip/<Class> under the node name /<name>). Unlike
+// ~nodelets ["name/Class", ...] (adaptive_locomanip/<Class> under the node name <its namespace>/<name>). Unlike
 // `nodelet load` clients it never waits on a service: with /use_sim_time set and no /clock yet, those
 // clients can sleep forever in sim time before the sim nodelet that would publish /clock is loaded.
 //
@@ -45,7 +45,9 @@ bool parseEntries(const ros::NodeHandle& pnh, std::vector<Entry>* entries) {
       ROS_FATAL("param %s: entry '%s' is not \"name/Class\"", pnh.resolveName("nodelets").c_str(), entry.c_str());
       return false;
     }
-    entries->push_back({"/" + entry.substr(0, slash), "adaptive_locomanip/" + entry.substr(slash + 1)});
+    // In the manager's own namespace (<group ns="a1"> gives /a1/sim_node, ...), as a nodelet manager does.
+    entries->push_back({ros::names::append(ros::this_node::getNamespace(), entry.substr(0, slash)),
+                        "adaptive_locomanip/" + entry.substr(slash + 1)});
   }
   return true;
 }

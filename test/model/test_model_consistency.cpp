@@ -12,6 +12,7 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <utility>
 
 #include "../common/ModelFiles.h"
 #include "../common/TestPaths.h"
@@ -113,8 +114,30 @@ TEST_F(ModelConsistencyTest, MassesAndInertialsAgree) {
   EXPECT_DOUBLE_EQ(params_.totalMass(), params_.srb_mass);
 }
 
+// unitree_ros a1_description's frames: base (the massless floating-base root) -> trunk, trunk -> imu_link,
+// both fixed at the identity (the MJCF trunk body is the floating base; the sim's IMU is at its origin).
+TEST_F(ModelConsistencyTest, BaseTrunkAndImuFrames) {
+  EXPECT_EQ(urdf_->getRoot()->name, "base");
+  EXPECT_FALSE(urdf_->getRoot()->inertial);
+  const std::pair<const char*, const char*> fixed[] = {{"floating_base", "trunk"}, {"imu_joint", "imu_link"}};
+  const char* parents[] = {"base", "trunk"};
+  for (int i = 0; i < 2; ++i) {
+    const auto j = urdf_->getJoint(fixed[i].first);
+    ASSERT_TRUE(j) << fixed[i].first;
+    EXPECT_EQ(j->type, urdf::Joint::FIXED);
+    EXPECT_EQ(j->parent_link_name, parents[i]);
+    EXPECT_EQ(j->child_link_name, fixed[i].second);
+    const auto& t = j->parent_to_joint_origin_transform;
+    EXPECT_EQ(t.position.x, 0.0);
+    EXPECT_EQ(t.position.y, 0.0);
+    EXPECT_EQ(t.position.z, 0.0);
+    EXPECT_EQ(t.rotation.w, 1.0);
+  }
+  EXPECT_EQ(std::string(mj_id2name(m_, mjOBJ_BODY, m_->jnt_bodyid[0])), "trunk");  // the free joint's body
+  EXPECT_EQ(m_->jnt_type[0], mjJNT_FREE);
+}
+
 TEST_F(ModelConsistencyTest, OffsetsRangesAndLimitsAgree) {
-  EXPECT_EQ(urdf_->getRoot()->name, "trunk");
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const Vec3 hip = params_.hipPosition(leg);
     const Vec3 origins[3] = {hip, Vec3(0, legSideY(leg) * params_.thigh_offset_y, 0), Vec3(0, 0, -params_.thigh_length)};

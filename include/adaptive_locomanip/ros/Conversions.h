@@ -24,13 +24,12 @@
 #include "adaptive_locomanip/control/DesiredTrajectory.h"
 #include "adaptive_locomanip/control/PlanBuffer.h"
 #include "adaptive_locomanip/control/StageTypes.h"
+#include "adaptive_locomanip/ros/Frames.h"
 
 namespace adaptive_locomanip {
 namespace ros_nodes {
 
-// REP-105 frames.
-constexpr const char* kOdomFrame = "odom";
-constexpr const char* kBaseFrame = "trunk";
+// Every message with a frame takes the node's Frames (ros/Frames.h: the robot's tf prefix applied).
 
 // URDF joint names in SDK motor order (FR_hip_joint, FR_thigh_joint, FR_calf_joint, FL_..., RR_..., RL_...).
 const std::vector<std::string>& jointNames();
@@ -43,10 +42,13 @@ geometry_msgs::Point toPoint(const Vec3& v);
 geometry_msgs::Quaternion toQuaternion(const Quat& q);
 
 // Low-level state: imu + joint state (q, dq, tau) + foot forces.
-void toMsgs(const LowState& state, sensor_msgs::Imu* imu, sensor_msgs::JointState* joints, FootForces* feet);
+void toMsgs(const LowState& state, const Frames& frames, sensor_msgs::Imu* imu, sensor_msgs::JointState* joints,
+            FootForces* feet);
+// Joints are taken by name (any order, extra joints ignored). Throws std::invalid_argument, one line naming
+// the missing joint, when one of the 12 is not there or the message's arrays do not match its names.
 LowState lowStateFrom(const sensor_msgs::Imu& imu, const sensor_msgs::JointState& joints, const FootForces* feet);
-// Throws std::invalid_argument if the message does not carry 12 positions and velocities.
-void checkJointState(const sensor_msgs::JointState& joints);
+// Only q, dq, tau of *s, by name as above.
+void jointsFrom(const sensor_msgs::JointState& joints, LowState* s);
 
 LowCmd fromMsg(const LowCmdStamped& msg);
 LowCmdStamped toMsg(const LowCmdStamped::_header_type& header, const LowCmd& cmd);
@@ -54,30 +56,30 @@ LowCmdStamped toMsg(const LowCmdStamped::_header_type& header, const LowCmd& cmd
 VelocityCommand fromTwist(const geometry_msgs::Twist& twist);
 geometry_msgs::Twist toTwist(const VelocityCommand& cmd);
 
-BodyEstimate toMsg(const EstimationOutput& est);
+BodyEstimate toMsg(const EstimationOutput& est, const Frames& frames);
 EstimationOutput fromMsg(const BodyEstimate& msg);
-// REP-105 odometry: pose in odom, twist in the trunk frame.
-nav_msgs::Odometry toOdometry(const BodyState& body);
+// REP-105 odometry: pose in odom, twist in the base frame (= trunk's axes).
+nav_msgs::Odometry toOdometry(const BodyState& body, const Frames& frames);
 
 GaitSchedule toMsg(const GaitOutput& gait);
 GaitOutput fromMsg(const GaitSchedule& msg);
 
-DesiredState toMsg(const DesiredSample& desired);
+DesiredState toMsg(const DesiredSample& desired, const Frames& frames);
 DesiredSample fromMsg(const DesiredState& msg);
 
 AdaptiveStateStamped toMsg(const AdaptiveOutput& adaptive, bool enabled);
-geometry_msgs::WrenchStamped toWrench(const AdaptiveOutput& adaptive);
+geometry_msgs::WrenchStamped toWrench(const AdaptiveOutput& adaptive, const Frames& frames);
 
-GroundReactionForces toMsg(const MpcStageOutput& mpc);
+GroundReactionForces toMsg(const MpcStageOutput& mpc, const Frames& frames);
 MpcStageOutput fromMsg(const GroundReactionForces& msg);
 
-MpcPlanStamped toMsg(const MpcPlan& plan);
+MpcPlanStamped toMsg(const MpcPlan& plan, const Frames& frames);
 // Throws std::invalid_argument unless force and contact have 4 entries per row; resizes *plan only when
 // the number of rows changes.
 void fromMsg(const MpcPlanStamped& msg, MpcPlan* plan);
 
 // Ground truth (sim) as REP-105 odometry of the trunk, and back (for metrics).
-nav_msgs::Odometry toOdometry(const GroundTruth& truth);
+nav_msgs::Odometry toOdometry(const GroundTruth& truth, const Frames& frames);
 
 // The simulator's ground truth as the graph's messages (metrics, rviz), all stamped `stamp`: the trunk's
 // odometry, the object's pose and whether it touches the head. Shared pointers: zero-copy to nodelets.
@@ -86,7 +88,7 @@ struct TruthMsgs {
   geometry_msgs::PoseStampedPtr object;
   ObjectContactPtr contact;
 };
-TruthMsgs toTruthMsgs(const GroundTruth& truth, const ros::Time& stamp);
+TruthMsgs toTruthMsgs(const GroundTruth& truth, const ros::Time& stamp, const Frames& frames);
 GroundTruth groundTruthFrom(const nav_msgs::Odometry& odom, const geometry_msgs::Pose* object);
 
 }  // namespace ros_nodes

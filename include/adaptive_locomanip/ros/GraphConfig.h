@@ -13,6 +13,7 @@
 
 #include "adaptive_locomanip/control/ControllerSettings.h"
 #include "adaptive_locomanip/model/RobotParams.h"
+#include "adaptive_locomanip/ros/Frames.h"
 #include "adaptive_locomanip/scenario/Scenario.h"
 #include "adaptive_locomanip/scenario/ScenarioRunner.h"
 #include "adaptive_locomanip/sim/SimSettings.h"
@@ -56,6 +57,12 @@ std::string requireString(const ros::NodeHandle& nh, const std::string& name);
 double requireDouble(const ros::NodeHandle& nh, const std::string& name, double min, double max);
 int requireInt(const ros::NodeHandle& nh, const std::string& name, int min, int max);
 bool requireBool(const ros::NodeHandle& nh, const std::string& name);
+// The name of graph param `key` of the node whose private handle is private_nh: <its namespace>/graph/<key>
+// (/graph/<key> in the global namespace, /a1/graph/<key> under <group ns="a1">).
+std::string graphParam(const ros::NodeHandle& private_nh, const std::string& key);
+// The node's frames: tf_prefix as robot_state_publisher reads it (the nearest `tf_prefix` param up from the
+// node's private namespace, "" when there is none) joined to each name: "a1" gives a1/odom, a1/trunk, ...
+Frames loadFrames(const ros::NodeHandle& private_nh);
 // The topic name ~topics/<key>.
 std::string topic(const ros::NodeHandle& private_nh, const std::string& key);
 
@@ -65,6 +72,8 @@ inline ros::TransportHints transportHints() { return ros::TransportHints().tcpNo
 constexpr int kQueueSize = 100;
 // For a node outside the lockstep loop (metrics_node): the sim does not wait for it, so nothing may drop.
 constexpr int kUnboundedQueue = 0;
+// s between two logs of the same bad input message (e.g. a joint_state without one of the 12 joints).
+constexpr double kBadMessageLogPeriod = 1.0;
 
 }  // namespace ros_nodes
 }  // namespace adaptive_locomanip

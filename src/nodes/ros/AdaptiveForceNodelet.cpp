@@ -16,6 +16,7 @@ class AdaptiveForceNodelet : public GraphNodelet {
     ros::NodeHandle& nh = getNodeHandle();
     ros::NodeHandle& pnh = getPrivateNodeHandle();
     config_ = loadControllerConfig(pnh);
+    frames_ = loadFrames(pnh);
     stage_ = std::make_unique<AdaptiveStage>(config_.settings);
     stage_->reset();
     force_pub_ = nh.advertise<geometry_msgs::WrenchStamped>(topic(pnh, "manipulation_force"), kQueueSize);
@@ -30,7 +31,7 @@ class AdaptiveForceNodelet : public GraphNodelet {
     if (!repeat) {
       const EstimationOutput est = fromMsg(*body);
       const AdaptiveOutput& out = stage_->update(est.body, fromMsg(*desired), est.fallen);
-      auto force = boost::make_shared<geometry_msgs::WrenchStamped>(toWrench(out));
+      auto force = boost::make_shared<geometry_msgs::WrenchStamped>(toWrench(out, frames_));
       auto state = boost::make_shared<AdaptiveStateStamped>(toMsg(out, stage_->enabled()));
       force->header.stamp = state->header.stamp = body->header.stamp;
       force_ = force;
@@ -41,6 +42,7 @@ class AdaptiveForceNodelet : public GraphNodelet {
   }
 
   ControllerConfig config_;
+  Frames frames_;  // the robot's tf prefix applied (loadFrames)
   std::unique_ptr<AdaptiveStage> stage_;
   // Published as shared pointers: zero-copy between nodelets.
   geometry_msgs::WrenchStampedConstPtr force_;

@@ -4,20 +4,13 @@
 
 #include <boost/make_shared.hpp>
 
+#include "adaptive_locomanip/common/ConfigError.h"
+#include "adaptive_locomanip/common/JointNames.h"
+
 namespace adaptive_locomanip {
 namespace ros_nodes {
 
-const std::vector<std::string>& jointNames() {
-  static const std::vector<std::string> names = [] {
-    std::vector<std::string> n;
-    const char* parts[kJointsPerLeg] = {"hip", "thigh", "calf"};
-    for (int leg = 0; leg < kNumLegs; ++leg) {
-      for (const char* part : parts) n.push_back(std::string(legName(leg)) + "_" + part + "_joint");
-    }
-    return n;
-  }();
-  return names;
-}
+const std::vector<std::string>& jointNames() { return sdkJointNames(); }
 
 geometry_msgs::Vector3 toVector3(const Vec3& v) {
   geometry_msgs::Vector3 m;
@@ -44,8 +37,9 @@ geometry_msgs::Quaternion toQuaternion(const Quat& q) {
   return m;
 }
 
-void toMsgs(const LowState& state, sensor_msgs::Imu* imu, sensor_msgs::JointState* joints, FootForces* feet) {
-  imu->header.frame_id = kBaseFrame;
+void toMsgs(const LowState& state, const Frames& frames, sensor_msgs::Imu* imu, sensor_msgs::JointState* joints,
+            FootForces* feet) {
+  imu->header.frame_id = frames.imu;
   imu->orientation = toQuaternion(state.imu_quat);
   imu->angular_velocity = toVector3(state.gyro);
   imu->linear_acceleration = toVector3(state.accel);
@@ -56,24 +50,40 @@ void toMsgs(const LowState& state, sensor_msgs::Imu* imu, sensor_msgs::JointStat
   for (int leg = 0; leg < kNumLegs; ++leg) feet->force[leg] = state.foot_force[leg];
 }
 
-void checkJointState(const sensor_msgs::JointState& joints) {
-  if (joints.position.size() != kNumJoints || joints.velocity.size() != kNumJoints) {
-    throw std::invalid_argument("joint_state: needs 12 positions and velocities in SDK motor order");
+std::array<int, kNumJoints> jointIndices(const sensor_msgs::JointState& joints) {
+  const std::size_t n = joints.name.size();
+  if (joints.position.size() != n || joints.velocity.size() != n) {
+    throw std::invalid_argument("joint_state: " + std::to_string(n) + " names but " +
+                                std::to_string(joints.position.size()) + " positions and " +
+                                std::to_string(joints.velocity.size()) + " velocities");
+  }
+  if (!joints.effort.empty() && joints.effort.size() != n) {
+    throw std::invalid_argument("joint_state: " + std::to_string(n) + " names but " +
+                                std::to_string(joints.effort.size()) + " efforts (0 or one per name)");
+  }
+  try {
+    return jointIndicesByName(joints.name, "joint_state");
+  } catch (const ConfigError& e) {
+    throw std::invalid_argument(e.what());
+  }
+}
+
+void jointsFrom(const sensor_msgs::JointState& joints, LowState* s) {
+  const std::array<int, kNumJoints> idx = jointIndices(joints);
+  for (int i = 0; i < kNumJoints; ++i) {
+    s->q[i] = joints.position[idx[i]];
+    s->dq[i] = joints.velocity[idx[i]];
+    s->tau[i] = joints.effort.empty() ? 0.0 : joints.effort[idx[i]];
   }
 }
 
 LowState lowStateFrom(const sensor_msgs::Imu& imu, const sensor_msgs::JointState& joints, const FootForces* feet) {
-  checkJointState(joints);
   LowState s;
+  jointsFrom(joints, &s);
   s.time = imu.header.stamp.toSec();
   s.imu_quat = toEigen(imu.orientation);
   s.gyro = toEigen(imu.angular_velocity);
   s.accel = toEigen(imu.linear_acceleration);
-  for (int i = 0; i < kNumJoints; ++i) {
-    s.q[i] = joints.position[i];
-    s.dq[i] = joints.velocity[i];
-    s.tau[i] = joints.effort.size() == kNumJoints ? joints.effort[i] : 0.0;
-  }
   if (feet) {
     for (int leg = 0; leg < kNumLegs; ++leg) s.foot_force[leg] = feet->force[leg];
   }
@@ -115,10 +125,10 @@ geometry_msgs::Twist toTwist(const VelocityCommand& cmd) {
   return t;
 }
 
-BodyEstimate toMsg(const EstimationOutput& est) {
+BodyEstimate toMsg(const EstimationOutput& est, const Frames& frames) {
   const BodyState& b = est.body;
   BodyEstimate m;
-  m.header.frame_id = kOdomFrame;
+  m.header.frame_id = frames.odom;
   m.position = toPoint(b.pos);
   m.velocity = toVector3(b.vel);
   m.orientation = toQuaternion(b.quat);
@@ -162,10 +172,10 @@ EstimationOutput fromMsg(const BodyEstimate& m) {
   return est;
 }
 
-nav_msgs::Odometry toOdometry(const BodyState& body) {
+nav_msgs::Odometry toOdometry(const BodyState& body, const Frames& frames) {
   nav_msgs::Odometry o;
-  o.header.frame_id = kOdomFrame;
-  o.child_frame_id = kBaseFrame;
+  o.header.frame_id = frames.odom;
+  o.child_frame_id = frames.base;
   o.pose.pose.position = toPoint(body.pos);
   o.pose.pose.orientation = toQuaternion(body.quat);
   o.twist.twist.linear = toVector3(body.R.transpose() * body.vel);
@@ -219,9 +229,9 @@ GaitOutput fromMsg(const GaitSchedule& m) {
   return g;
 }
 
-DesiredState toMsg(const DesiredSample& d) {
+DesiredState toMsg(const DesiredSample& d, const Frames& frames) {
   DesiredState m;
-  m.header.frame_id = kOdomFrame;
+  m.header.frame_id = frames.odom;
   m.position = toPoint(d.position);
   m.yaw = d.yaw;
   m.velocity = toVector3(d.velocity);
@@ -258,16 +268,16 @@ AdaptiveStateStamped toMsg(const AdaptiveOutput& a, bool enabled) {
   return m;
 }
 
-geometry_msgs::WrenchStamped toWrench(const AdaptiveOutput& a) {
+geometry_msgs::WrenchStamped toWrench(const AdaptiveOutput& a, const Frames& frames) {
   geometry_msgs::WrenchStamped w;
-  w.header.frame_id = kOdomFrame;
+  w.header.frame_id = frames.odom;
   w.wrench.force = toVector3(a.F_b_world);
   return w;
 }
 
-GroundReactionForces toMsg(const MpcStageOutput& mpc) {
+GroundReactionForces toMsg(const MpcStageOutput& mpc, const Frames& frames) {
   GroundReactionForces m;
-  m.header.frame_id = kOdomFrame;
+  m.header.frame_id = frames.odom;
   for (int leg = 0; leg < kNumLegs; ++leg) {
     m.force[leg] = toVector3(mpc.force_world[leg]);
     m.contact[leg] = mpc.contact[leg];
@@ -292,10 +302,10 @@ MpcStageOutput fromMsg(const GroundReactionForces& m) {
   return mpc;
 }
 
-MpcPlanStamped toMsg(const MpcPlan& plan) {
+MpcPlanStamped toMsg(const MpcPlan& plan, const Frames& frames) {
   MpcPlanStamped m;
   m.header.stamp = ros::Time(plan.t0);
-  m.header.frame_id = kOdomFrame;
+  m.header.frame_id = frames.odom;
   m.dt = plan.dt;
   m.force.resize(plan.rows() * kNumLegs);
   m.contact.resize(plan.rows() * kNumLegs);
@@ -334,13 +344,13 @@ void fromMsg(const MpcPlanStamped& m, MpcPlan* plan) {
   plan->failures = m.failures;
 }
 
-TruthMsgs toTruthMsgs(const GroundTruth& g, const ros::Time& stamp) {
+TruthMsgs toTruthMsgs(const GroundTruth& g, const ros::Time& stamp, const Frames& frames) {
   TruthMsgs t;
-  t.odom = boost::make_shared<nav_msgs::Odometry>(toOdometry(g));
+  t.odom = boost::make_shared<nav_msgs::Odometry>(toOdometry(g, frames));
   t.odom->header.stamp = stamp;
   t.object = boost::make_shared<geometry_msgs::PoseStamped>();
   t.object->header.stamp = stamp;
-  t.object->header.frame_id = kOdomFrame;
+  t.object->header.frame_id = frames.odom;
   t.object->pose.position = toPoint(g.object_pos);
   t.object->pose.orientation = toQuaternion(g.object_quat);
   t.contact = boost::make_shared<ObjectContact>();
@@ -349,10 +359,10 @@ TruthMsgs toTruthMsgs(const GroundTruth& g, const ros::Time& stamp) {
   return t;
 }
 
-nav_msgs::Odometry toOdometry(const GroundTruth& g) {
+nav_msgs::Odometry toOdometry(const GroundTruth& g, const Frames& frames) {
   nav_msgs::Odometry o;
-  o.header.frame_id = kOdomFrame;
-  o.child_frame_id = kBaseFrame;
+  o.header.frame_id = frames.odom;
+  o.child_frame_id = frames.base;
   o.pose.pose.position = toPoint(g.pos);
   o.pose.pose.orientation = toQuaternion(g.quat);
   o.twist.twist.linear = toVector3(g.quat.toRotationMatrix().transpose() * g.vel);

@@ -18,6 +18,7 @@ class GaitSchedulerNodelet : public GraphNodelet {
     ros::NodeHandle& nh = getNodeHandle();
     ros::NodeHandle& pnh = getPrivateNodeHandle();
     config_ = loadControllerConfig(pnh);
+    frames_ = loadFrames(pnh);
     stage_ = std::make_unique<GaitStage>(config_.settings);
     schedule_pub_ = nh.advertise<GaitSchedule>(topic(pnh, "gait_schedule"), kQueueSize);
     desired_pub_ = nh.advertise<DesiredState>(topic(pnh, "desired_state"), kQueueSize);
@@ -50,14 +51,20 @@ class GaitSchedulerNodelet : public GraphNodelet {
 
   void onTick(const sensor_msgs::ImuConstPtr& imu, const sensor_msgs::JointStateConstPtr& joints, bool repeat) {
     if (!repeat) {
-      const LowState low = lowStateFrom(*imu, *joints, nullptr);
+      LowState low;
+      try {
+        low = lowStateFrom(*imu, *joints, nullptr);
+      } catch (const std::invalid_argument& e) {
+        NODELET_ERROR_THROTTLE(kBadMessageLogPeriod, "%s (message dropped)", e.what());
+        return;
+      }
       if (!started_) {
         stage_->reset(EstimationStage::initialBodyState(config_.params, config_.settings, low));
         if (have_command_) stage_->setCommand(command_);
         started_ = true;
       }
       auto schedule = boost::make_shared<GaitSchedule>(toMsg(stage_->update()));
-      auto desired = boost::make_shared<DesiredState>(toMsg(stage_->desired().sample()));
+      auto desired = boost::make_shared<DesiredState>(toMsg(stage_->desired().sample(), frames_));
       schedule->header.stamp = desired->header.stamp = imu->header.stamp;
       schedule_ = schedule;
       desired_ = desired;
@@ -67,6 +74,7 @@ class GaitSchedulerNodelet : public GraphNodelet {
   }
 
   ControllerConfig config_;
+  Frames frames_;  // the robot's tf prefix applied (loadFrames)
   std::unique_ptr<GaitStage> stage_;
   VelocityCommand command_;
   bool have_command_ = false;

@@ -13,6 +13,10 @@ namespace {
 std::string fullName(const ros::NodeHandle& nh, const std::string& name) { return nh.resolveName(name); }
 }  // namespace
 
+std::string graphParam(const ros::NodeHandle& private_nh, const std::string& key) {
+  return ros::names::append(ros::names::parentNamespace(private_nh.getNamespace()), "graph/" + key);
+}
+
 std::string requireString(const ros::NodeHandle& nh, const std::string& name) {
   std::string v;
   if (!nh.getParam(name, v)) throw ParamError("param " + fullName(nh, name) + ": missing or not a string");
@@ -46,18 +50,26 @@ bool requireBool(const ros::NodeHandle& nh, const std::string& name) {
   return v;
 }
 
+Frames loadFrames(const ros::NodeHandle& private_nh) {
+  std::string key;
+  if (!private_nh.searchParam("tf_prefix", key)) return Frames{};
+  std::string prefix;
+  if (!private_nh.getParam(key, prefix)) throw ParamError("param " + key + ": not a string");
+  return Frames::withPrefix(prefix);
+}
+
 std::string topic(const ros::NodeHandle& private_nh, const std::string& key) {
   return requireString(private_nh, "topics/" + key);
 }
 
 ControllerConfig loadControllerConfig(const ros::NodeHandle& nh) {
-  const std::string controller = requireString(nh, "/graph/controller");
-  const std::string config_path = requireString(nh, "/graph/controller_config");
-  const std::string params_path = requireString(nh, "/graph/robot_params");
-  const std::string gait = requireString(nh, "/graph/gait");
+  const std::string controller = requireString(nh, graphParam(nh, "controller"));
+  const std::string config_path = requireString(nh, graphParam(nh, "controller_config"));
+  const std::string params_path = requireString(nh, graphParam(nh, "robot_params"));
+  const std::string gait = requireString(nh, graphParam(nh, "gait"));
   std::string overrides_path;
-  if (!nh.getParam("/graph/controller_overrides", overrides_path)) {
-    throw ParamError("param " + fullName(nh, "/graph/controller_overrides") + ": missing or not a string (\"\" for none)");
+  if (!nh.getParam(graphParam(nh, "controller_overrides"), overrides_path)) {
+    throw ParamError("param " + fullName(nh, graphParam(nh, "controller_overrides")) + ": missing or not a string (\"\" for none)");
   }
   const std::string source = overrides_path.empty() ? config_path : overrides_path;
   try {
@@ -79,11 +91,11 @@ ControllerConfig loadControllerConfig(const ros::NodeHandle& nh) {
 }
 
 GraphConfig loadGraphConfig(const ros::NodeHandle& nh) {
-  const std::string scenario_path = requireString(nh, "/graph/scenario");
+  const std::string scenario_path = requireString(nh, graphParam(nh, "scenario"));
   RunOptions options;
-  options.controller = requireString(nh, "/graph/controller");
-  options.config_path = requireString(nh, "/graph/controller_config");
-  options.robot_params_path = requireString(nh, "/graph/robot_params");
+  options.controller = requireString(nh, graphParam(nh, "controller"));
+  options.config_path = requireString(nh, graphParam(nh, "controller_config"));
+  options.robot_params_path = requireString(nh, graphParam(nh, "robot_params"));
   try {
     GraphConfig c;
     c.scenario = Scenario::load(scenario_path, ScenarioRunner::defaultRobotModelPath());
@@ -99,7 +111,7 @@ GraphConfig loadGraphConfig(const ros::NodeHandle& nh) {
 
 SimSettings loadSimSettings(const ros::NodeHandle& nh, const GraphConfig& config) {
   RunOptions options = config.options;
-  options.sim_config_path = requireString(nh, "/graph/sim_config");
+  options.sim_config_path = requireString(nh, graphParam(nh, "sim_config"));
   try {
     return ScenarioRunner::simSettings(config.scenario, options, config.params);
   } catch (const ConfigError& e) {

@@ -35,6 +35,7 @@ class LegControllerNodelet : public GraphNodelet {
     ros::NodeHandle& nh = getNodeHandle();
     ros::NodeHandle& pnh = getPrivateNodeHandle();
     config_ = loadControllerConfig(pnh);
+    frames_ = loadFrames(pnh);
     realtime_ = requireBool(pnh, "realtime");
     stage_ = std::make_unique<LegStage>(config_.params, config_.settings);
     safe_ = std::make_unique<LegController>(config_.params, config_.settings);
@@ -66,21 +67,23 @@ class LegControllerNodelet : public GraphNodelet {
     }
   }
 
-  static LowState jointsOf(const sensor_msgs::JointState& joints) {
-    checkJointState(joints);
-    LowState low;
-    for (int i = 0; i < kNumJoints; ++i) {
-      low.q[i] = joints.position[i];
-      low.dq[i] = joints.velocity[i];
+  // False (and a throttled one-line error) when the message lacks a joint: the tick is dropped.
+  bool jointsOf(const sensor_msgs::JointState& joints, LowState* low) {
+    try {
+      jointsFrom(joints, low);
+      return true;
+    } catch (const std::invalid_argument& e) {
+      NODELET_ERROR_THROTTLE(kBadMessageLogPeriod, "%s (message dropped)", e.what());
+      return false;
     }
-    return low;
   }
 
   void onTick(const sensor_msgs::JointStateConstPtr& joints, const BodyEstimateConstPtr& body,
               const GaitScheduleConstPtr& gait, const DesiredStateConstPtr& desired,
               const GroundReactionForcesConstPtr& forces, bool repeat) {
     if (!repeat) {
-      const LowState low = jointsOf(*joints);
+      LowState low;
+      if (!jointsOf(*joints, &low)) return;
       const EstimationOutput est = fromMsg(*body);
       const TerrainEstimator terrain = terrainFromFootholds(config_.params.foot_radius, est.terrain_footholds);
       const LowCmd cmd =
@@ -120,7 +123,8 @@ class LegControllerNodelet : public GraphNodelet {
     const PlanSample plan = plans_->evaluate(t, config_.settings.max_plan_age);
     if (plan.status == PlanStatus::None) return;  // not ready: nothing sent yet
 
-    const LowState low = jointsOf(*joints);
+    LowState low;
+    if (!jointsOf(*joints, &low)) return;
     const EstimationOutput est = fromMsg(*body);
     LowCmd cmd;
     if (plan.status == PlanStatus::Fresh) {
@@ -142,7 +146,7 @@ class LegControllerNodelet : public GraphNodelet {
 
     auto forces = boost::make_shared<GroundReactionForces>();
     forces->header.stamp = joints->header.stamp;
-    forces->header.frame_id = kOdomFrame;
+    forces->header.frame_id = frames_.odom;
     const MpcPlan& active = plans_->active();
     for (int leg = 0; leg < kNumLegs; ++leg) {
       forces->force[leg] = toVector3(plan.force_world[leg]);
@@ -170,6 +174,7 @@ class LegControllerNodelet : public GraphNodelet {
   }
 
   ControllerConfig config_;
+  Frames frames_;  // the robot's tf prefix applied (loadFrames)
   bool realtime_ = false;
   std::unique_ptr<LegStage> stage_;
   std::unique_ptr<LegController> safe_;  // the stand and damping of a stale plan

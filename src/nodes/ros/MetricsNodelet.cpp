@@ -210,7 +210,7 @@ class MetricsNodelet : public GraphNodelet {
     m.scenario = config_.scenario.name;
     m.controller = config_.controller;
     m.has_object = config_.scenario.object.enabled;
-    getNodeHandle().param("/graph/robot_mass_sim_kg", m.robot_mass_sim_kg, 0.0);
+    getNodeHandle().param("graph/robot_mass_sim_kg", m.robot_mass_sim_kg, 0.0);
     m.completed = completed;
     m.error = error;
     m.sim_time_s = next_ * config_.settings.dt;

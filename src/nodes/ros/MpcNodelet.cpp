@@ -24,6 +24,7 @@ class MpcNodelet : public GraphNodelet {
     ros::NodeHandle& nh = getNodeHandle();
     ros::NodeHandle& pnh = getPrivateNodeHandle();
     config_ = loadControllerConfig(pnh);
+    frames_ = loadFrames(pnh);
     realtime_ = requireBool(pnh, "realtime");
     if (realtime_) {
       plan_pub_ = nh.advertise<MpcPlanStamped>(topic(pnh, "mpc_plan"), kQueueSize);
@@ -74,7 +75,7 @@ class MpcNodelet : public GraphNodelet {
         NODELET_WARN_THROTTLE(1.0, "MPC solve failed at t=%.3f (%s): holding / standing forces",
                               body->header.stamp.toSec(), qpStatusName(out.status));
       }
-      auto forces = boost::make_shared<GroundReactionForces>(toMsg(out));
+      auto forces = boost::make_shared<GroundReactionForces>(toMsg(out, frames_));
       forces->header.stamp = body->header.stamp;
       forces_ = forces;
     }
@@ -87,10 +88,11 @@ class MpcNodelet : public GraphNodelet {
       NODELET_WARN_THROTTLE(1.0, "MPC solve failed at t=%.3f (%s): the leg controller keeps the previous plan",
                             plan.t0, qpStatusName(plan.status));
     }
-    plan_pub_.publish(boost::make_shared<MpcPlanStamped>(toMsg(plan)));
+    plan_pub_.publish(boost::make_shared<MpcPlanStamped>(toMsg(plan, frames_)));
   }
 
   ControllerConfig config_;
+  Frames frames_;  // the robot's tf prefix applied (loadFrames)
   bool realtime_ = false;
   bool scheduling_reported_ = false;
   std::unique_ptr<MpcStage> stage_;      // lockstep

@@ -2,10 +2,14 @@
 // joint_state, foot_forces), ground truth, the object pose and /clock, all stamped t_k, and steps only
 // when the LowCmd stamped t_k has arrived. Also publishes the scenario's piecewise-constant command on
 // cmd_vel (waiting for the gait node's echo, so a command change reaches tick k deterministically).
+#include <algorithm>
 #include <atomic>
 #include <cstdio>
 #include <memory>
 #include <thread>
+#include <vector>
+
+#include <ros/master.h>
 
 #include <geometry_msgs/PoseStamped.h>
 #include <pluginlib/class_list_macros.hpp>
@@ -36,6 +40,7 @@ class SimNodelet : public GraphNodelet {
     ros::NodeHandle& nh = getNodeHandle();
     ros::NodeHandle& pnh = getPrivateNodeHandle();
     config_ = loadGraphConfig(pnh);
+    frames_ = loadFrames(pnh);
     real_time_factor_ = requireDouble(pnh, "real_time_factor", 0.0, 1000.0);
     command_timeout_ = requireDouble(pnh, "command_timeout", 1e-3, 3600.0);
     startup_timeout_ = requireDouble(pnh, "startup_timeout", 1e-3, 3600.0);
@@ -43,6 +48,9 @@ class SimNodelet : public GraphNodelet {
     spin_wait_ = requireDouble(pnh, "spin_wait", 0.0, 0.01);
     if (!pnh.getParam("wait_for_metrics", wait_for_metrics_)) {
       throw ParamError("param " + pnh.resolveName("wait_for_metrics") + ": missing or not a bool");
+    }
+    if (!pnh.getParam("wait_for_recorder", wait_for_recorder_)) {
+      throw ParamError("param " + pnh.resolveName("wait_for_recorder") + ": missing or not a string (\"\" for none)");
     }
     const Scenario& sc = config_.scenario;
     for (const auto& w : sc.warnings) NODELET_WARN("%s: warning: %s", sc.path.c_str(), w.c_str());
@@ -58,7 +66,7 @@ class SimNodelet : public GraphNodelet {
     sim_->reset();
     robot_ = sim_.get();
     damping_ = std::make_unique<LegController>(config_.params, config_.settings);
-    nh.setParam("/graph/robot_mass_sim_kg", sim_->totalRobotMass());
+    nh.setParam("graph/robot_mass_sim_kg", sim_->totalRobotMass());
 
     imu_pub_ = nh.advertise<sensor_msgs::Imu>(topic(pnh, "imu"), kQueueSize);
     joint_pub_ = nh.advertise<sensor_msgs::JointState>(topic(pnh, "joint_state"), kQueueSize);
@@ -128,14 +136,14 @@ class SimNodelet : public GraphNodelet {
     auto clock = boost::make_shared<rosgraph_msgs::Clock>();
     clock->clock = stamp;
     clock_pub_.publish(clock);
-    const TruthMsgs truth = toTruthMsgs(sim_->groundTruth(), stamp);
+    const TruthMsgs truth = toTruthMsgs(sim_->groundTruth(), stamp, frames_);
     truth_pub_.publish(truth.odom);
     object_pub_.publish(truth.object);
     contact_pub_.publish(truth.contact);
     auto imu = boost::make_shared<sensor_msgs::Imu>();
     auto joints = boost::make_shared<sensor_msgs::JointState>();
     auto feet = boost::make_shared<FootForces>();
-    toMsgs(robot_->read(), imu.get(), joints.get(), feet.get());
+    toMsgs(robot_->read(), frames_, imu.get(), joints.get(), feet.get());
     imu->header.stamp = joints->header.stamp = feet->header.stamp = stamp;
     feet_pub_.publish(feet);
     joint_pub_.publish(joints);
@@ -148,7 +156,41 @@ class SimNodelet : public GraphNodelet {
     status_pub_.publish(s);
   }
 
+  // True once node `wait_for_recorder_` is registered with the master as a subscriber of the robot's state
+  // topics, then kRecorderSettle later (its connections to every publisher follow its registration).
+  bool waitForRecorder() {
+    const std::vector<std::string> topics = {imu_pub_.getTopic(), joint_pub_.getTopic(), feet_pub_.getTopic()};
+    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(startup_timeout_);
+    while (ros::ok() && !stop_ && ros::WallTime::now() < deadline) {
+      XmlRpc::XmlRpcValue args, result, payload;
+      args[0] = ros::this_node::getName();
+      std::size_t found = 0;
+      if (ros::master::execute("getSystemState", args, result, payload, false) && payload.size() >= 2) {
+        XmlRpc::XmlRpcValue& subscribed = payload[1];  // [[topic, [node, ...]], ...]
+        for (int i = 0; i < subscribed.size(); ++i) {
+          const std::string t = subscribed[i][0];
+          if (std::find(topics.begin(), topics.end(), t) == topics.end()) continue;
+          for (int j = 0; j < subscribed[i][1].size(); ++j) {
+            if (static_cast<std::string>(subscribed[i][1][j]) == wait_for_recorder_) ++found;
+          }
+        }
+      }
+      if (found == topics.size()) {
+        ros::WallDuration(kRecorderSettle).sleep();
+        return true;
+      }
+      ros::WallDuration(kPollSlice).sleep();
+    }
+    return false;
+  }
+
   void run() {
+    if (!wait_for_recorder_.empty() && !waitForRecorder()) {
+      NODELET_ERROR("recorder %s not subscribed within startup_timeout %.1f s (wall)", wait_for_recorder_.c_str(),
+                    startup_timeout_);
+      finish("error: no recorder " + wait_for_recorder_);
+      return;
+    }
     auto connected = [this] {
       return low_cmd_sub_.getNumPublishers() > 0 && cmd_vel_pub_.getNumSubscribers() > 0 &&
              (metrics_ready_ || !wait_for_metrics_);
@@ -234,8 +276,12 @@ class SimNodelet : public GraphNodelet {
   }
 
   static constexpr double kPollSlice = 0.01;  // s (wall) of one wait on the callback queue
+  // s (wall) from the recorder's registration to the first state: its TCP connections to the graph's
+  // publishers take milliseconds (test/rostest/test_bag_replay.py checks the bag starts at the first tick).
+  static constexpr double kRecorderSettle = 0.5;
 
   GraphConfig config_;
+  Frames frames_;  // the robot's tf prefix applied (loadFrames)
   double real_time_factor_ = 0.0, command_timeout_ = 0.0, startup_timeout_ = 0.0, resend_period_ = 0.0;
   double spin_wait_ = 0.0;
   std::unique_ptr<MujocoSim> sim_;
@@ -246,6 +292,7 @@ class SimNodelet : public GraphNodelet {
   ros::CallbackQueue queue_;
   ros::Subscriber low_cmd_sub_, ack_sub_, metrics_ready_sub_;
   bool wait_for_metrics_ = true;
+  std::string wait_for_recorder_;  // node name ("" = none): record:=true, the bag must start at the first tick
   bool metrics_ready_ = false;
   ros::Time expected_;
   bool have_cmd_ = false;

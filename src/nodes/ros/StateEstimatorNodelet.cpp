@@ -18,6 +18,7 @@ class StateEstimatorNodelet : public GraphNodelet {
     ros::NodeHandle& nh = getNodeHandle();
     ros::NodeHandle& pnh = getPrivateNodeHandle();
     config_ = loadControllerConfig(pnh);
+    frames_ = loadFrames(pnh);
     publish_tf_ = pnh.param("publish_tf", true);
     stage_ = std::make_unique<EstimationStage>(config_.params, config_.settings);
     body_pub_ = nh.advertise<BodyEstimate>(topic(pnh, "body_estimate"), kQueueSize);
@@ -37,15 +38,21 @@ class StateEstimatorNodelet : public GraphNodelet {
               const FootForcesConstPtr& feet, const GaitScheduleConstPtr& gait, bool repeat) {
     const ros::Time stamp = imu->header.stamp;
     if (!repeat) {
-      const LowState low = lowStateFrom(*imu, *joints, feet.get());
+      LowState low;
+      try {
+        low = lowStateFrom(*imu, *joints, feet.get());
+      } catch (const std::invalid_argument& e) {
+        NODELET_ERROR_THROTTLE(kBadMessageLogPeriod, "%s (message dropped)", e.what());
+        return;
+      }
       if (!started_) {
         stage_->reset(low);
         started_ = true;
       }
       const EstimationOutput& est = stage_->update(low, fromMsg(*gait));
-      auto body = boost::make_shared<BodyEstimate>(toMsg(est));
+      auto body = boost::make_shared<BodyEstimate>(toMsg(est, frames_));
       body->header.stamp = stamp;
-      auto odom = boost::make_shared<nav_msgs::Odometry>(toOdometry(est.body));
+      auto odom = boost::make_shared<nav_msgs::Odometry>(toOdometry(est.body, frames_));
       odom->header.stamp = stamp;
       body_ = body;
       odom_ = odom;
@@ -67,6 +74,7 @@ class StateEstimatorNodelet : public GraphNodelet {
   }
 
   ControllerConfig config_;
+  Frames frames_;  // the robot's tf prefix applied (loadFrames)
   bool publish_tf_ = true;
   bool started_ = false;
   std::unique_ptr<EstimationStage> stage_;

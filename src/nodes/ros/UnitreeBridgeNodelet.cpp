@@ -66,6 +66,7 @@ class UnitreeBridgeNodelet : public GraphNodelet {
     ros::NodeHandle& nh = getNodeHandle();
     ros::NodeHandle& pnh = getPrivateNodeHandle();
     controller_ = loadControllerConfig(pnh);
+    frames_ = loadFrames(pnh);
     link_ = requireString(pnh, "link");
     const std::string hardware_path = requireString(pnh, "hardware_config");
     HardwareSettings hardware;
@@ -96,7 +97,7 @@ class UnitreeBridgeNodelet : public GraphNodelet {
       initSim(nh);
     } else if (link_ == "sdk") {
       std::string scenario;
-      if (nh.getParam("/graph/scenario", scenario) && !scenario.empty()) {
+      if (nh.getParam("graph/scenario", scenario) && !scenario.empty()) {
         throw ParamError("link sdk: a scenario (" + scenario + ") is for link:=sim only");
       }
       const std::string ip = requireString(pnh, "robot_ip");
@@ -173,11 +174,11 @@ class UnitreeBridgeNodelet : public GraphNodelet {
 
   void initSim(ros::NodeHandle& nh) {
     std::string scenario_path;
-    nh.getParam("/graph/scenario", scenario_path);
+    nh.getParam("graph/scenario", scenario_path);
     RunOptions options;
     options.controller = controller_.controller;
-    options.config_path = requireString(nh, "/graph/controller_config");
-    options.sim_config_path = requireString(nh, "/graph/sim_config");
+    options.config_path = requireString(nh, "graph/controller_config");
+    options.sim_config_path = requireString(nh, "graph/sim_config");
     Scenario sc;
     try {
       if (scenario_path.empty()) {
@@ -194,7 +195,7 @@ class UnitreeBridgeNodelet : public GraphNodelet {
     }
     sim_->reset();
     robot_ = sim_.get();
-    nh.setParam("/graph/robot_mass_sim_kg", sim_->totalRobotMass());
+    nh.setParam("graph/robot_mass_sim_kg", sim_->totalRobotMass());
   }
 
   // The one place where a command is checked before it reaches the robot: the safety layer.
@@ -237,10 +238,10 @@ class UnitreeBridgeNodelet : public GraphNodelet {
     auto joints = boost::make_shared<sensor_msgs::JointState>();
     auto feet = boost::make_shared<FootForces>();
     state_ = robot_->read();
-    toMsgs(state_, imu.get(), joints.get(), feet.get());
+    toMsgs(state_, frames_, imu.get(), joints.get(), feet.get());
     imu->header.stamp = joints->header.stamp = feet->header.stamp = stamp;
     if (sim_) {
-      const TruthMsgs truth = toTruthMsgs(sim_->groundTruth(), stamp);
+      const TruthMsgs truth = toTruthMsgs(sim_->groundTruth(), stamp, frames_);
       truth_pub_.publish(truth.odom);
       object_pub_.publish(truth.object);
       contact_pub_.publish(truth.contact);
@@ -346,6 +347,7 @@ class UnitreeBridgeNodelet : public GraphNodelet {
   static constexpr double kPollSlice = 0.001;  // s (wall) of one wait on the callback queue
 
   ControllerConfig controller_;
+  Frames frames_;  // the robot's tf prefix applied (loadFrames)
   std::string link_;
   double startup_timeout_ = 0.0, resend_period_ = 0.0, period_ = 0.0;
   bool wait_for_metrics_ = false;

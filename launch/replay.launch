@@ -1,0 +1,51 @@
+<?xml version="1.0"?>
+<!-- Offline debugging: a bag of the graph (sim.launch record:=true, or scripts/record_graph) played into
+     state_estimator_node and adaptive_force_node only, on the bag's clock (use_sim_time):
+       roslaunch adaptive_locomanip replay.launch bag:=results/push_5kg/graph.bag scenario:=config/scenarios/push_5kg.yaml
+     The bag gives their inputs (imu, joint_state, foot_forces, gait_schedule, desired_state); they publish
+     body_estimate, odom, tf odom -> base, joint_states, manipulation_force and adaptive_state afresh on the
+     usual names, which the bag's own copies of those topics are not played over. Same code, same settings,
+     same inputs: the same estimate (test/rostest/bag_replay.test: equal to the recorded one, exactly). -->
+<launch>
+  <arg name="bag"/>
+  <!-- The recorded run's scenario: the controllers read its controller: overrides and gait: (as in
+       sim.launch). "" for none: controller.yaml and the gait `gait`. -->
+  <arg name="scenario" default=""/>
+  <arg name="controller" default="adaptive"/>  <!-- adaptive | baseline: as recorded -->
+  <arg name="gait" default="trot"/>
+  <arg name="controller_config" default="$(find adaptive_locomanip)/config/controller.yaml"/>
+  <arg name="robot_params" default="$(find adaptive_locomanip)/config/a1.yaml"/>
+  <!-- The namespace the bag was recorded in (sim.launch ns:=): the nodes run there, so the names match. -->
+  <arg name="ns" default=""/>
+  <arg name="rate" default="1.0"/>   <!-- rosbag play -r: 1 = as fast as the graph ran when recording -->
+  <arg name="delay" default="3.0"/>  <!-- s (wall) rosbag play waits after advertising: the nodes connect -->
+  <!-- true: the launch ends when the bag does; false: the nodes stay up (a test collects their last output). -->
+  <arg name="exit_at_end" default="true"/>
+
+  <arg name="bag_path" value="$(eval arg('bag') if arg('bag').startswith('/') else env('PWD') + '/' + arg('bag'))"/>
+  <arg name="scenario_path" value="$(eval '' if arg('scenario') == '' else (arg('scenario') if arg('scenario').startswith('/') else env('PWD') + '/' + arg('scenario')))"/>
+
+  <param name="/use_sim_time" value="true"/>
+  <group ns="$(arg ns)">
+    <param name="tf_prefix" value="$(arg ns)" if="$(eval arg('ns') != '')"/>
+    <group ns="graph">
+      <param name="controller" value="$(arg controller)"/>
+      <param name="controller_config" value="$(arg controller_config)"/>
+      <param name="robot_params" value="$(arg robot_params)"/>
+      <param name="gait" value="$(arg gait)"/>
+      <param name="controller_overrides" value="$(arg scenario_path)"/>
+    </group>
+    <rosparam command="load" file="$(find adaptive_locomanip)/config/ros.yaml"/>
+    <node pkg="adaptive_locomanip" type="graph_manager_node" name="replay_manager" output="screen" required="true">
+      <rosparam param="nodelets">[state_estimator_node/StateEstimatorNodelet, adaptive_force_node/AdaptiveForceNodelet]</rosparam>
+    </node>
+    <rosparam command="load" file="$(find adaptive_locomanip)/config/topics.yaml" ns="state_estimator_node"/>
+    <rosparam command="load" file="$(find adaptive_locomanip)/config/topics.yaml" ns="adaptive_force_node"/>
+    <param name="robot_description" textfile="$(find adaptive_locomanip)/urdf/a1.urdf"/>
+    <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher"/>
+
+    <!-- Only the two nodes' inputs (scripts/play_graph: config/topics.yaml's names in this namespace). -->
+    <node pkg="adaptive_locomanip" type="play_graph" name="player" required="$(arg exit_at_end)" output="screen"
+          args="$(arg bag_path) --clock -r $(arg rate) -d $(arg delay)"/>
+  </group>
+</launch>
