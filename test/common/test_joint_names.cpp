@@ -37,7 +37,7 @@ TEST(JointNames, IdentityReversedAndWithExtraJoints) {
 
 TEST(JointNames, MissingOrDuplicateJointNamesTheField) {
   std::vector<std::string> names = sdkJointNames();
-  names.erase(names.begin() + 7);  // FL_calf_joint
+  names.erase(names.begin() + 5);  // motor 5 = 3 * FL + calf: FL_calf_joint
   try {
     jointIndicesByName(names, "joint_state");
     FAIL() << "no error for a missing joint";

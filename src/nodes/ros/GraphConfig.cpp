@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include <ros/names.h>
+
 #include "adaptive_locomanip/common/ConfigError.h"
 #include "adaptive_locomanip/common/YamlLoad.h"
 #include "adaptive_locomanip/scenario/ScenarioRunner.h"
