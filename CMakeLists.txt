@@ -12,7 +12,7 @@ get_filename_component(ADAPTIVE_LOCOMANIP_REAL_SOURCE_DIR ${CMAKE_CURRENT_SOURCE
 add_compile_options(-fmacro-prefix-map=${CMAKE_CURRENT_SOURCE_DIR}/= -fmacro-prefix-map=${ADAPTIVE_LOCOMANIP_REAL_SOURCE_DIR}/=)
 
 find_package(catkin REQUIRED COMPONENTS roscpp std_msgs geometry_msgs sensor_msgs nav_msgs
-  visualization_msgs rosgraph_msgs tf2_ros nodelet pluginlib message_generation)
+  visualization_msgs rosgraph_msgs tf2_ros nodelet pluginlib rosbag_storage topic_tools message_generation)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(mujoco REQUIRED)

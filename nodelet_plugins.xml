@@ -1,4 +1,7 @@
 <library path="lib/libadaptive_locomanip_ros">
+  <class name="adaptive_locomanip/BagRecorderNodelet" type="adaptive_locomanip::ros_nodes::BagRecorderNodelet" base_class_type="nodelet::Nodelet">
+    <description>Every topic of the graph into a rosbag, from the nodelet manager's queue (nothing dropped).</description>
+  </class>
   <class name="adaptive_locomanip/SimNodelet" type="adaptive_locomanip::ros_nodes::SimNodelet" base_class_type="nodelet::Nodelet">
     <description>MuJoCo A1 sim in lockstep: low-level state, ground truth, object pose, /clock, scenario cmd_vel.</description>
   </class>

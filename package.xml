@@ -18,6 +18,9 @@
   <depend>tf2_ros</depend>
   <depend>nodelet</depend>
   <depend>pluginlib</depend>
+  <depend>rosbag_storage</depend>
+  <depend>topic_tools</depend>
+  <exec_depend>rosbag</exec_depend>
   <exec_depend>robot_state_publisher</exec_depend>
   <exec_depend>rviz</exec_depend>
   <exec_depend>roslaunch</exec_depend>

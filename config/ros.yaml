@@ -5,7 +5,6 @@ sim_node:
   command_timeout: 1.0     # s (wall) without the LowCmd answering a state: damping-only command, run ends with an error
   startup_timeout: 60.0    # s (wall) for the graph to connect and answer the first state
   wait_for_metrics: true   # start only once metrics_node is connected (it must see every tick)
-  wait_for_recorder: ""    # node name (sim.launch record:=true sets its recorder): start once it subscribes to the state
   resend_period: 0.5       # s (wall) between re-sends of the first state / a command while the graph connects
   spin_wait: 0.0002        # s (wall) of polling for the LowCmd before sleeping (0: sleep at once)
 graph_manager:

@@ -26,7 +26,7 @@
   <arg name="scenario_path" value="$(eval '' if arg('scenario') == '' else (arg('scenario') if arg('scenario').startswith('/') else env('PWD') + '/' + arg('scenario')))"/>
 
   <param name="/use_sim_time" value="true"/>
-  <group ns="$(arg ns)">
+  <group ns="$(eval arg('ns') if arg('ns') else '/')">  <!-- roslaunch refuses ns="": "/" is the root -->
     <param name="tf_prefix" value="$(arg ns)" if="$(eval arg('ns') != '')"/>
     <group ns="graph">
       <param name="controller" value="$(arg controller)"/>

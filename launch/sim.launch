@@ -26,13 +26,13 @@
        ns:=NAME puts every node, topic and param under /NAME/ and prefixes the frames with NAME/ (tf_prefix,
        as robot_state_publisher applies it). /clock and /use_sim_time stay global: one clock for all. -->
   <arg name="ns" default=""/>
-  <!-- record:=true: rosbag record of the graph's topics (scripts/record_graph) into `bag`. -->
+  <!-- record:=true: every topic of the graph into the rosbag `bag` (bag_recorder, in the nodelet manager). -->
   <arg name="record" default="false"/>
   <arg name="bag" default=""/>  <!-- "": OUT_DIR/graph.bag; relative: from the current folder -->
   <arg name="bag_path" value="$(eval arg('out_dir') + '/graph.bag' if arg('bag') == '' else (arg('bag') if arg('bag').startswith('/') else env('PWD') + '/' + arg('bag')))"/>
 
   <param name="/use_sim_time" value="true"/>
-  <group ns="$(arg ns)">
+  <group ns="$(eval arg('ns') if arg('ns') else '/')">  <!-- roslaunch refuses ns="": "/" is the root -->
   <param name="tf_prefix" value="$(arg ns)" if="$(eval arg('ns') != '')"/>
   <group ns="graph">
     <param name="scenario" value="$(arg scenario_path)"/>
@@ -52,9 +52,11 @@
         required="true">
     <param name="executor" value="$(arg executor)"/>
     <param name="num_worker_threads" value="2"/>  <!-- executor nodelet only -->
-    <rosparam param="nodelets">[sim_node/SimNodelet, gait_scheduler_node/GaitSchedulerNodelet,
-      state_estimator_node/StateEstimatorNodelet, adaptive_force_node/AdaptiveForceNodelet, mpc_node/MpcNodelet,
-      leg_controller_node/LegControllerNodelet, metrics_node/MetricsNodelet]</rosparam>
+    <!-- bag_recorder before metrics_node: subscribed before the sim starts (it waits for metrics_node). -->
+    <param name="nodelets" type="yaml" value="$(eval str(['sim_node/SimNodelet', 'gait_scheduler_node/GaitSchedulerNodelet',
+      'state_estimator_node/StateEstimatorNodelet', 'adaptive_force_node/AdaptiveForceNodelet', 'mpc_node/MpcNodelet',
+      'leg_controller_node/LegControllerNodelet'] + (['bag_recorder/BagRecorderNodelet'] if arg('record') else [])
+      + ['metrics_node/MetricsNodelet']))"/>
   </node>
 
   <include file="$(find adaptive_locomanip)/launch/include/graph_node.launch.xml">
@@ -91,9 +93,13 @@
   <param name="robot_description" textfile="$(find adaptive_locomanip)/urdf/a1.urdf"/>
   <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher"/>
 
-  <node if="$(arg record)" pkg="adaptive_locomanip" type="record_graph" name="recorder" args="$(arg bag_path)"
-        output="screen"/>
-  <param name="sim_node/wait_for_recorder" value="$(eval ('/' + arg('ns') if arg('ns') else '') + '/recorder' if arg('record') else '')"/>
+  <group if="$(arg record)">
+    <param name="bag_recorder/bag" value="$(arg bag_path)"/>
+    <include file="$(find adaptive_locomanip)/launch/include/graph_node.launch.xml">
+      <arg name="name" value="bag_recorder"/>
+      <arg name="nodelets" value="$(arg nodelets)"/>
+    </include>
+  </group>
 
   <include file="$(find adaptive_locomanip)/launch/rviz.launch" if="$(arg rviz)">
     <arg name="scenario" value="$(arg scenario)"/>

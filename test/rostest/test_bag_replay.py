@@ -3,7 +3,7 @@
 state_estimator_node and adaptive_force_node alone (launch/replay.launch), and compare: every tick's
 replayed body_estimate and adaptive_state equal the recorded ones exactly (same code, same settings, same
 inputs, float64 end to end: the replay is deterministic, so the tolerance is zero). The bag must hold every
-tick from the first (the sim waits for the recorder)."""
+tick from the first (bag_recorder runs in the graph's nodelet manager: nothing is dropped)."""
 import os
 import subprocess
 import sys
@@ -105,8 +105,10 @@ class BagReplay(unittest.TestCase):
         self.assertGreaterEqual(len(self.recorded["adaptive_state"]), len(ticks) - 1)
 
     def test_replay_equals_the_recording(self):
+        ticks = round(yaml.safe_load(open(SCENARIO))["duration"] / TICK_S) + 1
         for key in ("body_estimate", "adaptive_state"):
             rec, rep = self.recorded[key], self.replayed[key]
+            self.assertGreaterEqual(len(rec), ticks - 1, key)  # a short bag would make the comparison empty
             missing = sorted(set(rec) - set(rep))
             self.assertEqual(missing[:5], [], "%s: %d of %d ticks not replayed" % (key, len(missing), len(rec)))
             differing = [s for s in rec if rec[s] != rep[s]]

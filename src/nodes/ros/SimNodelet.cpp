@@ -2,14 +2,10 @@
 // joint_state, foot_forces), ground truth, the object pose and /clock, all stamped t_k, and steps only
 // when the LowCmd stamped t_k has arrived. Also publishes the scenario's piecewise-constant command on
 // cmd_vel (waiting for the gait node's echo, so a command change reaches tick k deterministically).
-#include <algorithm>
 #include <atomic>
 #include <cstdio>
 #include <memory>
 #include <thread>
-#include <vector>
-
-#include <ros/master.h>
 
 #include <geometry_msgs/PoseStamped.h>
 #include <pluginlib/class_list_macros.hpp>
@@ -48,9 +44,6 @@ class SimNodelet : public GraphNodelet {
     spin_wait_ = requireDouble(pnh, "spin_wait", 0.0, 0.01);
     if (!pnh.getParam("wait_for_metrics", wait_for_metrics_)) {
       throw ParamError("param " + pnh.resolveName("wait_for_metrics") + ": missing or not a bool");
-    }
-    if (!pnh.getParam("wait_for_recorder", wait_for_recorder_)) {
-      throw ParamError("param " + pnh.resolveName("wait_for_recorder") + ": missing or not a string (\"\" for none)");
     }
     const Scenario& sc = config_.scenario;
     for (const auto& w : sc.warnings) NODELET_WARN("%s: warning: %s", sc.path.c_str(), w.c_str());
@@ -156,41 +149,7 @@ class SimNodelet : public GraphNodelet {
     status_pub_.publish(s);
   }
 
-  // True once node `wait_for_recorder_` is registered with the master as a subscriber of the robot's state
-  // topics, then kRecorderSettle later (its connections to every publisher follow its registration).
-  bool waitForRecorder() {
-    const std::vector<std::string> topics = {imu_pub_.getTopic(), joint_pub_.getTopic(), feet_pub_.getTopic()};
-    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(startup_timeout_);
-    while (ros::ok() && !stop_ && ros::WallTime::now() < deadline) {
-      XmlRpc::XmlRpcValue args, result, payload;
-      args[0] = ros::this_node::getName();
-      std::size_t found = 0;
-      if (ros::master::execute("getSystemState", args, result, payload, false) && payload.size() >= 2) {
-        XmlRpc::XmlRpcValue& subscribed = payload[1];  // [[topic, [node, ...]], ...]
-        for (int i = 0; i < subscribed.size(); ++i) {
-          const std::string t = subscribed[i][0];
-          if (std::find(topics.begin(), topics.end(), t) == topics.end()) continue;
-          for (int j = 0; j < subscribed[i][1].size(); ++j) {
-            if (static_cast<std::string>(subscribed[i][1][j]) == wait_for_recorder_) ++found;
-          }
-        }
-      }
-      if (found == topics.size()) {
-        ros::WallDuration(kRecorderSettle).sleep();
-        return true;
-      }
-      ros::WallDuration(kPollSlice).sleep();
-    }
-    return false;
-  }
-
   void run() {
-    if (!wait_for_recorder_.empty() && !waitForRecorder()) {
-      NODELET_ERROR("recorder %s not subscribed within startup_timeout %.1f s (wall)", wait_for_recorder_.c_str(),
-                    startup_timeout_);
-      finish("error: no recorder " + wait_for_recorder_);
-      return;
-    }
     auto connected = [this] {
       return low_cmd_sub_.getNumPublishers() > 0 && cmd_vel_pub_.getNumSubscribers() > 0 &&
              (metrics_ready_ || !wait_for_metrics_);
@@ -276,9 +235,6 @@ class SimNodelet : public GraphNodelet {
   }
 
   static constexpr double kPollSlice = 0.01;  // s (wall) of one wait on the callback queue
-  // s (wall) from the recorder's registration to the first state: its TCP connections to the graph's
-  // publishers take milliseconds (test/rostest/test_bag_replay.py checks the bag starts at the first tick).
-  static constexpr double kRecorderSettle = 0.5;
 
   GraphConfig config_;
   Frames frames_;  // the robot's tf prefix applied (loadFrames)
@@ -292,7 +248,6 @@ class SimNodelet : public GraphNodelet {
   ros::CallbackQueue queue_;
   ros::Subscriber low_cmd_sub_, ack_sub_, metrics_ready_sub_;
   bool wait_for_metrics_ = true;
-  std::string wait_for_recorder_;  // node name ("" = none): record:=true, the bag must start at the first tick
   bool metrics_ready_ = false;
   ros::Time expected_;
   bool have_cmd_ = false;
