@@ -1,5 +1,6 @@
 # Parameters of the ROS node graph itself (not of the controller: config/controller.yaml, config/a1.yaml).
-# Loaded at the global namespace by launch/sim.launch: each top-level key is a node's private namespace.
+# Loaded in the robot's namespace by launch/sim.launch (the root unless ns:=): each top-level key is a node's
+# private namespace.
 sim_node:
   real_time_factor: 0.0    # 0 = as fast as lockstep allows; 1 = real time (for watching)
   command_timeout: 1.0     # s (wall) without the LowCmd answering a state: damping-only command, run ends with an error

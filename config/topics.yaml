@@ -3,7 +3,7 @@
 # /clock is the one global topic (one clock for every robot, as ROS requires), published by sim_node.
 topics:
   imu: a1/imu                          # sensor_msgs/Imu
-  joint_state: a1/joint_state          # sensor_msgs/JointState (q, dq, tau; SDK motor order)
+  joint_state: a1/joint_state          # sensor_msgs/JointState (q, dq, tau; URDF names, read by name)
   foot_forces: a1/foot_forces          # adaptive_locomanip/FootForces
   low_cmd: a1/low_cmd                  # adaptive_locomanip/LowCmdStamped
   estop: a1/estop                      # std_msgs/Empty: the bridge damps at once, latched until ~set_mode passive
