@@ -50,6 +50,9 @@ void toMsgs(const LowState& state, const Frames& frames, sensor_msgs::Imu* imu, 
   for (int leg = 0; leg < kNumLegs; ++leg) feet->force[leg] = state.foot_force[leg];
 }
 
+namespace {
+
+// For each SDK motor, its index in the message; one line naming what is wrong otherwise.
 std::array<int, kNumJoints> jointIndices(const sensor_msgs::JointState& joints) {
   const std::size_t n = joints.name.size();
   if (joints.position.size() != n || joints.velocity.size() != n) {
@@ -67,6 +70,8 @@ std::array<int, kNumJoints> jointIndices(const sensor_msgs::JointState& joints) 
     throw std::invalid_argument(e.what());
   }
 }
+
+}  // namespace
 
 void jointsFrom(const sensor_msgs::JointState& joints, LowState* s) {
   const std::array<int, kNumJoints> idx = jointIndices(joints);
