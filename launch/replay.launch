@@ -21,6 +21,9 @@
   <arg name="delay" default="3.0"/>  <!-- s (wall) rosbag play waits after advertising: the nodes connect -->
   <!-- true: the launch ends when the bag does; false: the nodes stay up (a test collects their last output). -->
   <arg name="exit_at_end" default="true"/>
+  <!-- A bag path: the replay's topics (its inputs as received, its outputs) recorded in the manager
+       (bag_recorder, nothing dropped); "" none. -->
+  <arg name="record_to" default=""/>
 
   <arg name="bag_path" value="$(eval arg('bag') if arg('bag').startswith('/') else env('PWD') + '/' + arg('bag'))"/>
   <arg name="scenario_path" value="$(eval '' if arg('scenario') == '' else (arg('scenario') if arg('scenario').startswith('/') else env('PWD') + '/' + arg('scenario')))"/>
@@ -37,8 +40,13 @@
     </group>
     <rosparam command="load" file="$(find adaptive_locomanip)/config/ros.yaml"/>
     <node pkg="adaptive_locomanip" type="graph_manager_node" name="replay_manager" output="screen" required="true">
-      <rosparam param="nodelets">[state_estimator_node/StateEstimatorNodelet, adaptive_force_node/AdaptiveForceNodelet]</rosparam>
+      <param name="nodelets" type="yaml" value="$(eval str(['state_estimator_node/StateEstimatorNodelet',
+        'adaptive_force_node/AdaptiveForceNodelet'] + (['bag_recorder/BagRecorderNodelet'] if arg('record_to') else [])))"/>
     </node>
+    <group if="$(eval arg('record_to') != '')">
+      <param name="bag_recorder/bag" value="$(eval arg('record_to') if arg('record_to').startswith('/') else env('PWD') + '/' + arg('record_to'))"/>
+      <rosparam command="load" file="$(find adaptive_locomanip)/config/topics.yaml" ns="bag_recorder"/>
+    </group>
     <rosparam command="load" file="$(find adaptive_locomanip)/config/topics.yaml" ns="state_estimator_node"/>
     <rosparam command="load" file="$(find adaptive_locomanip)/config/topics.yaml" ns="adaptive_force_node"/>
     <param name="robot_description" textfile="$(find adaptive_locomanip)/urdf/a1.urdf"/>

@@ -7,7 +7,6 @@ tick from the first (bag_recorder runs in the graph's nodelet manager: nothing i
 import os
 import subprocess
 import sys
-import threading
 import time
 import unittest
 from io import BytesIO
@@ -19,13 +18,12 @@ import yaml
 
 import graph_common as gc
 
-from adaptive_locomanip.msg import AdaptiveStateStamped, BodyEstimate
-
 OUT = "/tmp/adaptive_locomanip_rostest/bag_replay"
 SCENARIO = os.path.join(os.path.dirname(os.path.abspath(__file__)), "scenarios", "push_5kg_8s.yaml")
 TICK_S = 0.001            # controller.yaml dt: one state per ms of sim time
-# rosbag play rate: the graph ran at several times real time while recording; half that rate leaves this
-# test's Python subscribers room (a dropped message would show as a missing tick, never pass unnoticed).
+# rosbag play rate (of the recording's wall clock): half the speed the graph ran at while recording, for the
+# replay's manager on a loaded machine (its inputs come over TCP, 100 messages queued per topic); a dropped
+# input shows as a missing tick, never passes unnoticed.
 REPLAY_RATE = 0.5
 REPLAY_TIMEOUT_S = 300
 
@@ -64,42 +62,36 @@ class BagReplay(unittest.TestCase):
                     continue
                 key = "body_estimate" if topic == cls.names["body_estimate"] else "adaptive_state"
                 cls.recorded[key].setdefault(stamp, content(msg))  # a repeated first tick: the same content
-        cls.replayed = {"body_estimate": {}, "adaptive_state": {}}
-        lock = threading.Lock()
-
-        def keep(key):
-            def cb(msg):
-                with lock:
-                    cls.replayed[key].setdefault(msg.header.stamp.to_nsec(), content(msg))
-            return cb
-        subs = [rospy.Subscriber(cls.names["body_estimate"], BodyEstimate, keep("body_estimate"), queue_size=None),
-                rospy.Subscriber(cls.names["adaptive_state"], AdaptiveStateStamped, keep("adaptive_state"),
-                                 queue_size=None)]
-        want = {k: len(v) for k, v in cls.recorded.items()}
+        # The replay's outputs recorded inside its nodelet manager (nothing dropped on the way to this test).
+        replay_bag = os.path.join(OUT, "replay.bag")
+        if os.path.exists(replay_bag):
+            os.remove(replay_bag)
         start = time.time()
         with open(os.path.join(OUT, "replay.launch.log"), "w") as log:
-            proc = subprocess.Popen(["roslaunch", "adaptive_locomanip", "replay.launch", "bag:=" + cls.bag_path,
-                                     "scenario:=" + SCENARIO, "rate:=%g" % REPLAY_RATE, "exit_at_end:=false"],
-                                    stdout=log, stderr=subprocess.STDOUT)
-            while time.time() - start < REPLAY_TIMEOUT_S:
-                with lock:
-                    if all(len(cls.replayed[k]) >= n for k, n in want.items()):
-                        break
-                time.sleep(0.5)
-            time.sleep(1.0)  # anything still in flight
-            proc.terminate()
-            proc.wait(timeout=30)
+            subprocess.run(["roslaunch", "adaptive_locomanip", "replay.launch", "bag:=" + cls.bag_path,
+                            "scenario:=" + SCENARIO, "rate:=%g" % REPLAY_RATE, "record_to:=" + replay_bag],
+                           stdout=log, stderr=subprocess.STDOUT, timeout=REPLAY_TIMEOUT_S, check=False)
         cls.replay_wall_s = time.time() - start
-        for s in subs:
-            s.unregister()
+        cls.replayed = {"body_estimate": {}, "adaptive_state": {}}
+        cls.replayed_inputs = 0
+        with rosbag.Bag(replay_bag) as bag:
+            for topic, msg, _ in bag.read_messages(topics=list(cls.names.values())):
+                if topic == cls.names["imu"]:
+                    cls.replayed_inputs += 1
+                    continue
+                key = "body_estimate" if topic == cls.names["body_estimate"] else "adaptive_state"
+                cls.replayed[key].setdefault(msg.header.stamp.to_nsec(), content(msg))
 
     def test_recording_holds_every_tick_from_the_first(self):
         self.assertTrue(self.metrics["completed"], self.metrics.get("error"))
         self.assertFalse(self.metrics["fell"])
         ticks = sorted(set(self.imu_stamps))
         duration = yaml.safe_load(open(SCENARIO))["duration"]
+        # Every tick from t = 0, 1 ms apart; the last one (t = duration) ends the run, and what it sends may be
+        # cut at shutdown (push_5kg_8s: 8001 or 8000 imu messages).
         self.assertEqual(ticks[0], 0)
-        self.assertEqual(len(ticks), round(duration / TICK_S) + 1)
+        self.assertEqual(sorted(set(b - a for a, b in zip(ticks, ticks[1:]))), [round(TICK_S * 1e9)])
+        self.assertGreaterEqual(len(ticks), round(duration / TICK_S))
         # the last state closes the metrics and the graph ends: its outputs may not reach the bag
         self.assertGreaterEqual(len(self.recorded["body_estimate"]), len(ticks) - 1)
         self.assertGreaterEqual(len(self.recorded["adaptive_state"]), len(ticks) - 1)
@@ -110,7 +102,8 @@ class BagReplay(unittest.TestCase):
             rec, rep = self.recorded[key], self.replayed[key]
             self.assertGreaterEqual(len(rec), ticks - 1, key)  # a short bag would make the comparison empty
             missing = sorted(set(rec) - set(rep))
-            self.assertEqual(missing[:5], [], "%s: %d of %d ticks not replayed" % (key, len(missing), len(rec)))
+            self.assertEqual(missing[:5], [], "%s: %d of %d ticks not replayed (the replay got %d of %d imu states)"
+                             % (key, len(missing), len(rec), self.replayed_inputs, len(self.imu_stamps)))
             differing = [s for s in rec if rec[s] != rep[s]]
             self.assertEqual(differing[:5], [], "%s: %d ticks differ" % (key, len(differing)))
         print("[metrics] replay: %d body_estimate and %d adaptive_state ticks equal to the recording, byte for "
