@@ -5,7 +5,8 @@
      The bag gives their inputs (imu, joint_state, foot_forces, gait_schedule, desired_state); they publish
      body_estimate, odom, tf odom -> base, joint_states, manipulation_force and adaptive_state afresh on the
      usual names, which the bag's own copies of those topics are not played over. Same code, same settings,
-     same inputs: the same estimate (test/rostest/bag_replay.test: equal to the recorded one, exactly). -->
+     same inputs: the same estimate (test/rostest/bag_replay.test: equal to the recorded one, exactly).
+     The launch ends 2 s after the bag (scripts/play_graph), so that the nodes finish the last messages. -->
 <launch>
   <arg name="bag"/>
   <!-- The recorded run's scenario: the controllers read its controller: overrides and gait: (as in
