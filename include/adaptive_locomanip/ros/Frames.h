@@ -9,9 +9,9 @@ namespace ros_nodes {
 
 struct Frames {
   std::string odom = "odom";
-  std::string base = "base";          // URDF root (unitree a1_description's floating base), at the trunk origin
-  std::string trunk = "trunk";        // the trunk body, child of base (identity)
-  std::string imu = "imu_link";       // the IMU, child of trunk (identity: the sim's IMU is at the trunk origin)
+  std::string base = "base";     // URDF root (unitree a1_description's floating base); trunk is fixed to it at the
+                                 // identity (robot_state_publisher), so odometry of base is the trunk's
+  std::string imu = "imu_link";  // the IMU, fixed to the trunk at its origin (where the sim's IMU is)
 
   // robot_state_publisher's prefix_frame (tf_prefix of ROS 1): a leading '/' of the prefix is dropped.
   static std::string prefixed(const std::string& prefix, const std::string& frame) {
@@ -22,7 +22,6 @@ struct Frames {
     Frames f;
     f.odom = prefixed(prefix, f.odom);
     f.base = prefixed(prefix, f.base);
-    f.trunk = prefixed(prefix, f.trunk);
     f.imu = prefixed(prefix, f.imu);
     return f;
   }
