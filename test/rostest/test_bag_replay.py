@@ -21,6 +21,9 @@ import graph_common as gc
 OUT = "/tmp/adaptive_locomanip_rostest/bag_replay"
 SCENARIO = os.path.join(os.path.dirname(os.path.abspath(__file__)), "scenarios", "push_5kg_8s.yaml")
 TICK_S = 0.001            # controller.yaml dt: one state per ms of sim time
+# The run ends when metrics_node has the last state and stops the manager: the recorder's callbacks for the last
+# ticks can still be queued then and are lost. Measured: 0-1 ticks at a load of 1.5-7, 7 at a load of 9-10.
+END_CUT_MAX_TICKS = 50
 # rosbag play rate (of the recording's wall clock): half the speed the graph ran at while recording, for the
 # replay's manager on a loaded machine (its inputs come over TCP, 100 messages queued per topic); a dropped
 # input shows as a missing tick, never passes unnoticed.
@@ -87,20 +90,20 @@ class BagReplay(unittest.TestCase):
         self.assertFalse(self.metrics["fell"])
         ticks = sorted(set(self.imu_stamps))
         duration = yaml.safe_load(open(SCENARIO))["duration"]
-        # Every tick from t = 0, 1 ms apart; the last one (t = duration) ends the run, and what it sends may be
-        # cut at shutdown (push_5kg_8s: 8001 or 8000 imu messages).
+        # Every tick from t = 0, 1 ms apart, up to the end but for what shutdown cuts (END_CUT_MAX_TICKS).
         self.assertEqual(ticks[0], 0)
         self.assertEqual(sorted(set(b - a for a, b in zip(ticks, ticks[1:]))), [round(TICK_S * 1e9)])
-        self.assertGreaterEqual(len(ticks), round(duration / TICK_S))
-        # the last state closes the metrics and the graph ends: its outputs may not reach the bag
-        self.assertGreaterEqual(len(self.recorded["body_estimate"]), len(ticks) - 1)
-        self.assertGreaterEqual(len(self.recorded["adaptive_state"]), len(ticks) - 1)
+        self.assertGreaterEqual(len(ticks), round(duration / TICK_S) + 1 - END_CUT_MAX_TICKS)
+        for key in ("body_estimate", "adaptive_state"):
+            self.assertGreaterEqual(len(self.recorded[key]), len(ticks) - 1, key)
+        print("[metrics] recorded %d states (t = 0 to %.3f s of %.3f)" % (len(ticks), ticks[-1] * 1e-9, duration))
 
     def test_replay_equals_the_recording(self):
         ticks = round(yaml.safe_load(open(SCENARIO))["duration"] / TICK_S) + 1
         for key in ("body_estimate", "adaptive_state"):
             rec, rep = self.recorded[key], self.replayed[key]
-            self.assertGreaterEqual(len(rec), ticks - 1, key)  # a short bag would make the comparison empty
+            # a short bag would make the comparison empty
+            self.assertGreaterEqual(len(rec), ticks - 1 - END_CUT_MAX_TICKS, key)
             missing = sorted(set(rec) - set(rep))
             self.assertEqual(missing[:5], [], "%s: %d of %d ticks not replayed (the replay got %d of %d imu states)"
                              % (key, len(missing), len(rec), self.replayed_inputs, len(self.imu_stamps)))
