@@ -1,7 +1,8 @@
 <?xml version="1.0"?>
 <!-- The whole node graph: sim_node (MuJoCo, lockstep) + state_estimator_node + gait_scheduler_node +
      adaptive_force_node + mpc_node + leg_controller_node + metrics_node, by default as nodelets in one
-     manager (zero-copy), or as separate processes with nodelets:=false. Ends when the scenario does. -->
+     manager (zero-copy), or as separate processes with nodelets:=false; robot_state_publisher; with
+     record:=true bag_recorder. Ends when the scenario does. -->
 <launch>
   <!-- Scenario file (the runner's YAML); a relative path is taken from the folder roslaunch runs in. -->
   <arg name="scenario" default="$(find adaptive_locomanip)/config/scenarios/push_5kg.yaml"/>
@@ -22,7 +23,7 @@
   <arg name="scenario_stem" value="$(eval arg('scenario').split('/')[-1].rsplit('.', 1)[0])"/>
   <arg name="out_dir" value="$(eval (arg('out') if arg('out').startswith('/') else env('PWD') + '/' + arg('out')) if arg('out') != '' else env('PWD') + '/results/' + arg('scenario_stem'))"/>
 
-  <!-- The robot's namespace: "" (default) keeps the global names (/a1/imu, /graph/..., frames odom, trunk);
+  <!-- The robot's namespace: "" (default) keeps the global names (/a1/imu, /graph/..., frames odom, base, ...);
        ns:=NAME puts every node, topic and param under /NAME/ and prefixes the frames with NAME/ (tf_prefix,
        as robot_state_publisher applies it). /clock and /use_sim_time stay global: one clock for all. -->
   <arg name="ns" default=""/>
