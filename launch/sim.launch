@@ -1,7 +1,8 @@
 <?xml version="1.0"?>
 <!-- The whole node graph: sim_node (MuJoCo, lockstep) + state_estimator_node + gait_scheduler_node +
      adaptive_force_node + mpc_node + leg_controller_node + metrics_node, by default as nodelets in one
-     manager (zero-copy), or as separate processes with nodelets:=false. Ends when the scenario does. -->
+     manager (zero-copy), or as separate processes with nodelets:=false; robot_state_publisher; with
+     record:=true bag_recorder. Ends when the scenario does. -->
 <launch>
   <!-- Scenario file (the runner's YAML); a relative path is taken from the folder roslaunch runs in. -->
   <arg name="scenario" default="$(find adaptive_locomanip)/config/scenarios/push_5kg.yaml"/>
@@ -22,7 +23,18 @@
   <arg name="scenario_stem" value="$(eval arg('scenario').split('/')[-1].rsplit('.', 1)[0])"/>
   <arg name="out_dir" value="$(eval (arg('out') if arg('out').startswith('/') else env('PWD') + '/' + arg('out')) if arg('out') != '' else env('PWD') + '/results/' + arg('scenario_stem'))"/>
 
+  <!-- The robot's namespace: "" (default) keeps the global names (/a1/imu, /graph/..., frames odom, base, ...);
+       ns:=NAME puts every node, topic and param under /NAME/ and prefixes the frames with NAME/ (tf_prefix,
+       as robot_state_publisher applies it). /clock and /use_sim_time stay global: one clock for all. -->
+  <arg name="ns" default=""/>
+  <!-- record:=true: every topic of the graph into the rosbag `bag` (bag_recorder, in the nodelet manager). -->
+  <arg name="record" default="false"/>
+  <arg name="bag" default=""/>  <!-- "": OUT_DIR/graph.bag; relative: from the current folder -->
+  <arg name="bag_path" value="$(eval arg('out_dir') + '/graph.bag' if arg('bag') == '' else (arg('bag') if arg('bag').startswith('/') else env('PWD') + '/' + arg('bag')))"/>
+
   <param name="/use_sim_time" value="true"/>
+  <group ns="$(eval arg('ns') if arg('ns') else '/')">  <!-- roslaunch refuses ns="": "/" is the root -->
+  <param name="tf_prefix" value="$(arg ns)" if="$(eval arg('ns') != '')"/>
   <group ns="graph">
     <param name="scenario" value="$(arg scenario_path)"/>
     <param name="controller" value="$(arg controller)"/>
@@ -41,9 +53,11 @@
         required="true">
     <param name="executor" value="$(arg executor)"/>
     <param name="num_worker_threads" value="2"/>  <!-- executor nodelet only -->
-    <rosparam param="nodelets">[sim_node/SimNodelet, gait_scheduler_node/GaitSchedulerNodelet,
-      state_estimator_node/StateEstimatorNodelet, adaptive_force_node/AdaptiveForceNodelet, mpc_node/MpcNodelet,
-      leg_controller_node/LegControllerNodelet, metrics_node/MetricsNodelet]</rosparam>
+    <!-- bag_recorder before metrics_node: subscribed before the sim starts (it waits for metrics_node). -->
+    <param name="nodelets" type="yaml" value="$(eval str(['sim_node/SimNodelet', 'gait_scheduler_node/GaitSchedulerNodelet',
+      'state_estimator_node/StateEstimatorNodelet', 'adaptive_force_node/AdaptiveForceNodelet', 'mpc_node/MpcNodelet',
+      'leg_controller_node/LegControllerNodelet'] + (['bag_recorder/BagRecorderNodelet'] if arg('record') else [])
+      + ['metrics_node/MetricsNodelet']))"/>
   </node>
 
   <include file="$(find adaptive_locomanip)/launch/include/graph_node.launch.xml">
@@ -75,7 +89,23 @@
     <arg name="nodelets" value="$(arg nodelets)"/>
   </include>
 
+  <!-- The robot's tf tree (base -> trunk -> legs, feet, imu_link) from the estimator's joint_states, always:
+       bags and remote tools get the links too, not only rviz. -->
+  <param name="robot_description" textfile="$(find adaptive_locomanip)/urdf/a1.urdf"/>
+  <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher"/>
+
+  <group if="$(arg record)">
+    <param name="bag_recorder/bag" value="$(arg bag_path)"/>
+    <include file="$(find adaptive_locomanip)/launch/include/graph_node.launch.xml">
+      <arg name="name" value="bag_recorder"/>
+      <arg name="nodelets" value="$(arg nodelets)"/>
+    </include>
+  </group>
+
   <include file="$(find adaptive_locomanip)/launch/rviz.launch" if="$(arg rviz)">
     <arg name="scenario" value="$(arg scenario)"/>
+    <arg name="robot_state_publisher" value="false"/>
+    <arg name="tf_prefix" value="$(arg ns)"/>
   </include>
+  </group>
 </launch>

@@ -36,6 +36,7 @@ class SimNodelet : public GraphNodelet {
     ros::NodeHandle& nh = getNodeHandle();
     ros::NodeHandle& pnh = getPrivateNodeHandle();
     config_ = loadGraphConfig(pnh);
+    frames_ = loadFrames(pnh);
     real_time_factor_ = requireDouble(pnh, "real_time_factor", 0.0, 1000.0);
     command_timeout_ = requireDouble(pnh, "command_timeout", 1e-3, 3600.0);
     startup_timeout_ = requireDouble(pnh, "startup_timeout", 1e-3, 3600.0);
@@ -58,7 +59,7 @@ class SimNodelet : public GraphNodelet {
     sim_->reset();
     robot_ = sim_.get();
     damping_ = std::make_unique<LegController>(config_.params, config_.settings);
-    nh.setParam("/graph/robot_mass_sim_kg", sim_->totalRobotMass());
+    nh.setParam("graph/robot_mass_sim_kg", sim_->totalRobotMass());
 
     imu_pub_ = nh.advertise<sensor_msgs::Imu>(topic(pnh, "imu"), kQueueSize);
     joint_pub_ = nh.advertise<sensor_msgs::JointState>(topic(pnh, "joint_state"), kQueueSize);
@@ -128,14 +129,14 @@ class SimNodelet : public GraphNodelet {
     auto clock = boost::make_shared<rosgraph_msgs::Clock>();
     clock->clock = stamp;
     clock_pub_.publish(clock);
-    const TruthMsgs truth = toTruthMsgs(sim_->groundTruth(), stamp);
+    const TruthMsgs truth = toTruthMsgs(sim_->groundTruth(), stamp, frames_);
     truth_pub_.publish(truth.odom);
     object_pub_.publish(truth.object);
     contact_pub_.publish(truth.contact);
     auto imu = boost::make_shared<sensor_msgs::Imu>();
     auto joints = boost::make_shared<sensor_msgs::JointState>();
     auto feet = boost::make_shared<FootForces>();
-    toMsgs(robot_->read(), imu.get(), joints.get(), feet.get());
+    toMsgs(robot_->read(), frames_, imu.get(), joints.get(), feet.get());
     imu->header.stamp = joints->header.stamp = feet->header.stamp = stamp;
     feet_pub_.publish(feet);
     joint_pub_.publish(joints);
@@ -236,6 +237,7 @@ class SimNodelet : public GraphNodelet {
   static constexpr double kPollSlice = 0.01;  // s (wall) of one wait on the callback queue
 
   GraphConfig config_;
+  Frames frames_;  // the robot's tf prefix applied (loadFrames)
   double real_time_factor_ = 0.0, command_timeout_ = 0.0, startup_timeout_ = 0.0, resend_period_ = 0.0;
   double spin_wait_ = 0.0;
   std::unique_ptr<MujocoSim> sim_;
