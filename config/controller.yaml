@@ -15,6 +15,10 @@ control:
                             # come every mpc_period: measured plan age p99 12-13 ms, max 19 ms (push_5kg in
                             # real time, load 7 on 2 cores). 0.1 s leaves room for about nine late or failed
                             # solves and is a quarter of the 0.4 s horizon.
+  max_failed_solves: 3      # a failed MPC solve is counted and the previous solution, shifted to the current time,
+                            # is applied; this many failed solves in a row (3 x mpc_period = 0.03 s, well inside
+                            # the 0.4 s horizon) or a shift past the horizon: safety's joint-PD stand until a
+                            # solve succeeds
   max_accel: 1.0            # m/s^2, the desired velocity approaches the command at most this fast
   max_yaw_accel: 2.0        # rad/s^2
 

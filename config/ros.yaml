@@ -2,7 +2,10 @@
 # Loaded at the global namespace by launch/sim.launch: each top-level key is a node's private namespace.
 sim_node:
   real_time_factor: 0.0    # 0 = as fast as lockstep allows; 1 = real time (for watching)
-  command_timeout: 1.0     # s (wall) without the LowCmd answering a state: damping-only command, run ends with an error
+  command_timeout: 1.0     # s (wall) without the LowCmd answering a state: the controller is lost (the safe stand
+                           # below, then the run ends with an error); time this process did not run is not counted
+  fault_hold: 0.5          # s of sim time the robot is held by the safe stand (joint PD to stand_pose, damping once
+                           # fallen) after a lost controller, before the run ends: metrics.json's fault_* keys
   startup_timeout: 60.0    # s (wall) for the graph to connect and answer the first state
   wait_for_metrics: true   # start only once metrics_node is connected (it must see every tick)
   resend_period: 0.5       # s (wall) between re-sends of the first state / a command while the graph connects

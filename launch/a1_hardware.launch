@@ -20,7 +20,9 @@
   <!-- SCHED_FIFO for the bridge loop, the callback thread and the MPC thread where the system allows it;
        false: normal scheduling (the MPC thread at nice +5), as on a system that refuses it. -->
   <arg name="fifo" default="true"/>
-  <!-- true: mpc_node as a process of its own (e.g. to stop it and see the leg loop damp, rostest a1_sim). -->
+  <!-- true: mpc_node as a process of its own (e.g. to stop it and see the leg loop stand, rostest a1_sim),
+       respawned when it dies: the leg loop stands on the stale plan meanwhile and walks on with the new
+       process' plans (rostest a1_sim test_mpc_killed_respawns_and_walks_on). -->
   <arg name="mpc_process" default="false"/>
   <!-- The bridge's first mode: passive on a real robot (step it with
        `rosservice call /unitree_bridge_node/set_mode stand_up`, then `walk`); a simulated A1 is reset standing
@@ -79,7 +81,8 @@
       + ([] if arg('mpc_process') else ['mpc_node/MpcNodelet'])
       + (['scenario_playback_node/ScenarioPlaybackNodelet', 'metrics_node/MetricsNodelet'] if arg('has_scenario') else [])))"/>
   </node>
-  <node if="$(arg mpc_process)" pkg="adaptive_locomanip" type="mpc_node" name="mpc_node" output="screen"/>
+  <node if="$(arg mpc_process)" pkg="adaptive_locomanip" type="mpc_node" name="mpc_node" output="screen"
+        respawn="true"/>
 
   <rosparam command="load" file="$(find adaptive_locomanip)/config/topics.yaml" ns="unitree_bridge_node"/>
   <rosparam command="load" file="$(find adaptive_locomanip)/config/topics.yaml" ns="gait_scheduler_node"/>

@@ -73,6 +73,7 @@
   <include file="$(find adaptive_locomanip)/launch/include/graph_node.launch.xml">
     <arg name="name" value="metrics_node"/>
     <arg name="nodelets" value="$(arg nodelets)"/>
+    <arg name="required" value="true"/>
   </include>
 
   <include file="$(find adaptive_locomanip)/launch/rviz.launch" if="$(arg rviz)">

@@ -30,6 +30,7 @@ ControllerSettings ControllerSettings::load(const YAML::Node& root, const std::s
   s.mpc = MpcSettings::load(yaml::child(root, "", "mpc"), "mpc");
   // A plan is only good within its horizon, and any plan is at least one MPC period old before the next.
   s.max_plan_age = yaml::getDouble(control, "control", "max_plan_age", s.mpc_period, s.mpc.horizon * s.mpc.dt);
+  s.max_failed_solves = yaml::getInt(control, "control", "max_failed_solves", 1, kMaxFailedSolvesLimit);
   s.qp = IpoptQpSettings::load(yaml::child(root, "", "qp"), "qp");
   s.estimator = EstimatorSettings::load(yaml::child(root, "", "estimator"), "estimator");
   s.contact_force_threshold =

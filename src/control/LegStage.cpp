@@ -8,6 +8,16 @@ namespace adaptive_locomanip {
 LegStage::LegStage(const RobotParams& params, const ControllerSettings& settings)
     : params_(params), swing_(settings.swing), legs_(params, settings) {}
 
+LowCmd LegStage::safeStand(const EstimationOutput& estimation) const {
+  LowCmd cmd;
+  if (estimation.fallen) {
+    legs_.damping(&cmd);
+  } else {
+    legs_.stand(&cmd);
+  }
+  return cmd;
+}
+
 LowCmd LegStage::update(const LowState& state, const EstimationOutput& estimation, const TerrainEstimator& terrain,
                         const GaitOutput& gait, const DesiredSample& desired,
                         const PerLeg<Vec3>& force_world) const {

@@ -26,6 +26,7 @@ LowCmd LocomotionController::update(const LowState& state, const BodyState* exte
   const AdaptiveOutput& adaptive = adaptive_.update(estimation.body, desired, estimation.fallen);
   const MpcStageOutput& mpc =
       mpc_.update(estimation.body, estimation_.terrain(), desired, gait, adaptive.F_b_world, estimation.fallen);
+  if (mpc.safe_stand) return legs_.safeStand(estimation);
   return legs_.update(state, estimation, estimation_.terrain(), gait, desired, mpc.force_world);
 }
 

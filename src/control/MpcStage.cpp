@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 
 #include "adaptive_locomanip/common/Rotation.h"
 #include "adaptive_locomanip/control/FootholdPlanner.h"
@@ -15,8 +16,8 @@ namespace {
 constexpr double kLongAgo = -1e9;
 // Slack on the solve period so that a tick landing on it by rounding still solves.
 constexpr double kPeriodSlack = 1e-9;
-// A failed solve holds the last good forces for at most this many MPC periods.
-constexpr double kHoldPeriods = 2.0;
+// Slack on the row index of the shifted solution (a tick landing on a row boundary by rounding).
+constexpr double kRowSlack = 1e-9;
 }  // namespace
 
 MpcStage::MpcStage(const RobotParams& params, const ControllerSettings& settings)
@@ -30,12 +31,16 @@ MpcStage::MpcStage(const RobotParams& params, const ControllerSettings& settings
   mpc_ = std::make_unique<UnifiedMpc>(mpc, model, std::make_unique<IpoptQpSolver>(settings.qp));
   input_.x_des.resize(mpc.horizon);
   input_.contact.resize(mpc.horizon);
+  good_forces_.resize(mpc.horizon);
   reset();
 }
 
 void MpcStage::reset() {
   anchor_offset_.setZero();
   last_mpc_time_ = last_good_mpc_time_ = kLongAgo;
+  have_good_ = false;
+  failed_in_row_ = 0;
+  out_.safe_stand = false;
   for (int leg = 0; leg < kNumLegs; ++leg) {
     out_.contact[leg] = true;
     out_.force_world[leg] = Vec3(0.0, 0.0, params_.srb_mass * params_.gravity / kNumLegs);
@@ -53,6 +58,8 @@ const MpcStageOutput& MpcStage::update(const BodyState& body, const TerrainEstim
   if (fallen) return out_;
   if (gait.t - last_mpc_time_ >= settings_.mpc_period - kPeriodSlack || gait.contact != out_.contact) {
     solve(body, terrain, desired, gait, F_b_world);
+  } else if (failed_in_row_ > 0 && !out_.safe_stand) {
+    applyPrevious(gait);  // between solves, the shifted solution moves on with time
   }
   return out_;
 }
@@ -109,27 +116,29 @@ void MpcStage::solve(const BodyState& body, const TerrainEstimator& terrain, con
 
   if (out.status == QpStatus::Success) {
     out_.force_world = out.force_world;
+    mpc_->lastSolutionForces(&good_forces_);
+    have_good_ = true;
     last_good_mpc_time_ = gait.t;
+    failed_in_row_ = 0;
+    out_.safe_stand = false;
     return;
   }
   ++stats_.failures;
-  fallBack(gait);
+  ++failed_in_row_;
+  applyPrevious(gait);
 }
 
-void MpcStage::fallBack(const GaitOutput& gait) {
-  if (gait.t - last_good_mpc_time_ <= kHoldPeriods * settings_.mpc_period) {
-    // Keep the last good forces for legs still in stance: a short, bounded hold.
-    for (int leg = 0; leg < kNumLegs; ++leg) {
-      if (!gait.contact[leg]) out_.force_world[leg].setZero();
-    }
+void MpcStage::applyPrevious(const GaitOutput& gait) {
+  const int row = static_cast<int>(std::floor((gait.t - last_good_mpc_time_) / mpc_->settings().dt + kRowSlack));
+  if (!have_good_ || failed_in_row_ >= settings_.max_failed_solves || row >= static_cast<int>(good_forces_.size())) {
+    if (!out_.safe_stand) ++stats_.safe_stands;
+    out_.safe_stand = true;
+    for (Vec3& f : out_.force_world) f.setZero();
     return;
   }
-  // No recent good solution: share the weight evenly over the stance legs.
-  int n = 0;
-  for (int leg = 0; leg < kNumLegs; ++leg) n += gait.contact[leg] ? 1 : 0;
+  ++stats_.shifted_ticks;
   for (int leg = 0; leg < kNumLegs; ++leg) {
-    out_.force_world[leg] = (gait.contact[leg] && n > 0) ? Vec3(0.0, 0.0, params_.srb_mass * params_.gravity / n)
-                                                         : Vec3::Zero();
+    out_.force_world[leg] = gait.contact[leg] ? good_forces_[row][leg] : Vec3::Zero();
   }
 }
 

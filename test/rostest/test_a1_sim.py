@@ -13,7 +13,8 @@ import unittest
 import graph_common as gc  # first: puts the devel space's messages on the path
 import rospy
 import rostest
-from adaptive_locomanip.msg import ControlLoopStats
+from adaptive_locomanip.msg import ControlLoopStats, MpcPlanStamped
+from nav_msgs.msg import Odometry
 from adaptive_locomanip.srv import SetMode
 from std_msgs.msg import Empty, String
 
@@ -31,6 +32,13 @@ OBJECT_MOVED_MIN_M = 1.5   # 0.3 m/s from t = 1 s, the box met at about 1.5 s: a
 STALL_AFTER_PERIODS = 3000  # bridge periods (3 s of robot time): walking, against the box
 STALL_S = 0.25              # > control.max_plan_age (0.1 s): the leg loop must stand for about 0.15 s
 STALL_WAIT_S = 300.0
+# The respawned MPC: its plans (those that came RESPAWN_GAP_MIN_S of wall time after the kill, longer than a
+# process takes to die and be replaced) must bring walking back: the trunk's mean forward velocity over
+# RESUME_WINDOW_S of robot time, RESUME_SETTLE_S after its first plan, against the 0.3 m/s command.
+RESPAWN_GAP_MIN_S = 0.05
+RESUME_SETTLE_S = 0.5
+RESUME_WINDOW_S = 1.0
+RESUMED_VX_MIN = 0.15
 
 
 def mpc_node_pids():
@@ -117,6 +125,58 @@ class A1Sim(unittest.TestCase):
         # Measured in 3 runs: 189-249 stand ticks, vx_rmse 0.067-0.082 over [4, 8] s (the recovery included),
         # box moved 1.92-1.95 m.
         self.assertGreaterEqual(m["object_displacement_m"], OBJECT_MOVED_MIN_M)
+
+    def test_mpc_killed_respawns_and_walks_on(self):
+        # kill -9 of the MPC's own process mid-push: roslaunch respawns it (a1_hardware.launch, respawn), the
+        # leg loop stands on the stale plan meanwhile, and the new process' plans make it walk on.
+        scenario = os.path.join(os.path.dirname(os.path.abspath(__file__)), "scenarios", "push_5kg_8s.yaml")
+        out_dir = os.path.join(OUT, "mpc_killed")
+        metrics = os.path.join(out_dir, "metrics.json")
+        if os.path.exists(metrics):
+            os.remove(metrics)
+        os.makedirs(OUT, exist_ok=True)
+        rospy.init_node("a1_sim_test", anonymous=True)
+        periods = [0]
+        plans = []   # (robot time of the plan, wall time it came)
+        truth = []   # (robot time, vx)
+        rospy.Subscriber("/bridge/stats", ControlLoopStats, lambda m: periods.__setitem__(0, m.ticks), queue_size=1)
+        rospy.Subscriber("/mpc/plan", MpcPlanStamped, lambda m: plans.append((m.header.stamp.to_sec(), time.monotonic())),
+                         queue_size=100)
+        rospy.Subscriber("/ground_truth/odom", Odometry,
+                         lambda m: truth.append((m.header.stamp.to_sec(), m.twist.twist.linear.x)), queue_size=2000)
+        cmd = ["roslaunch", "adaptive_locomanip", "a1_hardware.launch", "link:=sim", "mpc_process:=true",
+               "scenario:=" + scenario, "out:=" + out_dir]
+        with open(os.path.join(OUT, "mpc_killed.launch.log"), "w") as log:
+            proc = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT)
+            try:
+                self.wait_for_periods(proc, periods, "the kill")
+                pids = mpc_node_pids()
+                self.assertTrue(pids, "no mpc_node process")
+                for pid in pids:
+                    os.kill(pid, signal.SIGKILL)
+                killed_at = time.monotonic()
+                proc.wait(timeout=LAUNCH_TIMEOUT_S)
+            finally:
+                if proc.poll() is None:
+                    proc.send_signal(signal.SIGINT)
+                    proc.wait(timeout=60)
+        m = gc.read_metrics(out_dir)
+        before = [p for p in plans if p[1] < killed_at]
+        after = [p for p in plans if p[1] > killed_at + RESPAWN_GAP_MIN_S]
+        self.assertTrue(before and after, "no plans before the kill or none from the respawned MPC")
+        resumed_t = after[0][0]
+        gap = resumed_t - before[-1][0]
+        walk = [vx for t, vx in truth if resumed_t + RESUME_SETTLE_S <= t <= resumed_t + RESUME_SETTLE_S + RESUME_WINDOW_S]
+        vx_mean = sum(walk) / len(walk) if walk else float("nan")
+        print("MPC killed: plans stopped for %.2f s of robot time, stale_plan_ticks %d, fell %s, vx mean %.3f m/s over "
+              "%.1f s from %.1f s after the first new plan, object moved %.2f m"
+              % (gap, m["stale_plan_ticks"], m["fell"], vx_mean, RESUME_WINDOW_S, RESUME_SETTLE_S,
+                 m["object_displacement_m"]))
+        self.assertTrue(m["completed"], m.get("error"))
+        self.assertFalse(m["fell"])
+        self.assertGreater(m["stale_plan_ticks"], 0, "the leg loop never stood on a stale plan")
+        self.assertEqual(len(walk) > 0, True, "no ground truth after the new MPC's first plan")
+        self.assertGreaterEqual(vx_mean, RESUMED_VX_MIN)
 
     def test_estop_damps_at_once_and_latches(self):
         # The e-stop topic mid-push: the bridge damps that period, says so on /bridge/mode, and refuses walk

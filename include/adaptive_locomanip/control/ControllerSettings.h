@@ -33,12 +33,16 @@ struct SafetySettings {
   double stand_kd = 3.0;   // N m s/rad
 };
 
+// The largest control.max_failed_solves accepted (a sanity bound: the shifted solution ends with its horizon anyway).
+constexpr int kMaxFailedSolvesLimit = 1000;
+
 struct ControllerSettings {
   double dt = 0.001;
   double mpc_period = 0.03;
   double startup_time = 0.5;
   double max_position_error = 0.1;  // m, the MPC reference anchor's largest distance from the robot
   double max_plan_age = 0.1;         // s; real-time mode: an older MPC plan is not applied (joint-PD stand)
+  int max_failed_solves = 3;         // failed MPC solves in a row (each: the previous solution, shifted) before the stand
   TrajectorySettings trajectory;
   GaitSettings gait;
   SwingSettings swing;

@@ -15,6 +15,8 @@ class LegStage {
   // `state`: only q and dq are read.
   LowCmd update(const LowState& state, const EstimationOutput& estimation, const TerrainEstimator& terrain,
                 const GaitOutput& gait, const DesiredSample& desired, const PerLeg<Vec3>& force_world) const;
+  // The MPC's safe stand (MpcStageOutput::safe_stand): every joint PD to the stand pose, damping once fallen.
+  LowCmd safeStand(const EstimationOutput& estimation) const;
 
  private:
   RobotParams params_;

@@ -2,7 +2,9 @@
 // Stage 4 of the control tick: the unified 16-state MPC (13-state baseline when adaptation is off),
 // solved every control.mpc_period and at every contact change, its forces held in between. Its reference
 // starts from an anchor kept within control.max_position_error of the robot (Cheetah-Software). A failed
-// solve keeps the last good stance forces for a bounded time, then shares the weight over the stance legs.
+// solve is counted and the last good solution goes on, shifted to the current time (its horizon row at
+// each tick, stance legs only); control.max_failed_solves failed solves in a row, a shift past its
+// horizon, or no good solution yet: safe_stand (the leg stage's joint-PD stand) until a solve succeeds.
 #include <memory>
 
 #include "adaptive_locomanip/common/LogHistogram.h"
@@ -18,6 +20,8 @@ namespace adaptive_locomanip {
 struct MpcStats {
   long solves = 0;
   long failures = 0;
+  long shifted_ticks = 0;  // ticks given the previous solution, shifted, after a failed solve
+  long safe_stands = 0;    // times the stage went to the safe stand
   LogHistogram solve_ms{kSolveMsMin, kSolveMsMax, kSolveMsResolution};  // wall-clock per solve
   long iterations_total = 0;
   double itersMean() const { return solves ? static_cast<double>(iterations_total) / solves : 0.0; }
@@ -44,7 +48,8 @@ class MpcStage {
  private:
   void solve(const BodyState& body, const TerrainEstimator& terrain, const DesiredSample& desired,
              const GaitOutput& gait, const Vec3& F_b_world);
-  void fallBack(const GaitOutput& gait);
+  // After a failed solve: the last good solution at gait.t (its row then), or the safe stand.
+  void applyPrevious(const GaitOutput& gait);
 
   RobotParams params_;
   ControllerSettings settings_;
@@ -53,6 +58,9 @@ class MpcStage {
   Eigen::Vector2d anchor_offset_ = Eigen::Vector2d::Zero();  // MPC reference anchor minus the desired position, m
   double last_mpc_time_ = 0.0;
   double last_good_mpc_time_ = 0.0;
+  std::vector<PerLeg<Vec3>> good_forces_;  // the last good solve's forces over its horizon
+  bool have_good_ = false;
+  int failed_in_row_ = 0;
   MpcInput input_;
   MpcStats stats_;
   MpcStageOutput out_;

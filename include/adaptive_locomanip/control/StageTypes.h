@@ -42,6 +42,9 @@ struct MpcStageOutput {
   PerLeg<Vec3> force_world{};  // ground reaction forces on the robot, world frame (0 in swing)
   PerLeg<bool> contact{};      // the contact the forces were solved for
   bool fresh = false;          // solved at this tick (else the last solution is held)
+  // control.max_failed_solves failed solves in a row (or the last good solution's horizon is used up):
+  // the leg stage stands (joint PD) instead of applying forces, until a solve succeeds.
+  bool safe_stand = false;
   QpStatus status = QpStatus::Success;  // of the last solve
   double solve_ms = 0.0;       // wall-clock time of the last solve
   int iterations = 0;

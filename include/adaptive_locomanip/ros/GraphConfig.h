@@ -63,6 +63,9 @@ std::string topic(const ros::NodeHandle& private_nh, const std::string& key);
 inline ros::TransportHints transportHints() { return ros::TransportHints().tcpNoDelay(); }
 // Queue length of every publisher and subscriber: lockstep keeps at most a couple of ticks in flight.
 constexpr int kQueueSize = 100;
+// A real-time loop's period longer than this many control periods counts as late (ControlLoopStats
+// late_ticks): issue 11's bound on the 1 kHz loop's p99 period, 1.5 ms.
+constexpr double kLatePeriodFactor = 1.5;
 // For a node outside the lockstep loop (metrics_node): the sim does not wait for it, so nothing may drop.
 constexpr int kUnboundedQueue = 0;
 

@@ -274,6 +274,7 @@ GroundReactionForces toMsg(const MpcStageOutput& mpc) {
   }
   m.status = static_cast<std::uint8_t>(mpc.status);
   m.fresh = mpc.fresh;
+  m.safe_stand = mpc.safe_stand;
   m.solve_ms = mpc.solve_ms;
   m.iterations = mpc.iterations;
   return m;
@@ -287,6 +288,7 @@ MpcStageOutput fromMsg(const GroundReactionForces& m) {
   }
   mpc.status = static_cast<QpStatus>(m.status);
   mpc.fresh = m.fresh;
+  mpc.safe_stand = m.safe_stand;
   mpc.solve_ms = m.solve_ms;
   mpc.iterations = m.iterations;
   return mpc;

@@ -83,8 +83,9 @@ class LegControllerNodelet : public GraphNodelet {
       const LowState low = jointsOf(*joints);
       const EstimationOutput est = fromMsg(*body);
       const TerrainEstimator terrain = terrainFromFootholds(config_.params.foot_radius, est.terrain_footholds);
-      const LowCmd cmd =
-          stage_->update(low, est, terrain, fromMsg(*gait), fromMsg(*desired), fromMsg(*forces).force_world);
+      const MpcStageOutput mpc = fromMsg(*forces);
+      const LowCmd cmd = mpc.safe_stand ? stage_->safeStand(est)
+                                        : stage_->update(low, est, terrain, fromMsg(*gait), fromMsg(*desired), mpc.force_world);
       publishCommand(joints->header, cmd);
     }
     cmd_pub_.publish(cmd_);
@@ -113,7 +114,11 @@ class LegControllerNodelet : public GraphNodelet {
     }
     // The period counts from the tick that sent the first command on (before it, the robot side waits).
     const auto now = std::chrono::steady_clock::now();
-    if (!repeat && cmd_) period_.add(std::chrono::duration<double, std::milli>(now - last_tick_).count());
+    if (!repeat && cmd_) {
+      const double period_ms = std::chrono::duration<double, std::milli>(now - last_tick_).count();
+      period_.add(period_ms);
+      if (period_ms > kLatePeriodFactor * config_.settings.dt * 1e3) ++late_ticks_;
+    }
     last_tick_ = now;
     const bool new_plan = plans_->update();
     const double t = joints->header.stamp.toSec();
@@ -166,6 +171,7 @@ class LegControllerNodelet : public GraphNodelet {
     s->plan_age_p99_ms = plan_age_.percentile(0.99);
     s->plan_age_max_ms = plan_age_.max();
     s->stale_plan_ticks = stale_ticks_;
+    s->late_ticks = late_ticks_;
     stats_pub_.publish(s);
   }
 
@@ -188,7 +194,7 @@ class LegControllerNodelet : public GraphNodelet {
   LogHistogram period_{kHistogramMinMs, kHistogramMaxMs, kHistogramResolution};
   LogHistogram plan_age_{kHistogramMinMs, kHistogramMaxMs, kHistogramResolution};
   std::chrono::steady_clock::time_point last_tick_;
-  long ticks_ = 0, stale_ticks_ = 0;
+  long ticks_ = 0, stale_ticks_ = 0, late_ticks_ = 0;
 };
 
 }  // namespace ros_nodes

@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -35,8 +37,16 @@ namespace fs = std::filesystem;
 
 class MetricsNodelet : public GraphNodelet {
  public:
+  // Shut down before the end (roslaunch tore the graph down, a signal): the record is still written,
+  // completed false, with where the inputs stopped.
   ~MetricsNodelet() override {
     if (spinner_) spinner_->stop();
+    if (recorder_ && !done_) {
+      char head[120];
+      std::snprintf(head, sizeof(head), "shut down at t=%.3f before the scenario's end (%.3f s); ",
+                    next_ * config_.settings.dt, config_.scenario.duration);
+      finish(false, head + diagnoseInputs());
+    }
   }
 
  private:
@@ -84,8 +94,11 @@ class MetricsNodelet : public GraphNodelet {
     subs_.push_back(subscribe<ObjectContact>(
         sub_nh_, topic(pnh, "object_contact"), [this](const ObjectContactConstPtr& m) { truth_sync_.add<2>(m); },
         kUnboundedQueue));
+    // The leg controller's command only tells where a stopped graph broke (InputWatch).
+    low_cmd_sub_ = subscribe<LowCmdStamped>(sub_nh_, topic(pnh, "low_cmd"), [](const LowCmdStampedConstPtr&) {},
+                                            kUnboundedQueue);
     subs_.push_back(subscribe<std_msgs::String>(sub_nh_, topic(pnh, "sim_status"), [this](const std_msgs::StringConstPtr& m) {
-      if (m->data.rfind("error", 0) == 0) finish(false, m->data);
+      if (m->data.rfind("error", 0) == 0) finish(false, m->data + "; cause: " + diagnoseInputs());
     }, kUnboundedQueue));
     if (realtime_) {
       subs_.push_back(subscribe<MpcPlanStamped>(sub_nh_, topic(pnh, "mpc_plan"), [this](const MpcPlanStampedConstPtr& m) {
@@ -112,6 +125,13 @@ class MetricsNodelet : public GraphNodelet {
       spinner_->start();
     }
   }
+
+  // No input has advanced for ~input_timeout: the sim (or robot side) stalled, or everything did.
+  void onInputsStalled(const std::string& diagnosis) override {
+    NODELET_ERROR("%s", diagnosis.c_str());
+    finish(false, "stalled: " + diagnosis);
+  }
+  ros::NodeHandle& watchHandle() override { return sub_nh_; }
 
   // The sim does not wait for this node tick by tick, so it waits for this before its first tick.
   void announceWhenConnected() {
@@ -236,17 +256,42 @@ class MetricsNodelet : public GraphNodelet {
       m.extra.emplace_back("plan_age_ms_p99", stats.plan_age_p99_ms);
       m.extra.emplace_back("plan_age_ms_max", stats.plan_age_max_ms);
       m.extra.emplace_back("stale_plan_ticks", static_cast<double>(stats.stale_plan_ticks));
+      m.extra.emplace_back("control_late_ticks", static_cast<double>(stats.late_ticks));
       m.extra.emplace_back("metrics_ticks_without_controller_output", static_cast<double>(rows_missing_));
       const ControlLoopStats bridge = bridge_stats_ ? *bridge_stats_ : ControlLoopStats();
       m.extra.emplace_back("bridge_period_p99_ms", bridge.period_p99_ms);
       m.extra.emplace_back("bridge_period_max_ms", bridge.period_max_ms);
       m.extra.emplace_back("bridge_damped_periods", static_cast<double>(bridge.stale_plan_ticks));
+      m.extra.emplace_back("bridge_late_periods", static_cast<double>(bridge.late_ticks));
     }
+    addFaultRecord(&m);
     log_.close();
     std::ofstream(fs::path(out_dir_) / "metrics.json") << m.toJson();
     NODELET_INFO("wrote %s/metrics.json (%s, realtime factor %.2f): shutting the graph down", out_dir_.c_str(),
                  completed ? "completed" : error.c_str(), m.realtime_factor);
     ros::shutdown();
+  }
+
+  // sim_node's record of its safe stand after a lost controller (SimNodelet::holdSafely), if there was one.
+  void addFaultRecord(Metrics* m) {
+    XmlRpc::XmlRpcValue f;
+    if (!getNodeHandle().getParam("/graph/sim_fault", f) || f.getType() != XmlRpc::XmlRpcValue::TypeStruct) return;
+    auto num = [&f](const char* key) {
+      if (!f.hasMember(key)) return std::nan("");
+      XmlRpc::XmlRpcValue& v = f[key];
+      if (v.getType() == XmlRpc::XmlRpcValue::TypeDouble) return static_cast<double>(v);
+      if (v.getType() == XmlRpc::XmlRpcValue::TypeInt) return static_cast<double>(static_cast<int>(v));
+      if (v.getType() == XmlRpc::XmlRpcValue::TypeBoolean) return static_cast<bool>(v) ? 1.0 : 0.0;
+      return std::nan("");
+    };
+    m->extra.emplace_back("fault_t_last_command", num("t_last_command"));
+    m->extra.emplace_back("fault_reaction_ms", (num("t_safe") - num("t_last_command")) * 1e3);
+    m->extra.emplace_back("fault_held_s", num("held_s"));
+    m->extra.emplace_back("fault_trunk_height_min_m", num("trunk_height_min_m"));
+    m->extra.emplace_back("fault_tilt_max_rad", num("tilt_max_rad"));
+    m->extra.emplace_back("fault_tau_command_max_nm", num("tau_command_max_nm"));
+    m->extra.emplace_back("fault_tau_limit_nm", num("tau_limit_nm"));
+    m->extra.emplace_back("fault_fell", num("fell"));
   }
 
   static constexpr double kReadyPoll = 0.02;  // s (wall)
@@ -277,6 +322,7 @@ class MetricsNodelet : public GraphNodelet {
   bool wall_started_ = false;
   std::chrono::steady_clock::time_point wall_start_;
   std::vector<ros::Subscriber> subs_;
+  ros::Subscriber low_cmd_sub_;  // not in subs_: metrics_ready does not wait for it
   TickSync<BodyEstimate, DesiredState, GaitSchedule, AdaptiveStateStamped, geometry_msgs::WrenchStamped,
            GroundReactionForces, FootForces>
       tick_sync_{[this](const BodyEstimateConstPtr& b, const DesiredStateConstPtr& d, const GaitScheduleConstPtr& g,

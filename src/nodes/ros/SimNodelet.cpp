@@ -19,6 +19,7 @@
 #include "adaptive_locomanip/control/LegController.h"
 #include "adaptive_locomanip/ros/Conversions.h"
 #include "adaptive_locomanip/ros/GraphNodelet.h"
+#include "adaptive_locomanip/scenario/FaultHold.h"
 #include "adaptive_locomanip/sim/MujocoSim.h"
 
 namespace adaptive_locomanip {
@@ -41,6 +42,7 @@ class SimNodelet : public GraphNodelet {
     startup_timeout_ = requireDouble(pnh, "startup_timeout", 1e-3, 3600.0);
     resend_period_ = requireDouble(pnh, "resend_period", 1e-3, 60.0);
     spin_wait_ = requireDouble(pnh, "spin_wait", 0.0, 0.01);
+    fault_hold_ = requireDouble(pnh, "fault_hold", 0.0, 60.0);
     if (!pnh.getParam("wait_for_metrics", wait_for_metrics_)) {
       throw ParamError("param " + pnh.resolveName("wait_for_metrics") + ": missing or not a bool");
     }
@@ -59,6 +61,7 @@ class SimNodelet : public GraphNodelet {
     robot_ = sim_.get();
     damping_ = std::make_unique<LegController>(config_.params, config_.settings);
     nh.setParam("/graph/robot_mass_sim_kg", sim_->totalRobotMass());
+    nh.deleteParam(kFaultParam);  // a previous run's, on the same master
 
     imu_pub_ = nh.advertise<sensor_msgs::Imu>(topic(pnh, "imu"), kQueueSize);
     joint_pub_ = nh.advertise<sensor_msgs::JointState>(topic(pnh, "joint_state"), kQueueSize);
@@ -100,10 +103,16 @@ class SimNodelet : public GraphNodelet {
     while (ros::ok() && !stop_ && !done() && ros::WallTime::now() < spin_until) {
       queue_.callAvailable(ros::WallDuration(0));
     }
+    // A slice that took far longer than asked means this process did not run (stopped by SIGSTOP, or
+    // starved): that time is not the controller's, and the deadline moves by it.
+    ros::WallTime deadline_moved = deadline;
     while (ros::ok() && !stop_ && !done()) {
-      const double left = (deadline - ros::WallTime::now()).toSec();
+      const ros::WallTime before = ros::WallTime::now();
+      const double left = (deadline_moved - before).toSec();
       if (left <= 0.0) return false;
       queue_.callAvailable(ros::WallDuration(std::min(left, kPollSlice)));
+      const ros::WallDuration took = ros::WallTime::now() - before;
+      if (took.toSec() > kNotRunning) deadline_moved += took;
     }
     return done();
   }
@@ -200,28 +209,21 @@ class SimNodelet : public GraphNodelet {
         got = waitFor([this] { return have_cmd_; }, command_timeout_);
       }
       if (!ros::ok() || stop_) return;
-      LowCmd cmd = received_;
       if (!got) {
-        // The controller is stalled or gone: the robot gets a damping-only command, and after this step
-        // the run ends (what would follow is no longer the lockstep result).
-        cmd = LowCmd{};
-        damping_->damping(&cmd);
+        // The controller is stalled or gone: the safe stand from this step on for fault_hold of sim time,
+        // then the run ends (what would follow is no longer the lockstep result).
+        NODELET_ERROR("no LowCmd for t=%.3f within command_timeout %.3f s (wall): safe stand for %.3f s, then the "
+                      "run ends", stamp.toSec(), command_timeout_, fault_hold_);
+        holdSafely(stamp.toSec(), k, wall_start);
+        return;
       }
-      robot_->write(cmd);
+      robot_->write(received_);
+      last_command_t_ = stamp.toSec();
       try {
         robot_->advance();
       } catch (const std::runtime_error& e) {
         NODELET_ERROR("simulation failed at t=%.3f: %s", stamp.toSec(), e.what());
         finish(std::string("error: ") + e.what());
-        return;
-      }
-      if (!got) {
-        NODELET_ERROR("no LowCmd for t=%.3f within command_timeout %.3f s (wall): damping applied, run stopped",
-                      stamp.toSec(), command_timeout_);
-        char status[160];
-        std::snprintf(status, sizeof(status), "error: no LowCmd for t=%.3f within command_timeout %.3f s (controller lost)",
-                      stamp.toSec(), command_timeout_);
-        finish(status);
         return;
       }
       if (real_time_factor_ > 0.0) {
@@ -233,11 +235,59 @@ class SimNodelet : public GraphNodelet {
     finish("finished");
   }
 
+  // The robot held by FaultHold (the joint-PD stand, damping once fallen) from tick k at sim time t for
+  // fault_hold, states published as before (metrics and rviz see the hold); then the record goes to the
+  // params under kFaultParam and the run ends with an error naming the missing LowCmd.
+  void holdSafely(double t, long k, const ros::WallTime& wall_start) {
+    const double dt = config_.settings.dt;
+    FaultHold hold(config_.params, config_.settings, config_.scenario.terrain, last_command_t_);
+    const long steps = std::max(1L, std::lround(fault_hold_ / dt));
+    for (long j = 0; j < steps && ros::ok() && !stop_; ++j) {
+      robot_->write(hold.command(sim_->time(), robot_->read(), sim_->groundTruth()));
+      try {
+        robot_->advance();
+      } catch (const std::runtime_error& e) {
+        NODELET_ERROR("simulation failed at t=%.3f during the safe stand: %s", sim_->time(), e.what());
+        break;
+      }
+      publishState(ros::Time(sim_->time()));
+      if (real_time_factor_ > 0.0) {
+        const ros::WallTime due = wall_start + ros::WallDuration((k + j + 1) * dt / real_time_factor_);
+        const ros::WallDuration wait = due - ros::WallTime::now();
+        if (wait > ros::WallDuration(0)) wait.sleep();
+      }
+    }
+    const FaultSummary& f = hold.summary();
+    ros::NodeHandle& nh = getNodeHandle();
+    nh.setParam(std::string(kFaultParam) + "/t_last_command", f.t_last_command);
+    nh.setParam(std::string(kFaultParam) + "/t_safe", f.t_safe);
+    nh.setParam(std::string(kFaultParam) + "/held_s", f.held_s);
+    nh.setParam(std::string(kFaultParam) + "/trunk_height_min_m", f.trunk_height_min);
+    nh.setParam(std::string(kFaultParam) + "/tilt_max_rad", f.tilt_max);
+    nh.setParam(std::string(kFaultParam) + "/tau_command_max_nm", f.tau_command_max);
+    nh.setParam(std::string(kFaultParam) + "/tau_limit_nm", config_.params.torque_limit);
+    nh.setParam(std::string(kFaultParam) + "/fell", f.fell);
+    NODELET_ERROR("safe stand from t=%.3f (last controller command t=%.3f) for %.3f s: trunk height min %.3f m, "
+                  "tilt max %.3f rad, |tau| asked max %.1f N m (limit %.1f)%s", f.t_safe, f.t_last_command, f.held_s,
+                  f.trunk_height_min, f.tilt_max, f.tau_command_max, config_.params.torque_limit,
+                  f.fell ? ", fell" : "");
+    char status[200];
+    std::snprintf(status, sizeof(status),
+                  "error: no LowCmd for t=%.3f within command_timeout %.3f s (controller lost): safe stand %.3f s", t,
+                  command_timeout_, f.held_s);
+    finish(status);
+  }
+
   static constexpr double kPollSlice = 0.01;  // s (wall) of one wait on the callback queue
+  // s (wall): one wait of kPollSlice that took longer than this means the process did not run meanwhile.
+  static constexpr double kNotRunning = 0.25;
+  // Where the safe stand's record goes for metrics_node (as /graph/robot_mass_sim_kg: set before the status).
+  static constexpr const char* kFaultParam = "/graph/sim_fault";
 
   GraphConfig config_;
   double real_time_factor_ = 0.0, command_timeout_ = 0.0, startup_timeout_ = 0.0, resend_period_ = 0.0;
-  double spin_wait_ = 0.0;
+  double spin_wait_ = 0.0, fault_hold_ = 0.0;
+  double last_command_t_ = 0.0;  // s, sim time of the last step driven by the controller's command
   std::unique_ptr<MujocoSim> sim_;
   RobotIo* robot_ = nullptr;  // the sim as the controllers' side sees it (state, command, one step)
   std::unique_ptr<LegController> damping_;

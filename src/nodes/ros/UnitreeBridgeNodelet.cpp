@@ -259,6 +259,7 @@ class UnitreeBridgeNodelet : public GraphNodelet {
     s->period_p99_ms = period_ms_.percentile(0.99);
     s->period_max_ms = period_ms_.max();
     s->stale_plan_ticks = damped;
+    s->late_ticks = late_periods_;
     stats_pub_.publish(s);
   }
 
@@ -303,7 +304,9 @@ class UnitreeBridgeNodelet : public GraphNodelet {
       queue_.callAvailable(ros::WallDuration(0));
       const Clock::time_point now = Clock::now();
       if (k > 0) {
-        period_ms_.add(std::chrono::duration<double, std::milli>(now - last).count());
+        const double period_ms = std::chrono::duration<double, std::milli>(now - last).count();
+        period_ms_.add(period_ms);
+        if (period_ms > kLatePeriodFactor * period_ * 1e3) ++late_periods_;
         wake_late_ms_.add(std::chrono::duration<double, std::milli>(now - next).count());
       }
       last = now;
@@ -350,6 +353,7 @@ class UnitreeBridgeNodelet : public GraphNodelet {
   double startup_timeout_ = 0.0, resend_period_ = 0.0, period_ = 0.0;
   bool wait_for_metrics_ = false;
   int priority_ = 0;
+  long late_periods_ = 0;  // the loop thread's own: periods over kLatePeriodFactor periods
   long ticks_ = 0;  // with a scenario: its duration in periods; else 0 (run until shut down)
   std::unique_ptr<MujocoSim> sim_;
 #ifdef ADAPTIVE_LOCOMANIP_HAVE_UNITREE_SDK
