@@ -34,4 +34,6 @@ state_estimator_node:
   publish_tf: true         # odom -> trunk (REP-105)
 metrics_node:
   log_every: 10            # ticks between log.csv rows (as the runner)
+  input_timeout: 4.0       # s (wall) without any input advancing: the run ends, "stalled: <where>" (every other node
+                           # reports a stall after 3 s, GraphNodelet.h kInputTimeout: their lines come first)
   realtime: false          # true: the real-time graph's metrics (a1_hardware.launch)

@@ -51,7 +51,7 @@ std::string InputWatch::describe(const Culprit& c) const {
   if (!in.seen) {
     std::snprintf(buf, sizeof(buf), "%s (never came; the others reached t=%.3f)", in.name.c_str(), c.others);
   } else if (c.last == c.others) {
-    std::snprintf(buf, sizeof(buf), "%s (newest t=%.3f, as every input)", in.name.c_str(), c.last);
+    std::snprintf(buf, sizeof(buf), "%s (newest t=%.3f, as every input: the stall is here or upstream)", in.name.c_str(), c.last);
   } else {
     std::snprintf(buf, sizeof(buf), "%s (newest t=%.3f, the others reached t=%.3f)", in.name.c_str(), c.last,
                   c.others);

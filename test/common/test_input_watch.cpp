@@ -58,7 +58,7 @@ TEST(InputWatch, StalledSimIsBlamedWhenEveryoneAnsweredItsLastState) {
   g.all(1004);
   const InputWatch::Culprit c = g.w.culprit();
   EXPECT_EQ(c.index, g.truth);
-  EXPECT_EQ(g.w.describe(c), "/ground_truth/odom (newest t=1.004, as every input)");
+  EXPECT_EQ(g.w.describe(c), "/ground_truth/odom (newest t=1.004, as every input: the stall is here or upstream)");
 }
 
 TEST(InputWatch, AnInputThatNeverCameIsBlamed) {

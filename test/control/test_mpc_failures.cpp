@@ -63,7 +63,7 @@ TEST(MpcFailures, ShiftedPreviousSolutionThenSafeStandThenRecovery) {
   const double t0 = r.gait.t;
   const double dt = r.settings.dt;
   ASSERT_EQ(tick(&stage, &r, t0, 0.0, Vec3::Zero()).status, QpStatus::Success);
-  std::vector<PerLeg<Vec3>> good;
+  std::vector<PerLeg<Vec3>> good(r.settings.mpc.horizon);
   stage.mpc().lastSolutionForces(&good);
   ASSERT_EQ(static_cast<int>(good.size()), r.settings.mpc.horizon);
   ASSERT_NE(good[0][0], good[1][0]);  // the rows differ, so a shift shows

@@ -35,7 +35,9 @@ class InputWatch {
   // for the whole graph to start); false again until the inputs advance and stop once more.
   bool stalled(double wall, double timeout);
   Culprit culprit() const;
-  // "NAME (newest t=..., the others reached t=...)", or "" without inputs.
+  // "NAME (newest t=..., the others reached t=...)"; with every input at one stamp, "... as every input: the
+  // stall is here or upstream" (a node that does not see the sim's topics can only name its earliest input);
+  // "" without inputs.
   std::string describe(const Culprit& c) const;
 
   const std::vector<Input>& inputs() const { return inputs_; }
