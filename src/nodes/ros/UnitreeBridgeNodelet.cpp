@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <limits>
 #include <memory>
 #include <thread>
 
@@ -183,6 +184,7 @@ class UnitreeBridgeNodelet : public GraphNodelet {
       if (scenario_path.empty()) {
         sc.name = "a1_sim";
         sc.robot_model = ScenarioRunner::defaultRobotModelPath();
+        sc.duration = std::numeric_limits<double>::infinity();  // no end: runs until shut down
       } else {
         sc = Scenario::load(scenario_path, ScenarioRunner::defaultRobotModelPath());
         ticks_ = std::lround(sc.duration / period_);
