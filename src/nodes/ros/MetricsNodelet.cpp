@@ -148,7 +148,9 @@ class MetricsNodelet : public GraphNodelet {
               const AdaptiveStateStampedConstPtr& adaptive,
               const geometry_msgs::WrenchStampedConstPtr& force, const GroundReactionForcesConstPtr& forces,
               const FootForcesConstPtr& feet, bool repeat) {
-    if (repeat || done_) return;
+    // The controllers also answer the last state (the run's end, tick ticks_): the runner never computes it,
+    // and whether it arrives before the truth that ends the run is a race between connections.
+    if (repeat || done_ || tickOf(body->header.stamp) >= ticks_) return;
     if (!wall_started_) {
       wall_start_ = std::chrono::steady_clock::now();
       wall_started_ = true;
