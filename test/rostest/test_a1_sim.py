@@ -174,10 +174,10 @@ class A1Sim(unittest.TestCase):
                  m["object_displacement_m"]))
         self.assertTrue(m["completed"], m.get("error"))
         self.assertFalse(m["fell"])
-        # Measured: no plan for 1.08 s of robot time (the new process' start-up), 1086 stand ticks.
+        # Measured in 2 runs: no plan for 0.95-1.08 s of robot time (the new process' start-up), 855-1086 stand ticks.
         self.assertGreater(m["stale_plan_ticks"], 0, "the leg loop never stood on a stale plan")
         self.assertTrue(walk, "no ground truth after the new MPC's first plan")
-        # Measured: 0.41 m/s (catching up with the desired trajectory after the stand), box moved 1.79 m.
+        # Measured: 0.41-0.47 m/s (catching up with the desired trajectory after the stand), box moved 1.79-1.94 m.
         self.assertGreaterEqual(vx_mean, RESUMED_VX_MIN)
 
     def test_estop_damps_at_once_and_latches(self):

@@ -16,7 +16,6 @@
 
 #include "adaptive_locomanip/common/ConfigError.h"
 #include "adaptive_locomanip/control/GaitStage.h"
-#include "adaptive_locomanip/control/LegController.h"
 #include "adaptive_locomanip/ros/Conversions.h"
 #include "adaptive_locomanip/ros/GraphNodelet.h"
 #include "adaptive_locomanip/scenario/FaultHold.h"
@@ -59,7 +58,6 @@ class SimNodelet : public GraphNodelet {
     sim_ = std::make_unique<MujocoSim>(sc.robot_model, sc.terrain, sc.object, config_.params, sim_settings);
     sim_->reset();
     robot_ = sim_.get();
-    damping_ = std::make_unique<LegController>(config_.params, config_.settings);
     nh.setParam("/graph/robot_mass_sim_kg", sim_->totalRobotMass());
     nh.deleteParam(kFaultParam);  // a previous run's, on the same master
 
@@ -290,7 +288,6 @@ class SimNodelet : public GraphNodelet {
   double last_command_t_ = 0.0;  // s, sim time of the last step driven by the controller's command
   std::unique_ptr<MujocoSim> sim_;
   RobotIo* robot_ = nullptr;  // the sim as the controllers' side sees it (state, command, one step)
-  std::unique_ptr<LegController> damping_;
   ros::Publisher imu_pub_, joint_pub_, feet_pub_, truth_pub_, object_pub_, contact_pub_, cmd_vel_pub_, status_pub_, clock_pub_;
   ros::NodeHandle cb_nh_;
   ros::CallbackQueue queue_;
