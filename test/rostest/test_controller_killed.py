@@ -25,8 +25,8 @@ STARTUP_WALL_S = 300.0     # the process graph comes up and runs 1.5 s of sim ti
 END_WALL_S = 60.0          # after the fault: command_timeout (1 s) or input_timeout (3 s), the record, the shutdown
 REACTION_MAX_MS = 20.0     # issue 11: damp or stand within 20 ms of sim time. Measured: 1 ms (the next step).
 # Trunk height above the ground during the 0.5 s safe stand: the trot's nominal is 0.30 m, fell is < 0.15 m.
-# Measured in every kill below (5 nodes): min 0.255-0.256 m, tilt max 0.038-0.048 rad; the stand asked at most
-# 14.5-21.8 N m of a motor (limit 33.5); the whole test 113 s on the shared 2-core machine.
+# Measured in every kill below (5 nodes): min 0.255-0.256 m, tilt max 0.037-0.049 rad (2 runs); the stand asked at most
+# 14.5-21.8 N m of a motor (limit 33.5); the whole test 113-125 s on the shared 2-core machine.
 TRUNK_MIN_M = 0.22
 # How the controllers and metrics_node name the sim: its state topics and their publisher's process state.
 SIM_TOPICS = ("/a1/imu", "/a1/joint_state", "/a1/foot_forces", "/ground_truth/odom", "/ground_truth/object",
