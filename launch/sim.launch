@@ -87,6 +87,7 @@
   <include file="$(find adaptive_locomanip)/launch/include/graph_node.launch.xml">
     <arg name="name" value="metrics_node"/>
     <arg name="nodelets" value="$(arg nodelets)"/>
+    <arg name="required" value="true"/>
   </include>
 
   <!-- The robot's tf tree (base -> trunk -> legs, feet, imu_link) from the estimator's joint_states, always:
