@@ -98,6 +98,19 @@ adaptive:                   # paper Sec. IV: lambda = 2, K_D = 200, Gamma_m = Ga
   theta_hat_max: 15.0       # theta's units, kg with Y_f = g; at most force_max / Y_f = 15.3 (load checks)
   force_max: 150.0          # N, bound on each component of F_b handed to the MPC
 
+traction:                   # the adaptive controller's on-line traction estimate (estimation/TractionEstimator.h)
+  enabled: true             # false: the MPC keeps mpc.mu and F_b only adaptive.force_max (as before)
+  mu_min: 0.2               # floor of the estimate: a trot at 0.3 m/s commands ratios up to ~0.15 on its own
+  slip_speed: 0.06          # m/s, mean odometry-vs-accelerometer disagreement over a stance that counts as a slip:
+                            # push_5kg (mu 0.6, no slide: true foot speed 0.001 m/s mid-stance) measures 0.002-0.012
+  decrease: 0.9             # after a slip: mu_hat = 0.9 x the largest ratio the MPC had commanded
+  rise_rate: 0.05           # 1/s while no slip is seen (0.25 -> 0.5 in 5 s)
+  trust_min: 0.9            # stance feet trusted at least this much (estimator trust) may count for the odometry
+  settle_time: 0.03         # s a foot must have been trusted before it counts: counted 10 ms after a late
+                            # touchdown its odometry was 0.11 m/s off for the whole stance (push_5kg)
+  reference_time: 1.0       # s, the accelerometer reference follows the odometry this slowly: a slide
+                            # shows in full at its start and fades over this time
+
 safety:
   # cmd_vel limits (commands outside are refused), measured in closed loop: a step from standing, trot,
   # adaptive controller, sim noise and latency on, the bridge's safety layer in the loop

@@ -65,7 +65,13 @@ void AdaptiveForceEstimator::reset() { state_ = AdaptiveState(); }
 
 Vec3 AdaptiveForceEstimator::update(const Vec3& x, const Vec3& x_dot, const Vec3& x_d, const Vec3& x_dot_d,
                                     const Vec3& x_ddot_d, double dt) {
+  return update(x, x_dot, x_d, x_dot_d, x_ddot_d, dt, Vec3::Constant(settings_.force_max));
+}
+
+Vec3 AdaptiveForceEstimator::update(const Vec3& x, const Vec3& x_dot, const Vec3& x_d, const Vec3& x_dot_d,
+                                    const Vec3& x_ddot_d, double dt, const Vec3& force_limit) {
   const AdaptiveSettings& p = settings_;
+  const Vec3 limit = force_limit.cwiseMax(0.0).cwiseMin(p.force_max);
   const Vec3 active = p.active_axes;
   AdaptiveState& st = state_;
   st.e = active.cwiseProduct(x - x_d);
@@ -75,20 +81,22 @@ Vec3 AdaptiveForceEstimator::update(const Vec3& x, const Vec3& x_dot, const Vec3
   st.Y_m = active.cwiseProduct(x_ddot_d - p.lambda * st.e_dot);
   // The law uses the current estimates; they are then advanced by one explicit-Euler step.
   st.F_b_unclamped = st.Y_m * st.m_hat + p.Y_f * active.cwiseProduct(st.theta_hat) - p.K_D * st.s;
-  st.F_b = st.F_b_unclamped.cwiseMax(-p.force_max).cwiseMin(p.force_max);
+  st.F_b = st.F_b_unclamped.cwiseMax(-limit).cwiseMin(limit);
 
   double dm = -dt * p.Gamma_m * st.Y_m[kPushAxis] * st.s_delta[kPushAxis];
-  if (windsUp(st.F_b_unclamped[kPushAxis], st.Y_m[kPushAxis] * dm, p.force_max)) dm = 0.0;
+  if (windsUp(st.F_b_unclamped[kPushAxis], st.Y_m[kPushAxis] * dm, limit[kPushAxis])) dm = 0.0;
   Vec3 dtheta = -dt * p.Gamma_f * p.Y_f * active.cwiseProduct(st.s_delta);
   for (int i = 0; i < 3; ++i) {
-    if (windsUp(st.F_b_unclamped[i], p.Y_f * dtheta[i], p.force_max)) dtheta[i] = 0.0;
+    if (windsUp(st.F_b_unclamped[i], p.Y_f * dtheta[i], limit[i])) dtheta[i] = 0.0;
   }
 
   // Projection onto a convex set containing the true parameters (a physical mass is non-negative and
   // below the bound, the constant force below its bound) never increases the distance to the true
   // value, so it keeps V non-increasing while bounding the estimates.
   st.m_hat = std::clamp(st.m_hat + dm, 0.0, p.mass_hat_max);
-  st.theta_hat = (st.theta_hat + dtheta).cwiseMax(-p.theta_hat_max).cwiseMin(p.theta_hat_max);
+  // theta_hat beyond what the bound lets F_b apply would only wind up (and push at once when the bound rises).
+  const Vec3 theta_max = (limit / p.Y_f).cwiseMin(p.theta_hat_max);
+  st.theta_hat = (st.theta_hat + dtheta).cwiseMax(-theta_max).cwiseMin(theta_max);
   return st.F_b;
 }
 

@@ -1,19 +1,27 @@
 #include "adaptive_locomanip/control/AdaptiveStage.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "adaptive_locomanip/common/Rotation.h"
 
 namespace adaptive_locomanip {
 
 AdaptiveStage::AdaptiveStage(const ControllerSettings& settings)
-    : enabled_(settings.adaptive_enabled), dt_(settings.dt), adaptive_(settings.adaptive) {}
+    : enabled_(settings.adaptive_enabled),
+      dt_(settings.dt),
+      max_position_error_(settings.max_position_error),
+      adaptive_(settings.adaptive) {}
 
 void AdaptiveStage::reset() {
   adaptive_.reset();
+  reference_offset_.setZero();
   out_.F_b_world.setZero();
   out_.state = adaptive_.state();
 }
 
-const AdaptiveOutput& AdaptiveStage::update(const BodyState& body, const DesiredSample& desired, bool fallen) {
+const AdaptiveOutput& AdaptiveStage::update(const BodyState& body, const DesiredSample& desired, bool fallen,
+                                            const TractionEstimate* traction) {
   if (fallen) return out_;
   if (!enabled_) {
     out_.F_b_world.setZero();
@@ -21,8 +29,20 @@ const AdaptiveOutput& AdaptiveStage::update(const BodyState& body, const Desired
   }
   const Mat3 Rz = rotationZ(desired.yaw);
   const Mat3 Rt = Rz.transpose();
-  const Vec3 F_heading = adaptive_.update(Rt * body.pos, Rt * body.vel, Rt * desired.position,
-                                          Rt * desired.velocity, Rt * desired.acceleration, dt_);
+  const double force_max = adaptive_.settings().force_max;
+  Vec3 limit = Vec3::Constant(force_max);
+  if (traction) limit.head<2>().setConstant(std::min(force_max, traction->force_limit));
+  const Vec3 x = Rt * body.pos;
+  Vec3 x_d = Rt * desired.position + reference_offset_;
+  const AdaptiveState& last = adaptive_.state();
+  for (int i = 0; i < 2; ++i) {
+    if (limit[i] >= force_max || std::abs(last.F_b_unclamped[i]) <= limit[i]) continue;
+    const double clamped = x[i] - std::clamp(x[i] - x_d[i], -max_position_error_, max_position_error_);
+    reference_offset_[i] += clamped - x_d[i];
+    x_d[i] = clamped;
+  }
+  const Vec3 F_heading = adaptive_.update(x, Rt * body.vel, x_d, Rt * desired.velocity, Rt * desired.acceleration,
+                                          dt_, limit);
   out_.F_b_world = Rz * F_heading;
   out_.state = adaptive_.state();
   return out_;

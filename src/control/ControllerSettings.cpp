@@ -41,6 +41,8 @@ ControllerSettings ControllerSettings::load(const YAML::Node& root, const std::s
   s.adaptive_enabled = yaml::getBool(adaptive, "adaptive", "enabled");
   s.adaptive = AdaptiveSettings::load(adaptive, "adaptive");
   s.mpc.manipulation_states = s.adaptive_enabled;
+  s.traction = TractionSettings::load(yaml::child(root, "", "traction"), "traction");
+  if (s.traction.mu_min > s.mpc.mu) throw ConfigError("traction.mu_min", "must not exceed mpc.mu");
 
   const YAML::Node safety = yaml::child(root, "", "safety");
   s.safety.max_abs_vx = yaml::getDouble(safety, "safety", "max_abs_vx", 0.0, 10.0);

@@ -29,6 +29,7 @@ const EstimationOutput& EstimationStage::reset(const LowState& state) {
   out_.liftoff = out_.body.foot_pos_world;
   out_.fallen = false;
   contact_.fill(true);
+  trust_.fill(0.0);
   accel_calibrated_ = false;
   return out_;
 }
@@ -57,7 +58,7 @@ const EstimationOutput& EstimationStage::update(const LowState& state, const Gai
     if (contact_[leg] && !gait.contact[leg]) out_.liftoff[leg] = out_.body.foot_pos_world[leg];
     contact_[leg] = gait.contact[leg];
   }
-  PerLeg<double> trust;
+  PerLeg<double>& trust = trust_;
   for (int leg = 0; leg < kNumLegs; ++leg) trust[leg] = contactTrust(leg, state, gait);
   // The accelerometer's bias is measured while the robot stands still at start-up (its mean specific
   // force there is gravity), and removed from then on.

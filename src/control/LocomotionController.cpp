@@ -6,6 +6,7 @@ LocomotionController::LocomotionController(const RobotParams& params, const Cont
     : settings_(settings),
       gait_(settings),
       estimation_(params, settings),
+      traction_(params, settings),
       adaptive_(settings),
       mpc_(params, settings),
       legs_(params, settings) {}
@@ -13,6 +14,7 @@ LocomotionController::LocomotionController(const RobotParams& params, const Cont
 void LocomotionController::reset(const LowState& state) {
   const EstimationOutput& estimation = estimation_.reset(state);
   gait_.reset(estimation.body);
+  traction_.reset();
   adaptive_.reset();
   mpc_.reset();
 }
@@ -23,9 +25,11 @@ LowCmd LocomotionController::update(const LowState& state, const BodyState* exte
   const GaitOutput& gait = gait_.update();
   const DesiredSample desired = gait_.desired().sample();
   const EstimationOutput& estimation = estimation_.update(state, gait, external_state);
-  const AdaptiveOutput& adaptive = adaptive_.update(estimation.body, desired, estimation.fallen);
-  const MpcStageOutput& mpc =
-      mpc_.update(estimation.body, estimation_.terrain(), desired, gait, adaptive.F_b_world, estimation.fallen);
+  // The MPC stage's output before this tick's solve: the forces the legs applied at the previous tick.
+  const TractionEstimate* traction = traction_.enabled() ? &traction_.update(estimation_, mpc_.output()) : nullptr;
+  const AdaptiveOutput& adaptive = adaptive_.update(estimation.body, desired, estimation.fallen, traction);
+  const MpcStageOutput& mpc = mpc_.update(estimation.body, estimation_.terrain(), desired, gait, adaptive.F_b_world,
+                                          estimation.fallen, traction);
   return legs_.update(state, estimation, estimation_.terrain(), gait, desired, mpc.force_world);
 }
 

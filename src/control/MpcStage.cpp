@@ -48,17 +48,17 @@ void MpcStage::reset() {
 
 const MpcStageOutput& MpcStage::update(const BodyState& body, const TerrainEstimator& terrain,
                                        const DesiredSample& desired, const GaitOutput& gait, const Vec3& F_b_world,
-                                       bool fallen) {
+                                       bool fallen, const TractionEstimate* traction) {
   out_.fresh = false;
   if (fallen) return out_;
   if (gait.t - last_mpc_time_ >= settings_.mpc_period - kPeriodSlack || gait.contact != out_.contact) {
-    solve(body, terrain, desired, gait, F_b_world);
+    solve(body, terrain, desired, gait, F_b_world, traction ? traction->mu : 0.0);
   }
   return out_;
 }
 
 void MpcStage::solve(const BodyState& body, const TerrainEstimator& terrain, const DesiredSample& desired,
-                     const GaitOutput& gait, const Vec3& F_b_world) {
+                     const GaitOutput& gait, const Vec3& F_b_world, double mu) {
   const MpcSettings& ms = mpc_->settings();
   desired_.restore(desired);
   SrbState& x0 = input_.x0;
@@ -92,6 +92,7 @@ void MpcStage::solve(const BodyState& body, const TerrainEstimator& terrain, con
   }
   input_.F_b = F_b_world;
   input_.ground_normal = terrain.normal();
+  input_.mu = mu;
 
   const auto start = std::chrono::steady_clock::now();
   const MpcOutput out = mpc_->solve(input_);

@@ -152,6 +152,8 @@ void StateEstimator::finishAccelCalibration() {
 
 void StateEstimator::reset(const LowState& state, double initial_height) {
   accel_bias_.setZero();
+  accel_world_.setZero();
+  for (Vec3& v : leg_velocity_) v.setZero();
   accel_sum_.setZero();
   accel_samples_ = 0;
   fillSensorState(state);
@@ -199,6 +201,7 @@ const BodyState& StateEstimator::update(const LowState& state, const PerLeg<doub
 
   // Predict: the accelerometer reads the specific force, so gravity is added back in the world frame.
   const Vec3 a_world = R * (state.accel - accel_bias_) + Vec3(0.0, 0.0, -params_.gravity);
+  accel_world_ = a_world;
   x_.row(0) += dt * x_.row(1);
   x_.row(1) += dt * a_world.transpose();
   // A stance foot's sphere rolls: its centre (the foot state) moves with omega_calf x (0, 0, radius).
@@ -230,6 +233,7 @@ const BodyState& StateEstimator::update(const LowState& state, const PerLeg<doub
     // with omega_calf x (0, 0, radius). Hence v = -R (omega x r + J dq) + omega_calf x (0, 0, radius).
     // Ignoring the rolling under-estimates walking speed by ~10 % (radius x calf rotation rate).
     const Vec3 v_from_foot = -R * (state.gyro.cross(r_body) + v_rel_body) + rolling[leg];
+    leg_velocity_[leg] = v_from_foot;
     const Vec3 v_meas = trust * v_from_foot + (1.0 - trust) * x_.row(1).transpose();
     y_xy.row(leg) = -p_rel.head<2>().transpose();
     y_z(leg) = -p_rel.z();

@@ -66,12 +66,8 @@ UnifiedMpc::UnifiedMpc(const MpcSettings& settings, const SrbModelParams& model,
   const int nx = numStates();
   const int h = settings_.horizon;
   const int max_forces = kNumLegs * h;
-  const double mu = settings_.mu;
-  rays_local_ << mu, mu, -mu, -mu,  //
-      mu, -mu, -mu, mu,              //
-      1.0, 1.0, 1.0, 1.0;
+  setRays(settings_.mu);
   rays_ = rays_local_;
-  rays_gram_ = rays_local_.transpose() * rays_local_;
   slots_.resize(max_forces + 1);
   A_.setZero(nx, nx);
   B_.setZero(nx, kForceInputs);
@@ -255,7 +251,7 @@ QpProblem UnifiedMpc::referenceProblem() const {
   p.A.setZero(4 * nf, n);
   p.lbA.setConstant(4 * nf, -kNoBound);
   p.ubA.setZero(4 * nf);
-  const double mu = settings_.mu;
+  const double mu = rays_mu_;
   for (int f = 0; f < nf; ++f) {
     const int c = 3 * f;
     p.lb.segment<3>(c) << -kNoBound, -kNoBound, settings_.fz_min;
@@ -279,6 +275,14 @@ void UnifiedMpc::referenceForces(const VecX& f, std::vector<PerLeg<Vec3>>* force
   }
 }
 
+void UnifiedMpc::setRays(double mu) {
+  rays_mu_ = mu;
+  rays_local_ << mu, mu, -mu, -mu,  //
+      mu, -mu, -mu, mu,              //
+      1.0, 1.0, 1.0, 1.0;
+  rays_gram_ = rays_local_.transpose() * rays_local_;
+}
+
 MpcOutput UnifiedMpc::solve(const MpcInput& in) {
   MpcOutput out;
   for (Vec3& f : out.force_world) f.setZero();
@@ -286,7 +290,8 @@ MpcOutput UnifiedMpc::solve(const MpcInput& in) {
   const int nx = numStates();
 
   if (static_cast<int>(in.x_des.size()) != h || static_cast<int>(in.contact.size()) != h ||
-      !in.x0.allFinite() || !finite(in.foot_rel_world) || !in.F_b.allFinite() ||
+      !in.x0.allFinite() || !finite(in.foot_rel_world) || !in.F_b.allFinite() || !(in.mu >= 0.0) ||
+      in.mu > kMaxMu ||
       !groundFrame(in.ground_normal, &ground_frame_)) {
     out.status = QpStatus::InvalidInput;
     have_prev_ = false;
@@ -303,6 +308,9 @@ MpcOutput UnifiedMpc::solve(const MpcInput& in) {
   last_input_.F_b = in.F_b;
   last_input_.foot_rel_world = in.foot_rel_world;
   last_input_.ground_normal = in.ground_normal;
+  last_input_.mu = in.mu;
+  const double mu = in.mu > 0.0 ? in.mu : settings_.mu;
+  if (mu != rays_mu_) setRays(mu);
   rays_.noalias() = ground_frame_ * rays_local_;
   for (int k = 0; k < h; ++k) {
     last_input_.x_des[k] = in.x_des[k];

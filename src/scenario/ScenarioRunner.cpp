@@ -160,6 +160,9 @@ Metrics ScenarioRunner::run(const Scenario& scenario, const RunOptions& options)
         row.contact = controller.contact();
         row.foot_force = low.foot_force;
         row.fallen = controller.mode() != ControlMode::Walking;
+        row.traction_mu = controller.traction().mu;
+        row.slip = controller.traction().slip;
+        row.slip_drift = controller.traction().drift;
         writeRunLogRow(log, row);
       }
     }

@@ -658,6 +658,16 @@ GroundTruth MujocoSim::groundTruth() const {
     gt.object_vel = Vec3(d->qvel[s.object_dadr], d->qvel[s.object_dadr + 1], d->qvel[s.object_dadr + 2]);
     gt.object_contact = s.trunkTouchesObject();
   }
+  const PerLeg<double> normal = s.contactNormalForces();
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    if (normal[leg] <= 0.0) continue;
+    const int g = s.foot_geom[leg];
+    mjtNum vel[6];  // angular, linear; world axes, at the geom's centre
+    mj_objectVelocity(s.m, d, mjOBJ_GEOM, g, vel, 0);
+    const Vec3 w(vel[0], vel[1], vel[2]);
+    const Vec3 v = Vec3(vel[3], vel[4], vel[5]) + w.cross(Vec3(0.0, 0.0, -s.m->geom_size[3 * g]));
+    gt.foot_slip_speed[leg] = std::hypot(v.x(), v.y());
+  }
   return gt;
 }
 

@@ -389,6 +389,38 @@ TEST(AdaptiveForceEstimator, AntiWindupNegativeSideAndMassFollowsPushAxis) {
   EXPECT_EQ(est2.state().theta_hat.y(), 0.0);
 }
 
+// A bound below force_max (what traction allows), per axis: F_b is clamped to it, the anti-windup acts
+// against it, and theta_hat is projected onto |theta_hat| <= bound / Y_f. Hand case: Y_f = 1, K_D = 200,
+// theta_hat = 0 at first; behind by e = -0.05 at rest: s = -0.1, F_b unclamped = -K_D s = 20 N on each axis,
+// above the x bound of 5 N and below the y bound of 30 N. x: F_b = 5 and theta_x frozen at 0 (the first
+// step already is beyond 5); y: F_b = 20 and theta_y = Gamma_f Y_f 0.1 t = 1 t (no projection at 30).
+// Then a negative x bound is taken as 0 and a y bound of 0.05 N, below Y_f theta_y = 0.1 (after 0.1 s),
+// projects theta_y onto 0.05 (the step itself is frozen: F_b,y unclamped 20.1 > 0.05 and it points out).
+TEST(AdaptiveForceEstimator, TractionBoundClampsAndProjects) {
+  AdaptiveSettings s = allAxes();
+  s.Y_f = 1.0;
+  s.Gamma_m = 0.0;
+  s.force_max = 150.0;
+  s.theta_hat_max = 150.0;
+  AdaptiveForceEstimator est(s);
+  const Vec3 bound(5.0, 30.0, 150.0);
+  Vec3 F;
+  for (int k = 0; k < 10; ++k) {
+    F = est.update(Vec3::Zero(), Vec3::Zero(), Vec3(0.05, 0.05, 0.0), Vec3::Zero(), Vec3::Zero(), 0.01, bound);
+  }
+  EXPECT_DOUBLE_EQ(F.x(), 5.0);
+  EXPECT_EQ(est.state().theta_hat.x(), 0.0);
+  EXPECT_NEAR(F.y(), 20.0 + 0.09, 1e-9);  // -K_D s + Y_f theta_hat of the 9 steps before
+  EXPECT_NEAR(est.state().theta_hat.y(), 0.1, 1e-12);
+  // A bound above force_max is force_max; a negative one is 0.
+  const Vec3 F2 = est.update(Vec3::Zero(), Vec3::Zero(), Vec3(0.05, 0.05, 0.0), Vec3::Zero(), Vec3::Zero(), 0.01,
+                             Vec3(-1.0, 0.05, 500.0));
+  EXPECT_EQ(F2.x(), 0.0);
+  EXPECT_DOUBLE_EQ(F2.y(), 0.05);
+  EXPECT_DOUBLE_EQ(est.state().theta_hat.y(), 0.05);
+  EXPECT_EQ(est.state().theta_hat.x(), 0.0);
+}
+
 // Noise and a bounded disturbance, 600 s: with the boundary layer (K_D Phi = 20 N above D = 4 N and the
 // K_D-weighted noise band) the estimates settle and stay bounded; without it m_hat random-walks upwards
 // (Y_m s = -lambda e_dot (e_dot + lambda e) has the mean -lambda E[noise^2] < 0 at constant velocity).

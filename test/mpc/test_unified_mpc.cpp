@@ -360,6 +360,39 @@ TEST(UnifiedMpcTest, SlopeSteeperThanThePyramidSaturatesInTheTerrainFrame) {
   EXPECT_LT(total.x(), -1.0);  // n.f (mu cos a - sin a) < 0: not the vertical force a world pyramid gives
 }
 
+// The pyramid's mu per solve (the traction estimate): on the 20 deg slope, holding still needs
+// t1.f / n.f = tan 20 = 0.364 (hand-derived). With MpcInput::mu = 0.3 that is beyond the pyramid, so every
+// foot pushes up the slope at its edge, t1.f = 0.3 n.f; the next solve with mu = 0 is back on mpc.mu = 0.5
+// and holds the robot (m g sin a up the slope). A mu beyond the MPC's range is refused.
+TEST(UnifiedMpcTest, FrictionCoefficientPerSolve) {
+  const MpcSettings s = mpcSettings();
+  const double a = 20.0 * M_PI / 180.0;
+  const double mg = a1Model().mass * kG;
+  const Vec3 n(-std::sin(a), 0.0, std::cos(a)), t1(std::cos(a), 0.0, std::sin(a));
+  UnifiedMpc mpc = makeMpc(s);
+  MpcInput in = standingOnSlope(s, a);
+  in.mu = 0.3;
+  const MpcOutput low = mpc.solve(in);
+  ASSERT_EQ(low.status, QpStatus::Success) << qpStatusName(low.status);
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const Vec3& f = low.force_world[leg];
+    EXPECT_GT(f.dot(n), s.fz_min) << leg;
+    EXPECT_NEAR(f.dot(t1) / f.dot(n), 0.3, 1e-3) << leg;
+  }
+  in.mu = 0.0;
+  const MpcOutput nominal = mpc.solve(in);
+  ASSERT_EQ(nominal.status, QpStatus::Success) << qpStatusName(nominal.status);
+  EXPECT_NEAR(sumForces(nominal).dot(t1), mg * std::sin(a), 0.02 * mg);
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const Vec3& f = nominal.force_world[leg];
+    EXPECT_LE(std::abs(f.dot(t1)), s.mu * f.dot(n) + 1e-6) << leg;
+  }
+  in.mu = 5.0;
+  EXPECT_EQ(mpc.solve(in).status, QpStatus::InvalidInput);
+  in.mu = -0.1;
+  EXPECT_EQ(mpc.solve(in).status, QpStatus::InvalidInput);
+}
+
 TEST(UnifiedMpcTest, FailuresReturnZeroForces) {
   const MpcSettings s = mpcSettings();
   {

@@ -8,7 +8,7 @@
 //   m_hat_dot = -Gamma_m Y_m,x s_delta,x                the push axis only (heading-frame x)
 //   theta_hat_dot = -Gamma_f Y_f s_delta                per active axis
 // then projection onto m_hat in [0, mass_hat_max], |theta_hat| <= theta_hat_max, and anti-windup: while
-// a component of the unclamped F_b is beyond force_max, no estimate moves in the direction that pushes
+// a component of the unclamped F_b is beyond force_max (or the lower bound traction allows, if given), no estimate moves in the direction that pushes
 // that component further out (m_hat by the push axis's saturation).
 // Y_f = y_f I on the active axes: f_k = y_f theta, a constant force per axis that absorbs friction and
 // m g sin(alpha). With y_f = g (the default in config/controller.yaml), theta = mu_k m_b + m_b sin(alpha)
@@ -56,6 +56,10 @@ class AdaptiveForceEstimator {
   // frame (the heading frame). Returns F_b, the force to apply on the object, in that frame.
   Vec3 update(const Vec3& x, const Vec3& x_dot, const Vec3& x_d, const Vec3& x_dot_d, const Vec3& x_ddot_d,
               double dt);
+  // The same with a bound per axis on F_b below force_max (what traction allows): F_b is clamped to it and
+  // the anti-windup acts against it (components outside [0, force_max] are taken as their nearest bound).
+  Vec3 update(const Vec3& x, const Vec3& x_dot, const Vec3& x_d, const Vec3& x_dot_d, const Vec3& x_ddot_d,
+              double dt, const Vec3& force_limit);
   const AdaptiveState& state() const { return state_; }
   // V = 1/2 (m s_delta's_delta + Gamma_m^-1 m_tilde^2 + Gamma_f^-1 theta_tilde' theta_tilde) on the active
   // axes, for known true values: the robust laws' Lyapunov function (the paper's V when Phi = 0).

@@ -68,6 +68,9 @@ struct GroundTruth {
   Quat object_quat = Quat::Identity();
   Vec3 object_vel = Vec3::Zero();
   bool object_contact = false;       // a geom rigidly attached to the trunk (the head) touches the object
+  // Per foot touching the ground: the horizontal speed of its sphere's lowest point (a foot that rolls
+  // without sliding has 0); -1 for a foot in the air. For judging slip estimates, never for control.
+  PerLeg<double> foot_slip_speed{-1.0, -1.0, -1.0, -1.0};
 };
 
 // The estimated floating-base state used by all controllers.

@@ -5,6 +5,7 @@
 #include "adaptive_locomanip/control/ControllerSettings.h"
 #include "adaptive_locomanip/control/DesiredTrajectory.h"
 #include "adaptive_locomanip/control/StageTypes.h"
+#include "adaptive_locomanip/estimation/TractionEstimator.h"
 
 namespace adaptive_locomanip {
 
@@ -12,8 +13,12 @@ class AdaptiveStage {
  public:
   explicit AdaptiveStage(const ControllerSettings& settings);
   void reset();
-  // Holds the last output once the robot has fallen.
-  const AdaptiveOutput& update(const BodyState& body, const DesiredSample& desired, bool fallen);
+  // Holds the last output once the robot has fallen. `traction` (optional; nullptr: none) bounds the
+  // horizontal components of F_b by its force_limit; while that bound holds F_b back, the desired
+  // position the law tracks is kept within control.max_position_error of the robot (as the MPC's anchor):
+  // a robot that cannot push harder is not also asked to catch up afterwards.
+  const AdaptiveOutput& update(const BodyState& body, const DesiredSample& desired, bool fallen,
+                               const TractionEstimate* traction = nullptr);
 
   const AdaptiveOutput& output() const { return out_; }
   bool enabled() const { return enabled_; }
@@ -21,6 +26,8 @@ class AdaptiveStage {
  private:
   bool enabled_;
   double dt_;
+  double max_position_error_;
+  Vec3 reference_offset_ = Vec3::Zero();  // heading frame: the law's desired position minus the command's
   AdaptiveForceEstimator adaptive_;
   AdaptiveOutput out_;
 };

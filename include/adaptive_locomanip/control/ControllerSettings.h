@@ -8,6 +8,7 @@
 #include "adaptive_locomanip/adaptive/AdaptiveForceEstimator.h"
 #include "adaptive_locomanip/control/DesiredTrajectory.h"
 #include "adaptive_locomanip/estimation/StateEstimator.h"
+#include "adaptive_locomanip/estimation/TractionEstimator.h"
 #include "adaptive_locomanip/gait/GaitScheduler.h"
 #include "adaptive_locomanip/mpc/UnifiedMpc.h"
 #include "adaptive_locomanip/qp/IpoptQpSolver.h"
@@ -50,6 +51,7 @@ struct ControllerSettings {
   double contact_trust_window = 0.2;      // fraction of a stance at touchdown and at lift-off where trust ramps
   bool adaptive_enabled = true;
   AdaptiveSettings adaptive;
+  TractionSettings traction;  // the adaptive controller's traction estimate
   SafetySettings safety;
 
   // `gait_name` selects one entry of `gaits:`.

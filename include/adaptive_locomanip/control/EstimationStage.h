@@ -21,6 +21,9 @@ class EstimationStage {
 
   const EstimationOutput& output() const { return out_; }
   const TerrainEstimator& terrain() const { return terrain_; }
+  const StateEstimator& estimator() const { return estimator_; }
+  // The estimator's trust in each foot at the last update (0 in swing).
+  const PerLeg<double>& trust() const { return trust_; }
 
   // The estimate reset() gives for `state` (what the other stages start from).
   static BodyState initialBodyState(const RobotParams& params, const ControllerSettings& settings,
@@ -35,6 +38,7 @@ class EstimationStage {
   StateEstimator estimator_;
   TerrainEstimator terrain_;
   PerLeg<bool> contact_{};
+  PerLeg<double> trust_{};
   bool accel_calibrated_ = false;
   EstimationOutput out_;
 };

@@ -2,7 +2,8 @@
 // One control tick of the hierarchical adaptive loco-manipulation controller, ROS-free, as the in-process
 // composition of its stages (the ROS nodes call one stage each, in the same order, tick for tick):
 //   GaitStage (schedule, desired trajectory) -> EstimationStage (state, terrain, fall check)
-//   -> AdaptiveStage (F_b) -> MpcStage (ground reaction forces, when due) -> LegStage (LowCmd).
+//   -> TractionStage (slip, mu_hat) -> AdaptiveStage (F_b) -> MpcStage (ground reaction forces, when due)
+//   -> LegStage (LowCmd). The ROS graph has no traction node yet: its stages run on mpc.mu.
 #include <string>
 #include <vector>
 
@@ -13,6 +14,7 @@
 #include "adaptive_locomanip/control/GaitStage.h"
 #include "adaptive_locomanip/control/LegStage.h"
 #include "adaptive_locomanip/control/MpcStage.h"
+#include "adaptive_locomanip/control/TractionStage.h"
 #include "adaptive_locomanip/estimation/TerrainEstimator.h"
 #include "adaptive_locomanip/model/RobotParams.h"
 #include "adaptive_locomanip/mpc/UnifiedMpc.h"
@@ -46,6 +48,7 @@ class LocomotionController {
   const MpcStats& mpcStats() const { return mpc_.stats(); }
   const PerLeg<bool>& contact() const { return gait_.output().contact; }
   const TerrainEstimator& terrain() const { return estimation_.terrain(); }
+  const TractionEstimate& traction() const { return traction_.output(); }
   const ControllerSettings& settings() const { return settings_; }
   // The QP of the last MPC solve (for recording benchmark problems).
   const UnifiedMpc& mpc() const { return mpc_.mpc(); }
@@ -54,6 +57,7 @@ class LocomotionController {
   ControllerSettings settings_;
   GaitStage gait_;
   EstimationStage estimation_;
+  TractionStage traction_;
   AdaptiveStage adaptive_;
   MpcStage mpc_;
   LegStage legs_;

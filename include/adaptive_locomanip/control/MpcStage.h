@@ -9,6 +9,7 @@
 #include "adaptive_locomanip/control/ControllerSettings.h"
 #include "adaptive_locomanip/control/DesiredTrajectory.h"
 #include "adaptive_locomanip/control/StageTypes.h"
+#include "adaptive_locomanip/estimation/TractionEstimator.h"
 #include "adaptive_locomanip/model/RobotParams.h"
 #include "adaptive_locomanip/mpc/UnifiedMpc.h"
 
@@ -32,9 +33,11 @@ class MpcStage {
   MpcStage(const RobotParams& params, const ControllerSettings& settings);
   // All four feet in stance carrying the weight evenly.
   void reset();
-  // Holds the last forces once the robot has fallen.
+  // Holds the last forces once the robot has fallen. `traction` (optional; nullptr: mpc.mu) gives the
+  // friction coefficient of the pyramid.
   const MpcStageOutput& update(const BodyState& body, const TerrainEstimator& terrain, const DesiredSample& desired,
-                               const GaitOutput& gait, const Vec3& F_b_world, bool fallen);
+                               const GaitOutput& gait, const Vec3& F_b_world, bool fallen,
+                               const TractionEstimate* traction = nullptr);
 
   const MpcStageOutput& output() const { return out_; }
   const MpcStats& stats() const { return stats_; }
@@ -43,7 +46,7 @@ class MpcStage {
 
  private:
   void solve(const BodyState& body, const TerrainEstimator& terrain, const DesiredSample& desired,
-             const GaitOutput& gait, const Vec3& F_b_world);
+             const GaitOutput& gait, const Vec3& F_b_world, double mu);
   void fallBack(const GaitOutput& gait);
 
   RobotParams params_;

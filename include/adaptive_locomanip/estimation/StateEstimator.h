@@ -42,6 +42,11 @@ class StateEstimator {
   void accumulateStandingAccel(const LowState& state);
   void finishAccelCalibration();
   const Vec3& accelBias() const { return accel_bias_; }
+  // Of the last update(): the trunk's acceleration from the accelerometer (bias and gravity removed,
+  // world frame), and per leg the trunk velocity its kinematics give if its foot is still (world frame;
+  // the rolling foot's centre as in the filter's measurement).
+  const Vec3& accelWorld() const { return accel_world_; }
+  const PerLeg<Vec3>& legVelocities() const { return leg_velocity_; }
   // The filter's state [p, v, p_foot(4 x 3)] (world) and its 18 x 18 covariance, for tests and diagnostics.
   Eigen::Matrix<double, 18, 1> filterState() const;
   Eigen::Matrix<double, 18, 18> covariance() const;
@@ -69,6 +74,8 @@ class StateEstimator {
   AxisMat P_xy_;                             // covariance of column x and (identically) of column y
   AxisMat P_z_;
   Vec3 accel_bias_ = Vec3::Zero();  // body frame
+  Vec3 accel_world_ = Vec3::Zero();
+  PerLeg<Vec3> leg_velocity_{};
   Vec3 accel_sum_ = Vec3::Zero();
   long accel_samples_ = 0;
 };

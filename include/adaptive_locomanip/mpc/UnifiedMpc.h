@@ -38,6 +38,8 @@ struct MpcInput {
   // Unit normal of the ground under the feet (world frame, z > 0): the friction pyramid and the normal
   // force bounds are in the terrain frame it defines (see groundFrame()).
   Vec3 ground_normal = Vec3::UnitZ();
+  // Friction coefficient of the pyramid for this solve (the traction estimate); 0 = settings' mu.
+  double mu = 0.0;
 };
 
 struct MpcOutput {
@@ -125,6 +127,9 @@ class UnifiedMpc {
   std::vector<QpSlot> slots_;
   int num_forces_ = 0;
   MpcInput last_input_;
+  // The edge rays for the friction coefficient mu (the terrain-frame rays and their Gram matrix).
+  void setRays(double mu);
+  double rays_mu_ = 0.0;                           // the mu of rays_local_
   Eigen::Matrix<double, 3, kRays> rays_local_;     // the edge rays in the terrain frame, as columns
   Eigen::Matrix<double, 3, kRays> rays_;           // the 3 x 4 block of T: G rays_local_ (world frame)
   Eigen::Matrix<double, kRays, kRays> rays_gram_;  // rays' rays (G is a rotation: frame-independent)

@@ -1,6 +1,7 @@
 #pragma once
 // log.csv: one row per `log_every` ticks, written by the in-process runner and by the graph's metrics
 // node alike (scripts/plot_run.py reads either).
+#include <limits>
 #include <ostream>
 
 #include "adaptive_locomanip/common/Types.h"
@@ -21,6 +22,10 @@ struct RunLogRow {
   PerLeg<bool> contact{};
   PerLeg<double> foot_force{};
   bool fallen = false;
+  double traction_mu = kNotKnown;  // the traction estimate's mu (NaN where the writer has none)
+  double slip = kNotKnown;         // m/s, its last stance episode's slip
+  double slip_drift = kNotKnown;   // m/s, its running episode's odometry-accelerometer disagreement
+  static constexpr double kNotKnown = std::numeric_limits<double>::quiet_NaN();
 };
 
 void writeRunLogHeader(std::ostream& os);

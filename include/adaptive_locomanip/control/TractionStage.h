@@ -1,0 +1,33 @@
+#pragma once
+// Between estimation and the adaptive layer: the traction estimate (estimation/TractionEstimator.h) from
+// the estimator's leg odometry and accelerometer and the forces the MPC commanded to the stance feet for
+// this tick. Part of the adaptive controller; the baseline keeps the MPC's configured mu.
+#include "adaptive_locomanip/control/ControllerSettings.h"
+#include "adaptive_locomanip/control/EstimationStage.h"
+#include "adaptive_locomanip/control/StageTypes.h"
+#include "adaptive_locomanip/estimation/TractionEstimator.h"
+#include "adaptive_locomanip/model/RobotParams.h"
+
+namespace adaptive_locomanip {
+
+class TractionStage {
+ public:
+  TractionStage(const RobotParams& params, const ControllerSettings& settings);
+  void reset();
+  // `applied`: the MPC stage's output the legs apply at this tick (from the previous tick's solve or hold).
+  // Holds the last estimate once the robot has fallen.
+  const TractionEstimate& update(const EstimationStage& estimation, const MpcStageOutput& applied);
+
+  const TractionEstimate& output() const { return estimator_.estimate(); }
+  bool enabled() const { return enabled_; }
+  // The largest tangential/normal ratio (per terrain-frame axis, as the MPC's pyramid bounds it) among
+  // the forces on the stance legs; 0 when none pushes on the ground.
+  static double commandedRatio(const PerLeg<Vec3>& force_world, const PerLeg<bool>& contact, const Vec3& normal);
+
+ private:
+  bool enabled_;
+  double dt_;
+  TractionEstimator estimator_;
+};
+
+}  // namespace adaptive_locomanip

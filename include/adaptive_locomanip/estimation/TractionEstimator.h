@@ -1,0 +1,88 @@
+#pragma once
+// On-line traction estimate from the robot's own sensors (the controller is never told the friction).
+//
+// Slip. A stance foot that stays put gives the trunk's velocity through its leg kinematics (leg odometry);
+// the accelerometer gives how that velocity changes. A reference velocity follows the accelerometer and is
+// pulled towards the odometry with a long time constant T (a complementary filter):
+//   v_ref' = a_imu + (v_odo - v_ref) / T,      d = v_odo - v_ref.
+// While the feet hold, d is the odometry's own small error; feet that start to slide add their sliding
+// velocity to v_odo, which the accelerometer does not see, so d jumps by it and fades over T. A foot
+// counts for v_odo once it has been trusted for settle_time (a late foot still settles from its landing:
+// counted 10 ms after touchdown its odometry was 0.11 m/s off for the rest of the stance, push_5kg).
+// An episode is a stretch with one set of counted feet; its slip is |mean of d over it| (horizontal).
+// What it cannot see: a slide that goes on at one constant velocity for much longer than T (odometry
+// and accelerometer then agree on a wrong velocity).
+//
+// Traction. The friction coefficient mu_hat handed to the MPC's pyramid is in the units of the commanded
+// forces (the MPC's forces, which also carry the joints' losses, not the contact's own friction). After an
+// episode that slipped, mu_hat is lowered to `decrease` times the largest tangential/normal ratio the MPC
+// had commanded to the stance feet in it (that ratio was more than the ground held); after one that did
+// not, it rises at `rise_rate` towards the MPC's nominal mu, never below mu_min nor above nominal.
+// The manipulation force that traction allows is mu_hat m g (m the robot's nominal mass): in steady
+// pushing the MPC's horizontal ground forces sum to F_b, and they can sum to at most mu_hat times the
+// normal forces, which carry the weight. At the nominal mu (no slip seen) no such bound is set: on good
+// ground pushes run at the pyramid's edge (push_5kg: F_b 60 N mean, 78 N peak, against mu m g = 61 N)
+// without slipping, and F_b keeps its own bound (adaptive.force_max).
+#include <string>
+
+#include <yaml-cpp/yaml.h>
+
+#include "adaptive_locomanip/common/Types.h"
+
+namespace adaptive_locomanip {
+
+struct TractionSettings {
+  bool enabled = true;         // false: mu_hat stays the nominal mu (the controller as before)
+  double mu_min = 0.2;         // floor of mu_hat
+  double slip_speed = 0.06;    // m/s, an episode's slip beyond which it counts as slipping
+  double decrease = 0.9;       // mu_hat <- decrease * (largest commanded ratio of a slipping episode)
+  double rise_rate = 0.05;     // 1/s, mu_hat's rise while no slip is seen
+  double trust_min = 0.9;      // a stance foot trusted at least this much may count for the odometry
+  double settle_time = 0.03;   // s a foot must have been trusted before it counts
+  double reference_time = 1.0; // s, T: how fast the reference velocity follows the odometry
+  static TractionSettings load(const YAML::Node& node, const std::string& prefix);
+};
+
+struct TractionEstimate {
+  double mu = 0.0;           // friction coefficient for the MPC's pyramid (commanded-force units)
+  double force_limit = 0.0;  // N, the largest manipulation force per horizontal axis traction allows
+                             // (infinite while mu is the nominal one)
+  double slip = 0.0;         // m/s, the slip of the last finished episode
+  double drift = 0.0;        // m/s, |d| now (horizontal; 0 while no foot counts)
+  bool slipping = false;     // the last finished episode slipped
+  long slips = 0;            // episodes that slipped since reset
+};
+
+class TractionEstimator {
+ public:
+  // mu_nominal: the MPC's configured mu (start value and ceiling); weight: the robot's nominal m g, N.
+  TractionEstimator(const TractionSettings& settings, double mu_nominal, double weight);
+  void reset();
+  // One tick of dt. accel_world: the trunk's acceleration from the IMU, gravity removed, world frame;
+  // leg_velocity: per leg, the trunk velocity its kinematics give if its foot is still (world frame);
+  // trust: per leg in [0, 1] (0 in swing); ratio: the largest tangential/normal ratio among the forces
+  // commanded to the stance feet at this tick.
+  const TractionEstimate& update(const Vec3& accel_world, const PerLeg<Vec3>& leg_velocity,
+                                 const PerLeg<double>& trust, double ratio, double dt);
+  const TractionEstimate& estimate() const { return out_; }
+  const TractionSettings& settings() const { return settings_; }
+
+ private:
+  void finishEpisode();
+  // mu m g below the nominal mu; unbounded at it (no slip seen: the manipulation force keeps its own bound).
+  double forceLimit(double mu) const;
+
+  TractionSettings settings_;
+  double mu_nominal_;
+  double weight_;
+  TractionEstimate out_;
+  PerLeg<double> trusted_for_{};  // s each foot has been trusted without a break
+  PerLeg<bool> feet_{};           // the feet counted in the current episode
+  bool have_ref_ = false;         // v_ref_ has been set from the odometry
+  Vec3 v_ref_ = Vec3::Zero();
+  Vec3 d_sum_ = Vec3::Zero();     // sum of d over the current episode
+  int d_count_ = 0;
+  double ratio_max_ = 0.0;        // the largest commanded ratio of the current episode
+};
+
+}  // namespace adaptive_locomanip

@@ -1,0 +1,41 @@
+#include "adaptive_locomanip/control/TractionStage.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace adaptive_locomanip {
+
+namespace {
+// A force whose normal part is below this carries no friction information.
+constexpr double kMinNormalForce = 1.0;  // N
+}  // namespace
+
+TractionStage::TractionStage(const RobotParams& params, const ControllerSettings& settings)
+    : enabled_(settings.adaptive_enabled && settings.traction.enabled),
+      dt_(settings.dt),
+      estimator_(settings.traction, settings.mpc.mu, params.srb_mass * params.gravity) {}
+
+void TractionStage::reset() { estimator_.reset(); }
+
+double TractionStage::commandedRatio(const PerLeg<Vec3>& force_world, const PerLeg<bool>& contact,
+                                     const Vec3& normal) {
+  Mat3 G;
+  if (!groundFrame(normal, &G)) G.setIdentity();
+  double ratio = 0.0;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    if (!contact[leg]) continue;
+    const Vec3 f = G.transpose() * force_world[leg];
+    if (f.z() < kMinNormalForce) continue;
+    ratio = std::max(ratio, std::max(std::abs(f.x()), std::abs(f.y())) / f.z());
+  }
+  return ratio;
+}
+
+const TractionEstimate& TractionStage::update(const EstimationStage& estimation, const MpcStageOutput& applied) {
+  if (!enabled_ || estimation.output().fallen) return estimator_.estimate();
+  const StateEstimator& est = estimation.estimator();
+  const double ratio = commandedRatio(applied.force_world, applied.contact, estimation.terrain().normal());
+  return estimator_.update(est.accelWorld(), est.legVelocities(), estimation.trust(), ratio, dt_);
+}
+
+}  // namespace adaptive_locomanip

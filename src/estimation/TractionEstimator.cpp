@@ -1,0 +1,109 @@
+#include "adaptive_locomanip/estimation/TractionEstimator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "adaptive_locomanip/common/ConfigError.h"
+#include "adaptive_locomanip/common/YamlLoad.h"
+
+namespace adaptive_locomanip {
+
+namespace {
+double horizontalNorm(const Vec3& v) { return std::hypot(v.x(), v.y()); }
+}  // namespace
+
+TractionSettings TractionSettings::load(const YAML::Node& node, const std::string& prefix) {
+  TractionSettings s;
+  s.enabled = yaml::getBool(node, prefix, "enabled");
+  s.mu_min = yaml::getDouble(node, prefix, "mu_min", 0.01, 2.0);
+  s.slip_speed = yaml::getDouble(node, prefix, "slip_speed", 1e-3, 1.0);
+  s.decrease = yaml::getDouble(node, prefix, "decrease", 0.1, 1.0);
+  s.rise_rate = yaml::getDouble(node, prefix, "rise_rate", 0.0, 10.0);
+  s.trust_min = yaml::getDouble(node, prefix, "trust_min", 1e-3, 1.0);
+  s.settle_time = yaml::getDouble(node, prefix, "settle_time", 0.0, 0.2);
+  s.reference_time = yaml::getDouble(node, prefix, "reference_time", 0.01, 100.0);
+  return s;
+}
+
+TractionEstimator::TractionEstimator(const TractionSettings& settings, double mu_nominal, double weight)
+    : settings_(settings), mu_nominal_(mu_nominal), weight_(weight) {
+  if (!(mu_nominal > 0.0) || !(weight > 0.0)) {
+    throw std::invalid_argument("TractionEstimator: nominal mu and weight must be > 0");
+  }
+  if (settings_.mu_min > mu_nominal_) throw ConfigError("traction.mu_min", "must not exceed mpc.mu");
+  reset();
+}
+
+void TractionEstimator::reset() {
+  out_ = TractionEstimate{};
+  out_.mu = mu_nominal_;
+  out_.force_limit = forceLimit(out_.mu);
+  trusted_for_.fill(0.0);
+  feet_.fill(false);
+  have_ref_ = false;
+  v_ref_.setZero();
+  d_sum_.setZero();
+  d_count_ = 0;
+  ratio_max_ = 0.0;
+}
+
+double TractionEstimator::forceLimit(double mu) const {
+  return mu < mu_nominal_ ? mu * weight_ : std::numeric_limits<double>::infinity();
+}
+
+void TractionEstimator::finishEpisode() {
+  if (d_count_ > 0) {
+    const double slip = horizontalNorm(d_sum_ / d_count_);
+    out_.slip = slip;
+    out_.slipping = slip > settings_.slip_speed;
+    if (out_.slipping) {
+      ++out_.slips;
+      if (settings_.enabled) out_.mu = std::clamp(settings_.decrease * ratio_max_, settings_.mu_min, out_.mu);
+    }
+  }
+  d_sum_.setZero();
+  d_count_ = 0;
+  ratio_max_ = 0.0;
+}
+
+const TractionEstimate& TractionEstimator::update(const Vec3& accel_world, const PerLeg<Vec3>& leg_velocity,
+                                                  const PerLeg<double>& trust, double ratio, double dt) {
+  PerLeg<bool> feet{};
+  Vec3 v_sum = Vec3::Zero();
+  double w_sum = 0.0;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    trusted_for_[leg] = trust[leg] >= settings_.trust_min ? trusted_for_[leg] + dt : 0.0;
+    // Counted once trusted for settle_time (half a tick of tolerance: the sum of dt's rounds).
+    feet[leg] = trust[leg] >= settings_.trust_min && trusted_for_[leg] >= settings_.settle_time - 0.5 * dt;
+    if (!feet[leg]) continue;
+    v_sum += trust[leg] * leg_velocity[leg];
+    w_sum += trust[leg];
+  }
+  if (feet != feet_) {
+    finishEpisode();
+    feet_ = feet;
+  }
+  if (std::isfinite(ratio)) ratio_max_ = std::max(ratio_max_, ratio);
+
+  v_ref_ += dt * accel_world;
+  out_.drift = 0.0;
+  if (w_sum > 0.0) {
+    const Vec3 v_odo = v_sum / w_sum;
+    if (!have_ref_) {
+      v_ref_ = v_odo;
+      have_ref_ = true;
+    }
+    const Vec3 d = v_odo - v_ref_;
+    d_sum_ += d;
+    ++d_count_;
+    out_.drift = horizontalNorm(d);
+    v_ref_ += (dt / settings_.reference_time) * d;
+  }
+  if (settings_.enabled && !out_.slipping) out_.mu = std::min(mu_nominal_, out_.mu + settings_.rise_rate * dt);
+  out_.force_limit = forceLimit(out_.mu);
+  return out_;
+}
+
+}  // namespace adaptive_locomanip

@@ -1,0 +1,219 @@
+// TractionEstimator on hand-built trots: stance episodes of two feet, 0.12 s trusted, then 0.08 s with no
+// trusted foot (as the controller's trust window gives at a 0.4 s trot), with exact accelerometer readings
+// of a known trunk velocity and leg odometry equal to it plus a chosen foot slide. A foot counts after
+// 0.03 s of trust: 91 counted ticks per episode (the 30th trusted tick to the 120th). A slide v that starts
+// with an episode gives d_k = v q^(k-1), q = 1 - dt / T = 0.999, over its counted ticks k = 1..91, so the
+// episode's slip is v (1 - q^91) / (91 (1 - q)) = 0.95626 v.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <limits>
+
+#include "../common/TestPaths.h"
+#include "adaptive_locomanip/common/ConfigError.h"
+#include "adaptive_locomanip/common/YamlLoad.h"
+#include "adaptive_locomanip/estimation/TractionEstimator.h"
+
+using namespace adaptive_locomanip;
+
+namespace {
+
+constexpr double kDt = 1e-3;
+constexpr double kNominalMu = 0.5;
+constexpr double kWeight = 122.0;  // N
+constexpr int kTrustedTicks = 120;
+constexpr int kGapTicks = 80;
+constexpr int kCountedTicks = 91;
+constexpr double kQ = 1.0 - kDt / 1.0;  // 1 - dt / T
+
+// The slip of an episode whose feet slide at `v` from its start, the reference having followed the truth.
+double firstEpisodeSlip(double v) { return v * (1.0 - std::pow(kQ, kCountedTicks)) / (kCountedTicks * (1.0 - kQ)); }
+
+TractionSettings handSettings() {
+  TractionSettings s;
+  s.enabled = true;
+  s.mu_min = 0.2;
+  s.slip_speed = 0.06;
+  s.decrease = 0.9;
+  s.rise_rate = 0.05;
+  s.trust_min = 0.9;
+  s.settle_time = 0.03;
+  s.reference_time = 1.0;
+  return s;
+}
+
+// A trunk moving at v(t) = v0 + a t along x, read exactly by the accelerometer.
+struct Trot {
+  explicit Trot(const TractionSettings& s = handSettings()) : est(s, kNominalMu, kWeight) {}
+  TractionEstimator est;
+  double t = 0.0;
+  double v0 = 0.3;
+  Vec3 a = Vec3::Zero();
+  double ratio = 0.4;
+  bool first_pair = true;
+  Vec3 velocity() const { return Vec3(v0, 0.0, 0.0) + a * t; }
+  // One episode of the next diagonal pair; slide(k): the feet's sliding velocity at trusted tick k
+  // (the odometry then reads the trunk velocity plus it). Then the gap.
+  void episode(const std::function<Vec3(int)>& slide) {
+    const PerLeg<bool> feet = first_pair ? PerLeg<bool>{true, false, false, true} : PerLeg<bool>{false, true, true, false};
+    first_pair = !first_pair;
+    for (int k = 0; k < kTrustedTicks + kGapTicks; ++k) {
+      t += kDt;
+      PerLeg<double> trust{};
+      PerLeg<Vec3> legs{};
+      for (int leg = 0; leg < kNumLegs; ++leg) {
+        trust[leg] = (k < kTrustedTicks && feet[leg]) ? 1.0 : 0.0;
+        legs[leg] = velocity() + (k < kTrustedTicks ? slide(k) : Vec3::Zero());
+      }
+      est.update(a, legs, trust, ratio, kDt);
+    }
+  }
+  void still(int n) {
+    for (int i = 0; i < n; ++i) episode([](int) { return Vec3::Zero(); });
+  }
+};
+
+std::function<Vec3(int)> slide(const Vec3& v) {
+  return [v](int) { return v; };
+}
+
+}  // namespace
+
+// Feet that hold: odometry and accelerometer agree, nothing is seen, mu stays nominal and F_b unbounded.
+TEST(TractionEstimatorTest, FeetThatHoldSeeNoSlip) {
+  Trot trot;
+  trot.still(20);
+  EXPECT_LT(trot.est.estimate().slip, 1e-9);
+  EXPECT_EQ(trot.est.estimate().slips, 0);
+  EXPECT_DOUBLE_EQ(trot.est.estimate().mu, kNominalMu);
+  EXPECT_TRUE(std::isinf(trot.est.estimate().force_limit));
+}
+
+// Accelerating at 0.5 m/s^2: the accelerometer's integral (exact for a constant acceleration) follows
+// the odometry tick for tick, d = 0.
+TEST(TractionEstimatorTest, AccelerationIsNotSlip) {
+  Trot trot;
+  trot.a = Vec3(0.5, 0.0, 0.0);
+  trot.v0 = 0.0;
+  for (int i = 0; i < 8; ++i) {
+    trot.still(1);
+    EXPECT_LT(trot.est.estimate().slip, 1e-9) << i;
+  }
+  EXPECT_EQ(trot.est.estimate().slips, 0);
+}
+
+// A pair of feet that slides at 0.2 m/s: slip 0.95626 x 0.2 = 0.1913 > 0.06. The MPC had commanded a ratio
+// of 0.4, so mu = 0.9 x 0.4 = 0.36 and the manipulation force allowed is 0.36 x 122 = 43.92 N. The next
+// pair holds: the reference had taken 0.2 (1 - q^91) = 0.0174 m/s of the slide, which that episode sees
+// as less than 0.0174 (below the threshold).
+TEST(TractionEstimatorTest, SlideLowersMuToBelowTheCommandedRatio) {
+  Trot trot;
+  trot.still(3);
+  trot.episode(slide(Vec3(0.2, 0.0, 0.0)));
+  const TractionEstimate& e = trot.est.estimate();
+  EXPECT_NEAR(e.slip, firstEpisodeSlip(0.2), 1e-9);
+  EXPECT_NEAR(e.slip, 0.1913, 1e-4);
+  EXPECT_TRUE(e.slipping);
+  EXPECT_EQ(e.slips, 1);
+  EXPECT_NEAR(e.mu, 0.36, 1e-12);
+  EXPECT_NEAR(e.force_limit, 0.36 * kWeight, 1e-9);
+  trot.still(1);
+  EXPECT_LT(e.slip, 0.0174);
+  EXPECT_FALSE(e.slipping);
+}
+
+// After the slip, mu is held until the next episode has ended clean (80 gap ticks after it remain in
+// its 200), then rises by rise_rate dt = 5e-5 per tick: 0.36 + 80 x 5e-5 = 0.364, +0.05 per second, back
+// to the nominal 0.5 (and F_b unbounded) within 0.136 / 0.05 = 2.7 s more.
+TEST(TractionEstimatorTest, MuRisesSlowlyWhenNoSlipIsSeen) {
+  Trot trot;
+  trot.still(3);
+  trot.episode(slide(Vec3(0.2, 0.0, 0.0)));
+  EXPECT_NEAR(trot.est.estimate().mu, 0.36, 1e-12);
+  trot.still(1);
+  EXPECT_NEAR(trot.est.estimate().mu, 0.364, 1e-9);
+  trot.still(5);  // 1.0 s
+  EXPECT_NEAR(trot.est.estimate().mu, 0.414, 1e-9);
+  trot.still(15);  // 3 s more
+  EXPECT_DOUBLE_EQ(trot.est.estimate().mu, kNominalMu);
+  EXPECT_TRUE(std::isinf(trot.est.estimate().force_limit));
+}
+
+// A slide below slip_speed (0.95626 x 0.05 = 0.0478 < 0.06 m/s) is measured and ignored; a lateral slide
+// counts as one along x does (horizontal norm 0.1: 0.0956); a vertical odometry offset does not.
+TEST(TractionEstimatorTest, ThresholdAndDirections) {
+  {
+    Trot trot;
+    trot.still(3);
+    trot.episode(slide(Vec3(0.05, 0.0, 0.0)));
+    EXPECT_NEAR(trot.est.estimate().slip, firstEpisodeSlip(0.05), 1e-9);
+    EXPECT_FALSE(trot.est.estimate().slipping);
+    EXPECT_DOUBLE_EQ(trot.est.estimate().mu, kNominalMu);
+  }
+  {
+    Trot trot;
+    trot.still(3);
+    trot.episode(slide(Vec3(0.06, 0.08, 0.0)));
+    EXPECT_NEAR(trot.est.estimate().slip, firstEpisodeSlip(0.1), 1e-9);
+    EXPECT_TRUE(trot.est.estimate().slipping);
+  }
+  {
+    Trot trot;
+    trot.still(3);
+    trot.episode(slide(Vec3(0.0, 0.0, 0.3)));
+    EXPECT_LT(trot.est.estimate().slip, 1e-9);
+  }
+}
+
+// A slip at a small commanded ratio (0.1) cannot take mu below mu_min = 0.2; with the estimate disabled
+// the slip is still counted but mu stays at the MPC's.
+TEST(TractionEstimatorTest, FloorAndDisabled) {
+  {
+    Trot trot;
+    trot.ratio = 0.1;
+    trot.still(3);
+    trot.episode(slide(Vec3(0.2, 0.0, 0.0)));
+    EXPECT_DOUBLE_EQ(trot.est.estimate().mu, 0.2);
+  }
+  {
+    TractionSettings s = handSettings();
+    s.enabled = false;
+    Trot trot(s);
+    trot.still(3);
+    trot.episode(slide(Vec3(0.2, 0.0, 0.0)));
+    EXPECT_EQ(trot.est.estimate().slips, 1);
+    EXPECT_DOUBLE_EQ(trot.est.estimate().mu, kNominalMu);
+  }
+}
+
+// What it cannot see (documented in the header): a slide that goes on at one velocity far longer than T.
+// Every pair sliding at 0.2 m/s: the first episode sees 0.1913; the reference takes (1 - q) of d per
+// counted tick, so the 50th episode starts with 0.2 q^(49 x 91) = 0.2 e^-4.461 = 0.00231 of it left and
+// sees 0.95626 x 0.00231 = 0.00221, far below the threshold.
+TEST(TractionEstimatorTest, ALongSteadySlideFades) {
+  Trot trot;
+  trot.still(2);
+  trot.episode(slide(Vec3(0.2, 0.0, 0.0)));
+  EXPECT_NEAR(trot.est.estimate().slip, firstEpisodeSlip(0.2), 1e-9);
+  for (int i = 1; i < 50; ++i) trot.episode(slide(Vec3(0.2, 0.0, 0.0)));
+  EXPECT_NEAR(trot.est.estimate().slip, 0.2 * std::pow(kQ, 49 * kCountedTicks) * firstEpisodeSlip(1.0), 1e-9);
+  EXPECT_NEAR(trot.est.estimate().slip, 0.00221, 1e-5);
+  EXPECT_FALSE(trot.est.estimate().slipping);
+}
+
+TEST(TractionEstimatorTest, LoadsAndRejects) {
+  const YAML::Node root = yaml::loadFile(test::sourcePath("config/controller.yaml"));
+  const TractionSettings s = TractionSettings::load(yaml::child(root, "", "traction"), "traction");
+  EXPECT_TRUE(s.enabled);
+  EXPECT_GT(s.mu_min, 0.0);
+  YAML::Node bad = YAML::Clone(yaml::child(root, "", "traction"));
+  bad["decrease"] = 1.5;
+  try {
+    TractionSettings::load(bad, "traction");
+    FAIL() << "decrease 1.5 accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("traction.decrease"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(TractionEstimator(s, 0.1, kWeight), ConfigError);  // mu_min above the nominal mu
+}
