@@ -35,7 +35,8 @@ const TractionEstimate& TractionStage::update(const EstimationStage& estimation,
   if (!enabled_ || estimation.output().fallen) return estimator_.estimate();
   const StateEstimator& est = estimation.estimator();
   const double ratio = commandedRatio(applied.force_world, applied.contact, estimation.terrain().normal());
-  return estimator_.update(est.accelWorld(), est.legVelocities(), estimation.trust(), ratio, dt_);
+  return estimator_.update(est.accelWorld(), est.legVelocities(), estimation.trust(),
+                           estimation.scheduledContact(), ratio, dt_);
 }
 
 }  // namespace adaptive_locomanip

@@ -69,15 +69,22 @@ void TractionEstimator::finishEpisode() {
 }
 
 const TractionEstimate& TractionEstimator::update(const Vec3& accel_world, const PerLeg<Vec3>& leg_velocity,
-                                                  const PerLeg<double>& trust, double ratio, double dt) {
+                                                  const PerLeg<double>& trust, const PerLeg<bool>& stance,
+                                                  double ratio, double dt) {
   PerLeg<bool> feet{};
   Vec3 v_sum = Vec3::Zero();
   double w_sum = 0.0;
   for (int leg = 0; leg < kNumLegs; ++leg) {
-    trusted_for_[leg] = trust[leg] >= settings_.trust_min ? trusted_for_[leg] + dt : 0.0;
-    // Counted once trusted for settle_time (half a tick of tolerance: the sum of dt's rounds).
-    feet[leg] = trust[leg] >= settings_.trust_min && trusted_for_[leg] >= settings_.settle_time - 0.5 * dt;
-    if (!feet[leg]) continue;
+    // A foot's clock starts when it is first trusted in its scheduled stance and runs to lift-off, through
+    // moments of low trust: a sliding foot chatters (its force drops to zero for a few ms at a time).
+    if (!stance[leg]) {
+      trusted_for_[leg] = 0.0;
+    } else if (trusted_for_[leg] > 0.0 || trust[leg] >= settings_.trust_min) {
+      trusted_for_[leg] += dt;
+    }
+    // Counted from settle_time on (half a tick of tolerance: the sum of dt's rounds), weighted by trust.
+    feet[leg] = trusted_for_[leg] >= settings_.settle_time - 0.5 * dt;
+    if (!feet[leg] || !(trust[leg] > 0.0)) continue;
     v_sum += trust[leg] * leg_velocity[leg];
     w_sum += trust[leg];
   }

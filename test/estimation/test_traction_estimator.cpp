@@ -52,6 +52,7 @@ struct Trot {
   Vec3 a = Vec3::Zero();
   double ratio = 0.4;
   bool first_pair = true;
+  std::function<double(int)> trust_of = [](int) { return 1.0; };  // a stance foot's trust at tick k
   Vec3 velocity() const { return Vec3(v0, 0.0, 0.0) + a * t; }
   // One episode of the next diagonal pair; slide(k): the feet's sliding velocity at trusted tick k
   // (the odometry then reads the trunk velocity plus it). Then the gap.
@@ -61,12 +62,14 @@ struct Trot {
     for (int k = 0; k < kTrustedTicks + kGapTicks; ++k) {
       t += kDt;
       PerLeg<double> trust{};
+      PerLeg<bool> stance{};
       PerLeg<Vec3> legs{};
       for (int leg = 0; leg < kNumLegs; ++leg) {
-        trust[leg] = (k < kTrustedTicks && feet[leg]) ? 1.0 : 0.0;
+        stance[leg] = k < kTrustedTicks && feet[leg];
+        trust[leg] = stance[leg] ? trust_of(k) : 0.0;
         legs[leg] = velocity() + (k < kTrustedTicks ? slide(k) : Vec3::Zero());
       }
-      est.update(a, legs, trust, ratio, kDt);
+      est.update(a, legs, trust, stance, ratio, kDt);
     }
   }
   void still(int n) {
@@ -185,6 +188,23 @@ TEST(TractionEstimatorTest, FloorAndDisabled) {
     EXPECT_EQ(trot.est.estimate().slips, 1);
     EXPECT_DOUBLE_EQ(trot.est.estimate().mu, kNominalMu);
   }
+}
+
+// A sliding foot chatters: its force, and so its trust, drops to zero for 3 of every 6 ms after the first
+// trusted 5 ms. Its clock does not restart, and the ticks with trust 0 carry no weight: of the ticks
+// k = 29..119 those with k mod 6 < 3 count (45), the reference is pulled only on those, so the episode's
+// slip is 0.2 (1 - q^45) / (45 (1 - q)) = 0.2 x 0.97822 = 0.19564.
+TEST(TractionEstimatorTest, ChatteringFootStillCounts) {
+  Trot trot;
+  trot.still(3);
+  trot.trust_of = [](int k) { return (k < 5 || k % 6 < 3) ? 1.0 : 0.0; };
+  trot.episode(slide(Vec3(0.2, 0.0, 0.0)));
+  int counted = 0;
+  for (int k = 29; k < kTrustedTicks; ++k) counted += k % 6 < 3 ? 1 : 0;
+  EXPECT_EQ(counted, 45);
+  const double expected = 0.2 * (1.0 - std::pow(kQ, counted)) / (counted * (1.0 - kQ));
+  EXPECT_NEAR(trot.est.estimate().slip, expected, 1e-9);
+  EXPECT_TRUE(trot.est.estimate().slipping);
 }
 
 // What it cannot see (documented in the header): a slide that goes on at one velocity far longer than T.

@@ -24,6 +24,8 @@ class EstimationStage {
   const StateEstimator& estimator() const { return estimator_; }
   // The estimator's trust in each foot at the last update (0 in swing).
   const PerLeg<double>& trust() const { return trust_; }
+  // The scheduled contact of the last update.
+  const PerLeg<bool>& scheduledContact() const { return contact_; }
 
   // The estimate reset() gives for `state` (what the other stages start from).
   static BodyState initialBodyState(const RobotParams& params, const ControllerSettings& settings,

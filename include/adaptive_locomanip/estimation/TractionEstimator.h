@@ -7,9 +7,11 @@
 //   v_ref' = a_imu + (v_odo - v_ref) / T,      d = v_odo - v_ref.
 // While the feet hold, d is the odometry's own small error; feet that start to slide add their sliding
 // velocity to v_odo, which the accelerometer does not see, so d jumps by it and fades over T. A foot
-// counts for v_odo once it has been trusted for settle_time (a late foot still settles from its landing:
-// counted 10 ms after touchdown its odometry was 0.11 m/s off for the rest of the stance, push_5kg).
-// An episode is a stretch with one set of counted feet; its slip is |mean of d over it| (horizontal).
+// counts for v_odo from settle_time after it was first trusted in its scheduled stance until lift-off,
+// weighted by its trust (a late foot still settles from its landing: counted 10 ms after touchdown its
+// odometry was 0.11 m/s off for the rest of the stance, push_5kg; a sliding foot chatters, its force
+// dropping to zero for a few ms at a time, so its clock does not restart then). An episode is a stretch
+// with one set of counted feet; its slip is |mean of d over it| (horizontal).
 // What it cannot see: a slide that goes on at one constant velocity for much longer than T (odometry
 // and accelerometer then agree on a wrong velocity).
 //
@@ -60,10 +62,10 @@ class TractionEstimator {
   void reset();
   // One tick of dt. accel_world: the trunk's acceleration from the IMU, gravity removed, world frame;
   // leg_velocity: per leg, the trunk velocity its kinematics give if its foot is still (world frame);
-  // trust: per leg in [0, 1] (0 in swing); ratio: the largest tangential/normal ratio among the forces
-  // commanded to the stance feet at this tick.
+  // trust: per leg in [0, 1], the estimator's (0 in swing); stance: the scheduled contact; ratio: the
+  // largest tangential/normal ratio among the forces commanded to the stance feet at this tick.
   const TractionEstimate& update(const Vec3& accel_world, const PerLeg<Vec3>& leg_velocity,
-                                 const PerLeg<double>& trust, double ratio, double dt);
+                                 const PerLeg<double>& trust, const PerLeg<bool>& stance, double ratio, double dt);
   const TractionEstimate& estimate() const { return out_; }
   const TractionSettings& settings() const { return settings_; }
 
@@ -76,7 +78,7 @@ class TractionEstimator {
   double mu_nominal_;
   double weight_;
   TractionEstimate out_;
-  PerLeg<double> trusted_for_{};  // s each foot has been trusted without a break
+  PerLeg<double> trusted_for_{};  // s since each foot was first trusted in its current stance
   PerLeg<bool> feet_{};           // the feet counted in the current episode
   bool have_ref_ = false;         // v_ref_ has been set from the odometry
   Vec3 v_ref_ = Vec3::Zero();
