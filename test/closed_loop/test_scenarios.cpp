@@ -1,9 +1,9 @@
 // The paper's experiments beyond the plain push (Figs. 4-6) and harder loads, through the runner, with the
-// adaptive controller: friction transition, load/unload, time-varying load, a 10 kg box, a fast push and a
-// slippery floor under a grippy box. Each shipped scenario runs as shipped and in variations (other masses,
+// adaptive controller: friction transition, load/unload, time-varying load, a 10 kg box and a fast push
+// (the slippery floor under a grippy box is test_friction.cpp's). Each shipped scenario runs as shipped and in variations (other masses,
 // patch positions, event times, speeds), so that the controller is not fitted to the files.
 // Thresholds: no fall; vx_rmse <= 0.06 m/s (0.07 at >= 10 kg); the head touches the box >= 90 % of the
-// window (load_unload: >= 90 % of the time the box is there to touch); mixed friction: no fall only.
+// window (load_unload: >= 90 % of the time the box is there to touch).
 #include <cmath>
 
 #include "ClosedLoop.h"
@@ -151,19 +151,21 @@ INSTANTIATE_TEST_SUITE_P(
     caseName);
 
 // Known limits, measured (runner, noise on, seed 1) and kept runnable with --gtest_also_run_disabled_tests:
-// - friction_transition as shipped: on the mu 0.3 hardwood the MPC (mpc.mu 0.5) plans stance forces up
-//   to fx/fz = 0.5 once F_b asks for them, the feet slip, the robot falls at 14.2 s (vx_mean 0.19,
-//   est_vx_rmse 0.17: leg odometry cannot see the slip). The baseline does not fall (vx_mean 0.04).
-// - friction_transition_patch_at_2m: physically impossible, not only for this controller: the box reaches
-//   the grass (0.8 * 5 * 9.81 = 39 N) while the feet are still on the hardwood, where two stance feet
-//   hold at most 0.3 * 12.45 * 9.81 = 37 N; the robot stands still (vx_mean 0.000) with its feet slipping.
+// - friction_transition as shipped (with the traction estimate; its no-fall is test_friction's): the robot
+//   pushes at 0.3 m/s on the hardwood, then stalls when the box's front face reaches the patch (box
+//   centre 2.20 m, front face 2.50 m, from 7 s to the end; vx_mean 0.019, no fall, est_vx_rmse 0.072, on
+//   main 0.301). The stall is not traction: a 3 kg and a 4 kg box (23.5 / 31.4 N on the grass, far below
+//   what the robot pushes on the hardwood) stop at the same place (vx_mean 0.020 / 0.019; box centre
+//   2.200-2.234 m from 8 s on, the 3 kg box tipping up against the edge, its centre rising from 0.200 to
+//   0.245 m), and so did main's 5 kg run (2.197-2.202 m), so the patch's 0.5 mm step (MujocoSim: patches are thin boxes raised above the ground plane) is a curb for
+//   a sliding box. The recovery after the patch cannot be tested until the sim's patch edge is fixed
+//   (ramps made of tilted boxes were tried: MuJoCo's box-box contact with them threw a box backwards).
+// - friction_transition_patch_at_2m: measured before the traction estimate: the robot stood still
+//   (vx_mean 0.000) with its feet slipping, read then as "the box reaches the grass while the feet are on
+//   the hardwood"; by the finding above the patch's edge is the likelier cause (not re-measured).
 // - push_fast_0.45_6kg: 35 N of box friction plus the joint drag at 0.45 m/s is more than the MPC's
 //   friction pyramid lets it command (as push_7kg in test_pushing): vx_rmse 0.108, vx_mean 0.34, no fall.
-// - mixed_friction (ground 0.3, box 0.6): F_b winds up to force_max, the MPC plans up to 300 N normal
-//   force, the feet slip, the trunk sinks and it falls at 9.7 s; with F_b capped at mpc.mu m g = 61 N it
-//   falls earlier (4.3 s), so the cap is not the cure: the controller has no estimate of the real
-//   traction (slip detection is missing). The baseline does not fall (vx_mean 0.05). With the box at
-//   mu 0.8 (mixed_friction_box_mu0.8) it falls too.
+// mixed_friction (ground 0.3, box 0.6) no longer falls with the traction estimate: test_friction.cpp.
 INSTANTIATE_TEST_SUITE_P(
     DISABLED_KnownLimits, Scenarios,
     ::testing::Values(
@@ -175,7 +177,5 @@ INSTANTIATE_TEST_SUITE_P(
                setCommandSpeed(s, 0.45);
                s->object.mass = 6.0;
                s->duration = s->window_end = 12.0;
-             }},
-        Case{"mixed_friction", "mixed_friction", nullptr, false},
-        Case{"mixed_friction_box_mu0.8", "mixed_friction", [](Scenario* s) { s->object.friction = 0.8; }, false}),
+             }}),
     caseName);
