@@ -157,7 +157,8 @@ INSTANTIATE_TEST_SUITE_P(
 //   main 0.301). The stall is not traction: a 3 kg and a 4 kg box (23.5 / 31.4 N on the grass, far below
 //   what the robot pushes on the hardwood) stop at the same place (vx_mean 0.020 / 0.019; box centre
 //   2.200-2.234 m from 8 s on, the 3 kg box tipping up against the edge, its centre rising from 0.200 to
-//   0.245 m), and so did main's 5 kg run (2.197-2.202 m), so the patch's 0.5 mm step (MujocoSim: patches are thin boxes raised above the ground plane) is a curb for
+//   0.245 m), and so did main's 5 kg run (2.197-2.202 m); with the patch's friction set to the
+//   hardwood's 0.3 the 5 kg push stalls the same (vx_mean 0.019). So the patch's 0.5 mm step (MujocoSim: patches are thin boxes raised above the ground plane) is a curb for
 //   a sliding box. The recovery after the patch cannot be tested until the sim's patch edge is fixed
 //   (ramps made of tilted boxes were tried: MuJoCo's box-box contact with them threw a box backwards).
 // - friction_transition_patch_at_2m: measured before the traction estimate: the robot stood still
