@@ -100,11 +100,13 @@ adaptive:                   # paper Sec. IV: lambda = 2, K_D = 200, Gamma_m = Ga
 
 traction:                   # the adaptive controller's on-line traction estimate (estimation/TractionEstimator.h)
   enabled: true             # false: the MPC keeps mpc.mu and F_b only adaptive.force_max (as before)
-  mu_min: 0.2               # floor of the estimate: a trot at 0.3 m/s commands ratios up to ~0.15 on its own
+  mu_min: 0.2               # floor of the estimate (assumed: a pyramid that still lets the trot walk); the
+                            # slippery runs settle above it (ground 0.25: mu_hat mean 0.226, min 0.203)
   slip_speed: 0.06          # m/s, mean odometry-vs-accelerometer disagreement over a stance that counts as a slip:
-                            # push_5kg (mu 0.6, no slide: true foot speed 0.001 m/s mid-stance) measures 0.002-0.012
-  decrease: 0.9             # after a slip: mu_hat = 0.9 x the largest ratio the MPC had commanded
-  rise_rate: 0.05           # 1/s while no slip is seen (0.25 -> 0.5 in 5 s)
+                            # push_5kg (mu 0.6, no slide: true foot speed 0.001 m/s mid-stance) measures up to
+                            # 0.037, push_fast one episode in 151 at 0.060 (a false positive); slides 0.1-0.7
+  decrease: 0.9             # after a slip: mu_hat = 0.9 x the largest ratio the MPC had commanded (assumed margin)
+  rise_rate: 0.05           # 1/s while no slip is seen (0.25 -> 0.5 in 5 s; assumed: slow against the 0.2 s stance)
   trust_min: 0.9            # stance feet trusted at least this much (estimator trust) may count for the odometry
   settle_time: 0.03         # s a foot must have been trusted before it counts: counted 10 ms after a late
                             # touchdown its odometry was 0.11 m/s off for the whole stance (push_5kg)
