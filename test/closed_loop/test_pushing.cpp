@@ -70,6 +70,7 @@ TEST_P(PushingVariations, AdaptiveTracks) {
     // Known limit since the stance legs stopped cancelling the sim's joint damping (issue 10): the
     // uncancelled ~20 N of joint drag plus the 7 kg box's 41 N need more than the MPC's friction pyramid
     // (mu 0.5) gives two stance feet, and the robot settles at 0.24 m/s (vx_rmse 0.062, pos_err_rmse 0.85;
+    // with the traction estimate 0.230 m/s, vx_rmse 0.071, pos_err_rmse 0.91, est_vx_rmse 0.0067;
     // with mu 0.6 it slips: est_vx_rmse 0.049). Still no fall, and about twice the baseline's speed
     // (0.240 vs 0.122 m/s with the MPC reference re-anchored at 0.1 m as Cheetah-Software does; against the
     // earlier 0.05 m per-solve clamp it was three times, which this test asserted as 2x).

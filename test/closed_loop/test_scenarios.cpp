@@ -21,7 +21,9 @@ constexpr double kContactMin = 0.9;
 // Measured (runner, noise on, seed 1): vx_rmse / object_contact_fraction (/ present share)
 //   load_unload 0.025 / 0.655 (0.653), load_unload_early_short 0.034 / 0.649 (0.646),
 //   time_varying_load 0.0086 / 1.0, time_varying_load_3_to_6kg 0.0075 / 1.0, heavy_10kg 0.0013 / 1.0,
-//   heavy_11kg_mu0.25 0.0012 / 1.0, push_fast 0.013 / 1.0, push_fast_0.55_4kg 0.016 / 1.0; recovery
+//   heavy_11kg_mu0.25 0.0012 / 1.0, push_fast 0.013 / 1.0 (0.035 / 1.0 with the traction estimate: one
+//   false slip at 11.5 s, mu_hat 0.454 for about 1 s, F_b clipped to 55 N), push_fast_0.45_4kg 0.0040 /
+//   1.0, push_fast_0.55_4kg 0.016 / 1.0 (before the cmd_vel limit); recovery
 //   after each object event 0-1.2 s (remove 0.83-0.87 s, place_ahead 0.99-1.17 s, add_mass 0 s:
 //   the 0.5 s moving mean never leaves the 0.03 m/s band, dips to 0.27-0.29 m/s).
 
