@@ -214,6 +214,9 @@ Metrics ScenarioRunner::run(const Scenario& scenario, const RunOptions& options)
           row.contact = controller.contact();
           row.foot_force = rr.foot_force;
           row.fallen = controller.mode() != ControlMode::Walking;
+          row.traction_mu = controller.traction().mu;
+          row.slip = controller.traction().slip;
+          row.slip_drift = controller.traction().drift;
           writeRunLogRow(rr.log, row);
         }
       }

@@ -817,6 +817,16 @@ GroundTruth MujocoSim::groundTruth(int robot) const {
     gt.has_push_force = true;
     gt.object_push_force = r.object_push_force;
   }
+  const PerLeg<double> normal = s.contactNormalForces(r);
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    if (normal[leg] <= 0.0) continue;
+    const int g = r.foot_geom[leg];
+    mjtNum vel[6];  // angular, linear; world axes, at the geom's centre
+    mj_objectVelocity(s.m, d, mjOBJ_GEOM, g, vel, 0);
+    const Vec3 w(vel[0], vel[1], vel[2]);
+    const Vec3 v = Vec3(vel[3], vel[4], vel[5]) + w.cross(Vec3(0.0, 0.0, -s.m->geom_size[3 * g]));
+    gt.foot_slip_speed[leg] = std::hypot(v.x(), v.y());
+  }
   return gt;
 }
 

@@ -72,6 +72,9 @@ struct GroundTruth {
   // (the simulator's contact forces; has_push_force false where no simulator measured it, e.g. the graph).
   bool has_push_force = false;
   Vec3 object_push_force = Vec3::Zero();
+  // Per foot touching the ground: the horizontal speed of its sphere's lowest point (a foot that rolls
+  // without sliding has 0); -1 for a foot in the air. For judging slip estimates, never for control.
+  PerLeg<double> foot_slip_speed{-1.0, -1.0, -1.0, -1.0};
 };
 
 // The estimated floating-base state used by all controllers.
