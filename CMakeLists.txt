@@ -12,7 +12,8 @@ get_filename_component(ADAPTIVE_LOCOMANIP_REAL_SOURCE_DIR ${CMAKE_CURRENT_SOURCE
 add_compile_options(-fmacro-prefix-map=${CMAKE_CURRENT_SOURCE_DIR}/= -fmacro-prefix-map=${ADAPTIVE_LOCOMANIP_REAL_SOURCE_DIR}/=)
 
 find_package(catkin REQUIRED COMPONENTS roscpp std_msgs geometry_msgs sensor_msgs nav_msgs
-  visualization_msgs rosgraph_msgs tf2_ros nodelet pluginlib message_generation)
+  visualization_msgs rosgraph_msgs tf2_ros nodelet pluginlib message_generation dynamic_reconfigure
+  diagnostic_updater diagnostic_msgs)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(mujoco REQUIRED)
@@ -31,11 +32,14 @@ endfunction()
 add_message_files(DIRECTORY msg)
 add_service_files(DIRECTORY srv)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
+# Live gains, weights and limits (cfg/*.cfg -> <package>/<Name>Config.h), served by the controller nodes.
+generate_dynamic_reconfigure_options(cfg/AdaptiveGains.cfg cfg/MpcWeights.cfg cfg/VelocityLimits.cfg)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES adaptive_locomanip_core
-  CATKIN_DEPENDS roscpp std_msgs geometry_msgs sensor_msgs nav_msgs visualization_msgs nodelet message_runtime)
+  CATKIN_DEPENDS roscpp std_msgs geometry_msgs sensor_msgs nav_msgs visualization_msgs nodelet message_runtime
+    dynamic_reconfigure diagnostic_updater diagnostic_msgs)
 
 # ---- ROS-free core library: all the math, used by the nodes and by the in-process scenario runner ----
 file(GLOB_RECURSE CORE_SOURCES CONFIGURE_DEPENDS
@@ -119,7 +123,7 @@ if(NODE_LIB_SOURCES)
   add_library(adaptive_locomanip_ros SHARED ${NODE_LIB_SOURCES})
   target_include_directories(adaptive_locomanip_ros PUBLIC ${catkin_INCLUDE_DIRS})
   target_link_libraries(adaptive_locomanip_ros adaptive_locomanip_core ${catkin_LIBRARIES})
-  add_dependencies(adaptive_locomanip_ros ${PROJECT_NAME}_generate_messages_cpp)
+  add_dependencies(adaptive_locomanip_ros ${PROJECT_NAME}_generate_messages_cpp ${PROJECT_NAME}_gencfg)
   if(TARGET adaptive_locomanip_unitree_sdk)
     target_link_libraries(adaptive_locomanip_ros adaptive_locomanip_unitree_sdk)  # unitree_bridge_node link:=sdk
   endif()
@@ -156,6 +160,13 @@ if(CATKIN_ENABLE_TESTING)
       ${catkin_INCLUDE_DIRS})
     add_dependencies(test_unitree_layout ${PROJECT_NAME}_generate_messages_cpp)
   endif()
+  # The ROS glue's own unit tests (test/ros/): no master needed, but the ROS library.
+  file(GLOB ROS_UNIT_TESTS CONFIGURE_DEPENDS test/ros/test_*.cpp)
+  foreach(src ${ROS_UNIT_TESTS})
+    get_filename_component(name ${src} NAME_WE)
+    target_include_directories(${name} PRIVATE ${catkin_INCLUDE_DIRS})
+    target_link_libraries(${name} adaptive_locomanip_ros ${catkin_LIBRARIES})
+  endforeach()
   # The tools' tests run the tools themselves (test/common/RunCommand.h).
   if(TARGET test_bench_mpc)
     add_dependencies(test_bench_mpc bench_mpc)

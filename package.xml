@@ -18,6 +18,10 @@
   <depend>tf2_ros</depend>
   <depend>nodelet</depend>
   <depend>pluginlib</depend>
+  <depend>dynamic_reconfigure</depend>
+  <depend>diagnostic_updater</depend>
+  <depend>diagnostic_msgs</depend>
+  <exec_depend>diagnostic_aggregator</exec_depend>
   <exec_depend>robot_state_publisher</exec_depend>
   <exec_depend>rviz</exec_depend>
   <exec_depend>roslaunch</exec_depend>

@@ -33,6 +33,12 @@
   <arg name="sim_command_timeout" default="$(eval 0.05 if arg('link') == 'sim' else 0.0)"/>
   <arg name="controller_config" default="$(find adaptive_locomanip)/config/controller.yaml"/>
   <arg name="robot_params" default="$(find adaptive_locomanip)/config/a1.yaml"/>
+  <!-- false: use the controller/ and a1/ params already on the server (e.g. `rosparam load
+       config/controller.yaml controller`, `rosparam load config/a1.yaml`, then `rosparam set ...`). -->
+  <arg name="load_params" default="true"/>
+  <!-- /diagnostics_agg: this robot's group (config/diagnostics_agg.yaml). -->
+  <arg name="diagnostics_robot" default="A1"/>
+  <arg name="diagnostics_prefix" default=""/>
   <arg name="sim_config" default="$(find adaptive_locomanip)/config/sim.yaml"/>
 
   <arg name="has_scenario" value="$(eval arg('scenario') != '')"/>
@@ -49,12 +55,14 @@
   <group ns="graph">
     <param name="scenario" value="$(arg scenario_path)"/>
     <param name="controller" value="$(arg controller)"/>
-    <param name="controller_config" value="$(arg controller_config)"/>
-    <param name="robot_params" value="$(arg robot_params)"/>
     <param name="sim_config" value="$(arg sim_config)"/>
     <param name="gait" value="$(arg gait)"/>
     <param name="controller_overrides" value="$(arg scenario_path)"/>
   </group>
+  <!-- The controller's settings (controller/...) and the robot's parameters (a1/...) on the parameter
+       server: the controller nodes read them there (GraphConfig.h), so `rosparam set` before start applies. -->
+  <rosparam if="$(arg load_params)" command="load" file="$(arg controller_config)" ns="controller"/>
+  <rosparam if="$(arg load_params)" command="load" file="$(arg robot_params)"/>
   <rosparam command="load" file="$(find adaptive_locomanip)/config/ros.yaml"/>
   <param name="unitree_bridge_node/link" value="$(arg link)"/>
   <param name="unitree_bridge_node/start_mode" value="$(arg start_mode)"/>
@@ -67,6 +75,12 @@
   <param name="metrics_node/out_dir" value="$(arg out_dir)"/>
   <param unless="$(arg fifo)" name="unitree_bridge_node/realtime_priority" value="0"/>
   <param unless="$(arg fifo)" name="mpc_node/mpc_thread_priority" value="0"/>
+
+  <node pkg="diagnostic_aggregator" type="aggregator_node" name="diagnostic_aggregator">
+    <param name="pub_rate" value="1.0"/>
+    <rosparam command="load" file="$(find adaptive_locomanip)/config/diagnostics_agg.yaml" subst_value="true"
+              ns="analyzers/$(arg diagnostics_robot)"/>
+  </node>
 
   <node pkg="adaptive_locomanip" type="graph_manager_node" name="graph_manager" output="screen" required="true">
     <param name="executor" value="$(arg executor)"/>

@@ -10,6 +10,7 @@
   <arg name="nodelets" default="true"/>
   <arg name="executor" default="single_thread"/>
   <arg name="real_time_factor" default="0.0"/>
+  <arg name="load_params" default="true"/>  <!-- false: the controller/ and a1/ params already on the server -->
   <include file="$(find adaptive_locomanip)/launch/sim.launch">
     <arg name="scenario" value="$(arg scenario)"/>
     <arg name="controller" value="$(arg controller)"/>
@@ -18,5 +19,6 @@
     <arg name="nodelets" value="$(arg nodelets)"/>
     <arg name="executor" value="$(arg executor)"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
+    <arg name="load_params" value="$(arg load_params)"/>
   </include>
 </launch>

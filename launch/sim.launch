@@ -15,6 +15,12 @@
   <arg name="real_time_factor" default="1.0"/>  <!-- 0 = as fast as possible -->
   <arg name="controller_config" default="$(find adaptive_locomanip)/config/controller.yaml"/>
   <arg name="robot_params" default="$(find adaptive_locomanip)/config/a1.yaml"/>
+  <!-- false: use the controller/ and a1/ params already on the server (e.g. `rosparam load
+       config/controller.yaml controller`, `rosparam load config/a1.yaml`, then `rosparam set ...`). -->
+  <arg name="load_params" default="true"/>
+  <!-- /diagnostics_agg: this robot's group (config/diagnostics_agg.yaml). -->
+  <arg name="diagnostics_robot" default="A1"/>
+  <arg name="diagnostics_prefix" default=""/>
   <!-- The simulated A1's sensor noise, seed, command latency and motor limits (a scenario's sim: overrides it). -->
   <arg name="sim_config" default="$(find adaptive_locomanip)/config/sim.yaml"/>
 
@@ -26,16 +32,24 @@
   <group ns="graph">
     <param name="scenario" value="$(arg scenario_path)"/>
     <param name="controller" value="$(arg controller)"/>
-    <param name="controller_config" value="$(arg controller_config)"/>
-    <param name="robot_params" value="$(arg robot_params)"/>
     <param name="sim_config" value="$(arg sim_config)"/>
     <!-- The controllers read only the scenario's controller: overrides and gait: (GraphConfig.h). -->
     <param name="gait" value="trot"/>
     <param name="controller_overrides" value="$(arg scenario_path)"/>
   </group>
+  <!-- The controller's settings (controller/...) and the robot's parameters (a1/...) on the parameter
+       server: the controller nodes read them there (GraphConfig.h), so `rosparam set` before start applies. -->
+  <rosparam if="$(arg load_params)" command="load" file="$(arg controller_config)" ns="controller"/>
+  <rosparam if="$(arg load_params)" command="load" file="$(arg robot_params)"/>
   <rosparam command="load" file="$(find adaptive_locomanip)/config/ros.yaml"/>
   <param name="sim_node/real_time_factor" value="$(arg real_time_factor)"/>
   <param name="metrics_node/out_dir" value="$(arg out_dir)"/>
+
+  <node pkg="diagnostic_aggregator" type="aggregator_node" name="diagnostic_aggregator">
+    <param name="pub_rate" value="1.0"/>
+    <rosparam command="load" file="$(find adaptive_locomanip)/config/diagnostics_agg.yaml" subst_value="true"
+              ns="analyzers/$(arg diagnostics_robot)"/>
+  </node>
 
   <node if="$(arg nodelets)" pkg="adaptive_locomanip" type="graph_manager_node" name="graph_manager" output="screen"
         required="true">

@@ -21,14 +21,34 @@ bool windsUp(double F_unclamped, double dF, double limit) {
 
 }  // namespace
 
+void AdaptiveGains::validate(const std::string& prefix) const {
+  const char* names[5] = {"lambda", "K_D", "Gamma_m", "Gamma_f", "boundary_layer"};
+  const double values[5] = {lambda, K_D, Gamma_m, Gamma_f, boundary_layer};
+  for (int i = 0; i < 5; ++i) yaml::checkRange(values[i], yaml::join(prefix, names[i]), 0.0, yaml::kInf);
+  if (lambda <= 0.0) throw ConfigError(yaml::join(prefix, "lambda"), "must be positive");
+}
+
+AdaptiveGains AdaptiveSettings::gains() const { return {lambda, K_D, Gamma_m, Gamma_f, boundary_layer}; }
+
+void AdaptiveSettings::setGains(const AdaptiveGains& g) {
+  lambda = g.lambda;
+  K_D = g.K_D;
+  Gamma_m = g.Gamma_m;
+  Gamma_f = g.Gamma_f;
+  boundary_layer = g.boundary_layer;
+}
+
 AdaptiveSettings AdaptiveSettings::load(const YAML::Node& node, const std::string& prefix) {
   // `enabled` is read by the caller (it selects the baseline MPC), not here.
   AdaptiveSettings s;
-  s.lambda = yaml::getDouble(node, prefix, "lambda", 0.0, yaml::kInf);
-  if (s.lambda <= 0.0) throw ConfigError(yaml::join(prefix, "lambda"), "must be positive");
-  s.K_D = yaml::getDouble(node, prefix, "K_D", 0.0, yaml::kInf);
-  s.Gamma_m = yaml::getDouble(node, prefix, "Gamma_m", 0.0, yaml::kInf);
-  s.Gamma_f = yaml::getDouble(node, prefix, "Gamma_f", 0.0, yaml::kInf);
+  AdaptiveGains g;
+  g.lambda = yaml::getDouble(node, prefix, "lambda", 0.0, yaml::kInf);
+  g.K_D = yaml::getDouble(node, prefix, "K_D", 0.0, yaml::kInf);
+  g.Gamma_m = yaml::getDouble(node, prefix, "Gamma_m", 0.0, yaml::kInf);
+  g.Gamma_f = yaml::getDouble(node, prefix, "Gamma_f", 0.0, yaml::kInf);
+  g.boundary_layer = yaml::getDouble(node, prefix, "boundary_layer", 0.0, yaml::kInf);
+  g.validate(prefix);
+  s.setGains(g);
   s.Y_f = yaml::getDouble(node, prefix, "Y_f", 1e-6, 1e3, 1.0);
   const auto axes = yaml::getVector(node, prefix, "active_axes", 3, 0.0, 1.0);
   for (int i = 0; i < 3; ++i) {
@@ -37,7 +57,6 @@ AdaptiveSettings AdaptiveSettings::load(const YAML::Node& node, const std::strin
     }
     s.active_axes[i] = axes[i];
   }
-  s.boundary_layer = yaml::getDouble(node, prefix, "boundary_layer", 0.0, yaml::kInf);
   const char* bounds[3] = {"mass_hat_max", "theta_hat_max", "force_max"};
   double* values[3] = {&s.mass_hat_max, &s.theta_hat_max, &s.force_max};
   for (int i = 0; i < 3; ++i) {
@@ -62,6 +81,11 @@ AdaptiveForceEstimator::AdaptiveForceEstimator(const AdaptiveSettings& settings)
 }
 
 void AdaptiveForceEstimator::reset() { state_ = AdaptiveState(); }
+
+void AdaptiveForceEstimator::setGains(const AdaptiveGains& gains) {
+  gains.validate("adaptive");
+  settings_.setGains(gains);
+}
 
 Vec3 AdaptiveForceEstimator::update(const Vec3& x, const Vec3& x_dot, const Vec3& x_d, const Vec3& x_dot_d,
                                     const Vec3& x_ddot_d, double dt) {

@@ -4,6 +4,18 @@
 
 namespace adaptive_locomanip {
 
+void VelocityLimits::validate(const std::string& prefix) const {
+  yaml::checkRange(max_abs_vx, yaml::join(prefix, "max_abs_vx"), 0.0, kMaxSpeedLimit);
+  yaml::checkRange(max_abs_vy, yaml::join(prefix, "max_abs_vy"), 0.0, kMaxSpeedLimit);
+  yaml::checkRange(max_abs_yaw_rate, yaml::join(prefix, "max_abs_yaw_rate"), 0.0, kMaxYawRateLimit);
+}
+
+void SafetySettings::setVelocityLimits(const VelocityLimits& limits) {
+  max_abs_vx = limits.max_abs_vx;
+  max_abs_vy = limits.max_abs_vy;
+  max_abs_yaw_rate = limits.max_abs_yaw_rate;
+}
+
 ControllerSettings ControllerSettings::load(const YAML::Node& root, const std::string& gait_name) {
   ControllerSettings s;
   const YAML::Node control = yaml::child(root, "", "control");
@@ -43,9 +55,12 @@ ControllerSettings ControllerSettings::load(const YAML::Node& root, const std::s
   s.mpc.manipulation_states = s.adaptive_enabled;
 
   const YAML::Node safety = yaml::child(root, "", "safety");
-  s.safety.max_abs_vx = yaml::getDouble(safety, "safety", "max_abs_vx", 0.0, 10.0);
-  s.safety.max_abs_vy = yaml::getDouble(safety, "safety", "max_abs_vy", 0.0, 10.0);
-  s.safety.max_abs_yaw_rate = yaml::getDouble(safety, "safety", "max_abs_yaw_rate", 0.0, 20.0);
+  VelocityLimits limits;
+  limits.max_abs_vx = yaml::getDouble(safety, "safety", "max_abs_vx");
+  limits.max_abs_vy = yaml::getDouble(safety, "safety", "max_abs_vy");
+  limits.max_abs_yaw_rate = yaml::getDouble(safety, "safety", "max_abs_yaw_rate");
+  limits.validate("safety");
+  s.safety.setVelocityLimits(limits);
   s.safety.max_tilt = yaml::getDouble(safety, "safety", "max_tilt", 0.1, 3.2);
   s.safety.damping_kd = yaml::getDouble(safety, "safety", "damping_kd", 0.0, 50.0);
   s.safety.stand_kp = yaml::getDouble(safety, "safety", "stand_kp", 0.0, 500.0);
@@ -58,7 +73,16 @@ ControllerSettings loadControllerSettings(const std::string& config_path, const 
   if (controller != "adaptive" && controller != "baseline") {
     throw ConfigError("--controller", "must be adaptive or baseline, got '" + controller + "'");
   }
-  YAML::Node root = mergeConfig(yaml::loadFile(config_path), overrides, "controller");
+  return loadControllerSettings(yaml::loadFile(config_path), "config/controller.yaml", overrides, gait, controller);
+}
+
+ControllerSettings loadControllerSettings(const YAML::Node& base, const std::string& base_name,
+                                          const YAML::Node& overrides, const std::string& gait,
+                                          const std::string& controller) {
+  if (controller != "adaptive" && controller != "baseline") {
+    throw ConfigError("--controller", "must be adaptive or baseline, got '" + controller + "'");
+  }
+  YAML::Node root = mergeConfig(base, overrides, "controller", base_name);
   if (!root["gaits"] || !root["gaits"][gait]) throw ConfigError("gait", "unknown gait '" + gait + "'");
   ControllerSettings s = ControllerSettings::load(root, gait);
   if (controller == "baseline") s.adaptive_enabled = false;

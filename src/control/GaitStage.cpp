@@ -1,5 +1,7 @@
 #include "adaptive_locomanip/control/GaitStage.h"
 
+#include <algorithm>
+
 #include "adaptive_locomanip/common/YamlLoad.h"
 
 namespace adaptive_locomanip {
@@ -44,6 +46,25 @@ void GaitStage::validateCommand(const SafetySettings& safety, const VelocityComm
 void GaitStage::setCommand(const VelocityCommand& cmd) {
   validateCommand(settings_.safety, cmd);
   desired_.setCommand(cmd);
+}
+
+VelocityCommand GaitStage::capCommand(const VelocityLimits& limits, const VelocityCommand& cmd) {
+  VelocityCommand c;
+  c.vx = std::clamp(cmd.vx, -limits.max_abs_vx, limits.max_abs_vx);
+  c.vy = std::clamp(cmd.vy, -limits.max_abs_vy, limits.max_abs_vy);
+  c.yaw_rate = std::clamp(cmd.yaw_rate, -limits.max_abs_yaw_rate, limits.max_abs_yaw_rate);
+  return c;
+}
+
+bool GaitStage::setVelocityLimits(const VelocityLimits& limits) {
+  limits.validate("safety");
+  settings_.safety.setVelocityLimits(limits);
+  const VelocityCommand& current = desired_.command();
+  const VelocityCommand capped = capCommand(limits, current);
+  const bool changed =
+      capped.vx != current.vx || capped.vy != current.vy || capped.yaw_rate != current.yaw_rate;
+  if (changed) desired_.setCommand(capped);
+  return changed;
 }
 
 bool GaitStage::scheduledContact(int leg, double t) const {

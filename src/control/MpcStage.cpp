@@ -33,6 +33,12 @@ MpcStage::MpcStage(const RobotParams& params, const ControllerSettings& settings
   reset();
 }
 
+void MpcStage::setWeights(const MpcWeights& weights) {
+  mpc_->setWeights(weights);
+  settings_.mpc.Q = weights.Q;
+  settings_.mpc.R = weights.R;
+}
+
 void MpcStage::reset() {
   anchor_offset_.setZero();
   last_mpc_time_ = last_good_mpc_time_ = kLongAgo;

@@ -103,8 +103,14 @@ void MpcThread::run(Scheduling scheduling) {
       std::swap(pending_, working_);
       have_pending_ = false;
     }
+    if (weights_.take(&new_weights_)) planner_.setWeights(new_weights_);
     if (planner_.plan(working_, &plan_)) sink_(plan_);
   }
+}
+
+void MpcThread::setWeights(const MpcWeights& weights) {
+  weights.validate("mpc");
+  weights_.post(weights);
 }
 
 }  // namespace adaptive_locomanip

@@ -18,8 +18,9 @@ LinkParams loadLink(const YAML::Node& parent, const std::string& prefix, const s
 }
 }  // namespace
 
-RobotParams RobotParams::load(const std::string& path) {
-  const YAML::Node root = yaml::loadFile(path);
+RobotParams RobotParams::load(const std::string& path) { return load(yaml::loadFile(path)); }
+
+RobotParams RobotParams::load(const YAML::Node& root) {
   const YAML::Node a1 = yaml::child(root, "", "a1");
   const std::string p = "a1";
   RobotParams r;

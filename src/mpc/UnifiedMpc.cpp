@@ -42,15 +42,26 @@ bool groundFrame(const Vec3& normal, Mat3* R) {
   return true;
 }
 
+void MpcWeights::validate(const std::string& prefix) const {
+  for (int i = 0; i < kSrbStates; ++i) {
+    yaml::checkRange(Q[i], yaml::join(prefix, "Q") + "[" + std::to_string(i) + "]", 0.0, yaml::kInf);
+  }
+  yaml::checkRange(R, yaml::join(prefix, "R"), 0.0, yaml::kInf);
+  if (R <= 0.0) throw ConfigError(yaml::join(prefix, "R"), "must be > 0");
+}
+
 MpcSettings MpcSettings::load(const YAML::Node& node, const std::string& prefix) {
   MpcSettings s;
   s.horizon = yaml::getInt(node, prefix, "horizon", 1, kMaxHorizon);
   s.dt = yaml::getDouble(node, prefix, "dt", 0.0, yaml::kInf);
   if (s.dt <= 0.0) throw ConfigError(yaml::join(prefix, "dt"), "must be > 0");
+  MpcWeights w;
   const std::vector<double> q = yaml::getVector(node, prefix, "Q", kSrbStates, 0.0, yaml::kInf);
-  for (int i = 0; i < kSrbStates; ++i) s.Q[i] = q[i];
-  s.R = yaml::getDouble(node, prefix, "R", 0.0, yaml::kInf);
-  if (s.R <= 0.0) throw ConfigError(yaml::join(prefix, "R"), "must be > 0");
+  for (int i = 0; i < kSrbStates; ++i) w.Q[i] = q[i];
+  w.R = yaml::getDouble(node, prefix, "R", 0.0, yaml::kInf);
+  w.validate(prefix);
+  s.Q = w.Q;
+  s.R = w.R;
   s.mu = yaml::getDouble(node, prefix, "mu", 0.0, kMaxMu);
   if (s.mu <= 0.0) throw ConfigError(yaml::join(prefix, "mu"), "must be > 0");
   s.fz_min = yaml::getDouble(node, prefix, "fz_min", 0.0, yaml::kInf);
@@ -80,20 +91,8 @@ UnifiedMpc::UnifiedMpc(const MpcSettings& settings, const SrbModelParams& model,
   Aqp_.setZero(nx * h, nx);
   Bqp_.setZero(nx * h, 3 * max_forces);
   ad_pow_bd_.setZero(nx, kForceInputs * h);
-  sqrt_l_.setZero(nx * h);
-  for (int k = 0; k < h; ++k) {
-    sqrt_l_.segment(k * nx, kSrbStates) = settings_.Q.cwiseSqrt();  // F_b/m states carry no weight
-  }
-  for (int i = 0; i < kSrbStates; ++i) {
-    if (settings_.Q[i] > 0.0) weighted_states_.push_back(i);
-  }
-  const int nq = static_cast<int>(weighted_states_.size());
-  sqrt_q_.resize(nq);
-  for (int r = 0; r < nq; ++r) sqrt_q_[r] = std::sqrt(settings_.Q[weighted_states_[r]]);
-  weighted_pow_bd_.setZero(nq, kForceInputs * h);
   gram_.setZero(kForceInputs * h, kForceInputs * h);
-  q_.setZero(nx);
-  q_.head<kSrbStates>() = settings_.Q;
+  applyWeights();
   costate_.setZero(nx, h);
   force_gradient_.setZero(kForceInputs, h);
   x0_aug_.setZero(nx);
@@ -106,6 +105,33 @@ UnifiedMpc::UnifiedMpc(const MpcSettings& settings, const SrbModelParams& model,
   prev_contact_.assign(h, PerLeg<bool>{});
   last_input_.x_des.resize(h);
   last_input_.contact.resize(h);
+}
+
+void UnifiedMpc::applyWeights() {
+  const int nx = numStates();
+  const int h = settings_.horizon;
+  sqrt_l_.setZero(nx * h);
+  for (int k = 0; k < h; ++k) {
+    sqrt_l_.segment(k * nx, kSrbStates) = settings_.Q.cwiseSqrt();  // F_b/m states carry no weight
+  }
+  weighted_states_.clear();
+  for (int i = 0; i < kSrbStates; ++i) {
+    if (settings_.Q[i] > 0.0) weighted_states_.push_back(i);
+  }
+  const int nq = static_cast<int>(weighted_states_.size());
+  sqrt_q_.resize(nq);
+  for (int r = 0; r < nq; ++r) sqrt_q_[r] = std::sqrt(settings_.Q[weighted_states_[r]]);
+  weighted_pow_bd_.setZero(nq, kForceInputs * h);
+  q_.setZero(nx);
+  q_.head<kSrbStates>() = settings_.Q;
+}
+
+void UnifiedMpc::setWeights(const MpcWeights& weights) {
+  weights.validate("mpc");
+  settings_.Q = weights.Q;
+  settings_.R = weights.R;
+  applyWeights();
+  prediction_built_ = false;
 }
 
 UnifiedMpc::QpSlot& UnifiedMpc::slotFor(int num_forces) {

@@ -44,10 +44,15 @@ ControllerSettings ScenarioRunner::controllerSettings(const Scenario& scenario, 
 
 SimSettings ScenarioRunner::simSettings(const Scenario& scenario, const RunOptions& options,
                                         const RobotParams& params) {
-  const std::string path = options.sim_config_path.empty() ? defaultSimConfigPath() : options.sim_config_path;
+  return simSettings(scenario, options.sim_config_path, params, controllerSettings(scenario, options).dt);
+}
+
+SimSettings ScenarioRunner::simSettings(const Scenario& scenario, const std::string& sim_config_path,
+                                        const RobotParams& params, double control_dt) {
+  const std::string path = sim_config_path.empty() ? defaultSimConfigPath() : sim_config_path;
   const YAML::Node base = yaml::child(yaml::loadFile(path), "", "sim");
   const YAML::Node merged = mergeConfig(base, scenario.sim, "sim", "config/sim.yaml");
-  SimSettings s = SimSettings::load(merged, "sim", controllerSettings(scenario, options).dt);
+  SimSettings s = SimSettings::load(merged, "sim", control_dt);
   s.torque_limit = params.torque_limit;
   return s;
 }

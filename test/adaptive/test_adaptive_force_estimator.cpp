@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <string>
 
@@ -507,4 +508,77 @@ TEST(AdaptiveSettings, LoadsPaperValuesAndRejectsBadOnes) {
   YAML::Node n = YAML::Clone(adaptiveNode());
   n.remove("enabled");
   EXPECT_NO_THROW(AdaptiveSettings::load(n, "adaptive"));
+}
+
+// setGains at run time: the estimates are kept, the new gains act from the next update. Gamma_f = 0
+// freezes theta_hat while s stays outside the boundary layer (it moved before); K_D changes the PD term
+// by exactly (K_D' - K_D) s.
+TEST(AdaptiveGainsTest, SetGainsKeepsTheEstimatesAndActsFromTheNextUpdate) {
+  AdaptiveSettings s = allAxes();
+  s.boundary_layer = 0.01;
+  AdaptiveForceEstimator est(s);
+  const double dt = 0.001;
+  // The robot 0.1 m behind and 0.1 m/s slower than the desired trajectory: s_x = -0.1 + 2 (-0.1) = -0.3.
+  const Vec3 x(-0.1, 0, 0), v(0.2, 0, 0), xd(0, 0, 0), vd(0.3, 0, 0);
+  for (int k = 0; k < 100; ++k) est.update(x, v, xd, vd, Vec3::Zero(), dt);
+  const double theta_before = est.state().theta_hat.x();
+  EXPECT_GT(theta_before, 0.0);  // s_x < 0 pushes theta_hat up: -Gamma_f Y_f s_delta dt per step
+
+  AdaptiveGains g = s.gains();
+  g.Gamma_f = 0.0;
+  g.K_D = 100.0;
+  est.setGains(g);
+  EXPECT_EQ(est.state().theta_hat.x(), theta_before);  // nothing moved at the change itself
+  const double m_before = est.state().m_hat;  // the law uses the estimates, then advances them
+  const Vec3 F = est.update(x, v, xd, vd, Vec3::Zero(), dt);
+  const AdaptiveState& st = est.state();
+  EXPECT_EQ(st.theta_hat.x(), theta_before);  // Gamma_f = 0: frozen
+  // F_b = Y_m m_hat + Y_f theta_hat - K_D s with the new K_D (Y_m = -lambda e_dot, e_dot = -0.1).
+  const double expected = st.Y_m.x() * m_before + s.Y_f * theta_before - 100.0 * st.s.x();
+  EXPECT_NEAR(F.x(), expected, 1e-12);
+  EXPECT_NEAR(st.s.x(), -0.3, 1e-12);
+  for (int k = 0; k < 100; ++k) est.update(x, v, xd, vd, Vec3::Zero(), dt);
+  EXPECT_EQ(est.state().theta_hat.x(), theta_before);
+  EXPECT_EQ(est.settings().K_D, 100.0);
+}
+
+TEST(AdaptiveGainsTest, SetGainsRefusesABadGainByNameAndKeepsThePrevious) {
+  const AdaptiveSettings s = allAxes();
+  AdaptiveForceEstimator est(s);
+  const auto refused = [&](AdaptiveGains g, const std::string& field, const std::string& reason) {
+    try {
+      est.setGains(g);
+      ADD_FAILURE() << "accepted " << field;
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(e.field(), field);
+      EXPECT_NE(std::string(e.what()).find(reason), std::string::npos) << e.what();
+    }
+    const AdaptiveGains now = est.settings().gains();
+    EXPECT_EQ(now.lambda, s.lambda);
+    EXPECT_EQ(now.K_D, s.K_D);
+    EXPECT_EQ(now.Gamma_m, s.Gamma_m);
+    EXPECT_EQ(now.Gamma_f, s.Gamma_f);
+    EXPECT_EQ(now.boundary_layer, s.boundary_layer);
+  };
+  AdaptiveGains g = s.gains();
+  g.lambda = 0.0;
+  refused(g, "adaptive.lambda", "must be positive");
+  g = s.gains();
+  g.K_D = -1.0;
+  refused(g, "adaptive.K_D", "out of range");
+  g = s.gains();
+  g.Gamma_m = std::nan("");
+  refused(g, "adaptive.Gamma_m", "NaN");
+  g = s.gains();
+  g.boundary_layer = std::numeric_limits<double>::infinity();
+  refused(g, "adaptive.boundary_layer", "not finite");
+  // The loader refuses the same value with the same field and reason.
+  YAML::Node node = adaptiveNode();
+  node["lambda"] = 0.0;
+  try {
+    AdaptiveSettings::load(node, "adaptive");
+    ADD_FAILURE() << "loaded lambda 0";
+  } catch (const ConfigError& e) {
+    EXPECT_STREQ(e.what(), "adaptive.lambda: must be positive");
+  }
 }

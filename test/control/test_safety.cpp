@@ -7,6 +7,7 @@
 #include "../common/TestPaths.h"
 #include "adaptive_locomanip/common/ConfigError.h"
 #include "adaptive_locomanip/common/YamlLoad.h"
+#include "adaptive_locomanip/control/GaitStage.h"
 #include "adaptive_locomanip/control/LocomotionController.h"
 #include "adaptive_locomanip/model/LegKinematics.h"
 
@@ -112,4 +113,54 @@ TEST_F(SafetyTest, StandHoldsEveryJointAtTheStandPose) {
     EXPECT_DOUBLE_EQ(cmd.motor[i].tau, 0.0) << i;
   }
   EXPECT_GT(settings_.safety.stand_kp, 0.0);
+}
+
+// Velocity limits changed at run time (GaitStage::setVelocityLimits, the gait node's dynamic_reconfigure):
+// a command beyond the new limits is capped, the desired velocity follows the cap at control.max_accel,
+// later commands are checked against the new limits, and a bad limit is refused by name (previous kept).
+TEST_F(SafetyTest, NewVelocityLimitsCapTheCommandAndRefuseBeyondThem) {
+  GaitStage stage(settings_);
+  BodyState start;
+  start.pos = Vec3(0.0, 0.0, 0.3);
+  stage.reset(start);
+  stage.setCommand({0.4, 0.2, 0.5});
+  const int startup_ticks = static_cast<int>(std::lround(settings_.startup_time / settings_.dt));
+  // The 0.4 m/s ramp takes 0.4 s at 1 m/s^2; 1 s of walking is past it.
+  const int walk_ticks = static_cast<int>(std::lround(1.0 / settings_.dt));
+  for (int k = 0; k < startup_ticks + walk_ticks; ++k) stage.update();
+  EXPECT_NEAR(stage.desired().sample().heading_velocity.x(), 0.4, 1e-9);
+
+  VelocityLimits limits = settings_.safety.velocityLimits();
+  limits.max_abs_vx = 0.2;
+  limits.max_abs_yaw_rate = 0.3;
+  EXPECT_TRUE(stage.setVelocityLimits(limits));
+  EXPECT_DOUBLE_EQ(stage.desired().command().vx, 0.2);
+  EXPECT_DOUBLE_EQ(stage.desired().command().vy, 0.2);  // within max_abs_vy 0.3: unchanged
+  EXPECT_DOUBLE_EQ(stage.desired().command().yaw_rate, 0.3);
+  for (int k = 0; k < walk_ticks; ++k) stage.update();
+  EXPECT_NEAR(stage.desired().command().vx, 0.2, 1e-12);
+  EXPECT_NEAR(stage.desired().sample().heading_velocity.x(), 0.2, 1e-9);
+  EXPECT_NEAR(stage.desired().sample().heading_velocity.y(), 0.2, 1e-9);
+
+  try {
+    stage.setCommand({0.25, 0.0, 0.0});
+    ADD_FAILURE() << "accepted vx 0.25 beyond the new limit 0.2";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.field(), "command.vx");
+  }
+  EXPECT_FALSE(stage.setVelocityLimits(limits));  // the same limits again: nothing to cap
+
+  VelocityLimits bad = limits;
+  bad.max_abs_vy = std::nan("");
+  try {
+    stage.setVelocityLimits(bad);
+    ADD_FAILURE() << "accepted a NaN limit";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.field(), "safety.max_abs_vy");
+  }
+  bad = limits;
+  bad.max_abs_vx = VelocityLimits::kMaxSpeedLimit + 1.0;
+  EXPECT_THROW(stage.setVelocityLimits(bad), ConfigError);
+  EXPECT_EQ(stage.safety().max_abs_vx, 0.2);
+  EXPECT_EQ(stage.safety().max_abs_vy, settings_.safety.max_abs_vy);
 }

@@ -639,3 +639,79 @@ TEST(UnifiedMpcTest, QpMatchesDenseReference) {
     }
   }
 }
+
+// setWeights: the MPC re-weighted at run time solves the QP of an MPC built with those weights (same
+// input, same warm-start history: one solve each before), and a bad weight is refused by name with the
+// previous weights kept.
+TEST(UnifiedMpcTest, SetWeightsGivesTheMpcBuiltWithThem) {
+  const MpcSettings s1 = mpcSettings();
+  MpcSettings s2 = s1;
+  s2.Q[0] = s2.Q[1] = 200.0;  // 10x the position weights, x and y
+  s2.Q[6] = 0.0;              // no weight on vx: a state leaves the weighted set
+  s2.R = 1e-4;
+  MpcInput in = constantVelocityInput(s1, 0.3, kAllStance);
+  in.contact = trotTable(s1.horizon);
+  in.x0[6] = 0.25;
+  in.x0[0] = -0.05;  // behind the reference: the position weight matters
+
+  UnifiedMpc reweighted = makeMpc(s1);
+  ASSERT_EQ(reweighted.solve(in).status, QpStatus::Success);
+  reweighted.setWeights(s2.weights());
+  const MpcOutput a = reweighted.solve(in);
+
+  UnifiedMpc built = makeMpc(s2);
+  ASSERT_EQ(built.solve(in).status, QpStatus::Success);
+  const MpcOutput b = built.solve(in);
+
+  UnifiedMpc original = makeMpc(s1);
+  original.solve(in);
+  const MpcOutput o = original.solve(in);
+  ASSERT_EQ(a.status, QpStatus::Success);
+  ASSERT_EQ(b.status, QpStatus::Success);
+  double differs_from_original = 0.0;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    EXPECT_LT((a.force_world[leg] - b.force_world[leg]).norm(), 1e-3 * (1 + b.force_world[leg].norm())) << leg;
+    differs_from_original = std::max(differs_from_original, (a.force_world[leg] - o.force_world[leg]).norm());
+  }
+  // The new weights change the forces (else the comparison above proves nothing).
+  EXPECT_GT(differs_from_original, 1.0);
+  EXPECT_EQ(reweighted.settings().R, 1e-4);
+  EXPECT_EQ(reweighted.settings().Q[0], 200.0);
+}
+
+TEST(UnifiedMpcTest, SetWeightsRefusesABadWeightAndKeepsThePrevious) {
+  const MpcSettings s = mpcSettings();
+  UnifiedMpc mpc = makeMpc(s);
+  const auto refused = [&](MpcWeights w, const std::string& field) {
+    try {
+      mpc.setWeights(w);
+      ADD_FAILURE() << "accepted " << field;
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(e.field(), field);
+    }
+    EXPECT_EQ(mpc.settings().R, s.R);
+    EXPECT_EQ(mpc.settings().Q, s.Q);
+  };
+  MpcWeights w = s.weights();
+  w.R = 0.0;
+  refused(w, "mpc.R");
+  w = s.weights();
+  w.Q[2] = -1.0;
+  refused(w, "mpc.Q[2]");
+  w = s.weights();
+  w.Q[5] = std::numeric_limits<double>::quiet_NaN();
+  refused(w, "mpc.Q[5]");
+  // The loader's rule is the same one: R = 0 in a file is refused with the same field.
+  YAML::Node node = yaml::child(controllerYaml(), "", "mpc");
+  node["R"] = 0.0;
+  EXPECT_THROW(
+      {
+        try {
+          MpcSettings::load(node, "mpc");
+        } catch (const ConfigError& e) {
+          EXPECT_EQ(e.field(), "mpc.R");
+          throw;
+        }
+      },
+      ConfigError);
+}

@@ -21,6 +21,19 @@
 
 namespace adaptive_locomanip {
 
+// The gains a user may change while the robot runs (dynamic_reconfigure): the sliding variable's lambda,
+// the PD term's K_D, the adaptation rates and the boundary layer Phi.
+struct AdaptiveGains {
+  double lambda = 2.0;
+  double K_D = 200.0;
+  double Gamma_m = 10.0;
+  double Gamma_f = 10.0;
+  double boundary_layer = 0.0;
+  // Throws ConfigError naming the first bad gain (`prefix`.lambda, ...): NaN, infinite, negative, or a
+  // lambda that is not positive. The one rule for the loader and for a change at run time.
+  void validate(const std::string& prefix) const;
+};
+
 struct AdaptiveSettings {
   double lambda = 2.0;
   double K_D = 200.0;
@@ -34,6 +47,8 @@ struct AdaptiveSettings {
                                     // kg with Y_f = g); load() requires Y_f theta_hat_max <= force_max
   double force_max = 150.0;         // N, bound on |F_b| per axis handed to the MPC
   static AdaptiveSettings load(const YAML::Node& node, const std::string& prefix);
+  AdaptiveGains gains() const;
+  void setGains(const AdaptiveGains& gains);  // no validation: AdaptiveGains::validate
 };
 
 struct AdaptiveState {
@@ -61,6 +76,9 @@ class AdaptiveForceEstimator {
   // axes, for known true values: the robust laws' Lyapunov function (the paper's V when Phi = 0).
   double lyapunov(double m_true, const Vec3& theta_true) const;
   const AdaptiveSettings& settings() const { return settings_; }
+  // New gains from the next update() on; the estimates and the state are kept. Throws ConfigError
+  // (AdaptiveGains::validate, names "adaptive.<gain>") and keeps the previous gains when one is bad.
+  void setGains(const AdaptiveGains& gains);
 
  private:
   AdaptiveSettings settings_;

@@ -15,6 +15,11 @@ class AdaptiveStage {
   // Holds the last output once the robot has fallen.
   const AdaptiveOutput& update(const BodyState& body, const DesiredSample& desired, bool fallen);
 
+  // New gains from the next update() on, the estimates kept; throws ConfigError (AdaptiveGains::validate)
+  // and keeps the previous gains when one is bad.
+  void setGains(const AdaptiveGains& gains) { adaptive_.setGains(gains); }
+  const AdaptiveSettings& settings() const { return adaptive_.settings(); }
+
   const AdaptiveOutput& output() const { return out_; }
   bool enabled() const { return enabled_; }
 

@@ -23,10 +23,25 @@ struct SwingSettings {
   Vec3 kd = Vec3::Constant(1.5);
 };
 
+// The cmd_vel limits (a command outside is refused), which a user may change while the robot runs.
+struct VelocityLimits {
+  double max_abs_vx = 1.5;        // m/s
+  double max_abs_vy = 1.0;        // m/s
+  double max_abs_yaw_rate = 2.0;  // rad/s
+  // The loader's bounds on each limit (a sanity range, not a measured capability: see controller.yaml).
+  static constexpr double kMaxSpeedLimit = 10.0;    // m/s
+  static constexpr double kMaxYawRateLimit = 20.0;  // rad/s
+  // Throws ConfigError naming the first bad limit (`prefix`.max_abs_vx, ...): NaN, infinite or outside
+  // [0, kMaxSpeedLimit] ([0, kMaxYawRateLimit] for the yaw rate). The loader's rule too.
+  void validate(const std::string& prefix) const;
+};
+
 struct SafetySettings {
   double max_abs_vx = 1.5;
   double max_abs_vy = 1.0;
   double max_abs_yaw_rate = 2.0;
+  VelocityLimits velocityLimits() const { return {max_abs_vx, max_abs_vy, max_abs_yaw_rate}; }
+  void setVelocityLimits(const VelocityLimits& limits);  // no validation: VelocityLimits::validate
   double max_tilt = 0.8;
   double damping_kd = 3.0;
   double stand_kp = 60.0;  // N m/rad: the joint-PD stand of the real-time mode's stale plan
@@ -60,6 +75,11 @@ struct ControllerSettings {
 // `gaits:`, controller "adaptive" or "baseline" (F_b = 0, 13-state MPC). Throws ConfigError naming a bad field.
 ControllerSettings loadControllerSettings(const std::string& config_path, const YAML::Node& overrides,
                                           const std::string& gait, const std::string& controller);
+// The same from an already parsed controller.yaml tree (`base`; e.g. the parameter server's), named
+// `base_name` in the error of an unknown override key.
+ControllerSettings loadControllerSettings(const YAML::Node& base, const std::string& base_name,
+                                          const YAML::Node& overrides, const std::string& gait,
+                                          const std::string& controller);
 
 // Recursively overlays `overrides` on `base`; a key absent from `base` is an error naming its path and
 // `base_file` (the file `base` came from).

@@ -21,6 +21,7 @@ class EstimationStage {
 
   const EstimationOutput& output() const { return out_; }
   const TerrainEstimator& terrain() const { return terrain_; }
+  const StateEstimator& estimator() const { return estimator_; }
 
   // The estimate reset() gives for `state` (what the other stages start from).
   static BodyState initialBodyState(const RobotParams& params, const ControllerSettings& settings,

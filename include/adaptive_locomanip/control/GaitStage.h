@@ -18,6 +18,14 @@ class GaitStage {
   static void validateCommand(const SafetySettings& safety, const VelocityCommand& cmd);
   // Validates (throws, keeping the previous command) and takes a new command.
   void setCommand(const VelocityCommand& cmd);
+  // New cmd_vel limits from now on; throws ConfigError (VelocityLimits::validate, "safety.<limit>") and
+  // keeps the previous ones when one is bad. A command beyond the new limits is capped to them (each
+  // component clamped; the desired velocity then approaches it at control.max_accel). Returns true when
+  // the command was capped.
+  bool setVelocityLimits(const VelocityLimits& limits);
+  // `cmd` with each component clamped into `limits`.
+  static VelocityCommand capCommand(const VelocityLimits& limits, const VelocityCommand& cmd);
+  const SafetySettings& safety() const { return settings_.safety; }
   // One tick of settings.dt.
   const GaitOutput& update();
 

@@ -36,6 +36,10 @@ class MpcStage {
   const MpcStageOutput& update(const BodyState& body, const TerrainEstimator& terrain, const DesiredSample& desired,
                                const GaitOutput& gait, const Vec3& F_b_world, bool fallen);
 
+  // New cost weights from the next solve on; throws ConfigError (MpcWeights::validate) and keeps the
+  // previous ones when one is bad.
+  void setWeights(const MpcWeights& weights);
+
   const MpcStageOutput& output() const { return out_; }
   const MpcStats& stats() const { return stats_; }
   // The MPC of the last solve (its lastInput(), lastProblem(): benchmark recording).

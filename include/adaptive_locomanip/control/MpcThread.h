@@ -15,6 +15,7 @@
 #include <string>
 #include <thread>
 
+#include "adaptive_locomanip/common/Mailbox.h"
 #include "adaptive_locomanip/control/ControllerSettings.h"
 #include "adaptive_locomanip/control/DesiredTrajectory.h"
 #include "adaptive_locomanip/control/MpcStage.h"
@@ -40,6 +41,8 @@ class MpcPlanner {
   // plan->status) and then fills *plan (rows = horizon; forces of a failed solve are all zero).
   bool plan(const MpcObservation& obs, MpcPlan* plan);
   const MpcStage& stage() const { return stage_; }
+  // MpcStage::setWeights (throws ConfigError, keeping the previous weights).
+  void setWeights(const MpcWeights& weights) { stage_.setWeights(weights); }
 
  private:
   RobotParams params_;
@@ -70,6 +73,9 @@ class MpcThread {
 
   // Leg-loop side: replaces the pending observation (a copy; no allocation after the first call).
   void setObservation(const MpcObservation& obs);
+  // Any thread: new cost weights, validated here (throws ConfigError, nothing changes) and applied by the
+  // MPC thread before its next plan.
+  void setWeights(const MpcWeights& weights);
   // What the thread got ("" until it has started): "SCHED_FIFO <p>", "nice +<n>" or "normal (<why>)".
   std::string schedulingApplied() const;
 
@@ -86,6 +92,8 @@ class MpcThread {
   bool stop_ = false;          // guarded by mutex_
   MpcObservation working_;     // the MPC thread's own
   MpcPlan plan_;               // the MPC thread's own
+  Mailbox<MpcWeights> weights_;
+  MpcWeights new_weights_;     // the MPC thread's own
   mutable std::mutex scheduling_mutex_;
   std::string scheduling_applied_;  // guarded by scheduling_mutex_
   std::thread thread_;

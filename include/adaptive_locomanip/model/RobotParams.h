@@ -2,6 +2,8 @@
 // The A1's physical parameters, loaded from config/a1.yaml (the single source of truth).
 #include <string>
 
+#include <yaml-cpp/yaml.h>
+
 #include "adaptive_locomanip/common/Types.h"
 
 namespace adaptive_locomanip {
@@ -51,6 +53,8 @@ struct RobotParams {
 
   // Loads the `a1` section of a YAML file; throws ConfigError naming the key on a bad value.
   static RobotParams load(const std::string& path);
+  // The same from an already parsed a1.yaml tree (root with key `a1`; e.g. the parameter server's).
+  static RobotParams load(const YAML::Node& root);
   // Composite inertia (about the centre of mass, body frame) and centre of mass of the whole robot
   // with every leg at joint angles `q_leg`.
   void compositeInertia(const Vec3& q_leg, Mat3* inertia, Vec3* com) const;

@@ -16,6 +16,15 @@ namespace adaptive_locomanip {
 
 using SrbState = Eigen::Matrix<double, kSrbStates, 1>;
 
+// The cost's weights, which a user may change while the robot runs (dynamic_reconfigure).
+struct MpcWeights {
+  SrbState Q = SrbState::Zero();  // state weights, paper order (|g| last)
+  double R = 1e-5;                // force weight
+  // Throws ConfigError naming the first bad weight (`prefix`.Q[i], `prefix`.R): NaN, infinite, negative,
+  // or R not positive. The one rule for the loader and for a change at run time.
+  void validate(const std::string& prefix) const;
+};
+
 struct MpcSettings {
   int horizon = 10;
   double dt = 0.04;                 // s per horizon step
@@ -25,6 +34,7 @@ struct MpcSettings {
   double fz_min = 5.0;              // N, stance leg normal force bounds (along the ground normal)
   double fz_max = 250.0;
   bool manipulation_states = true;  // true: 16 states (unified); false: 13 states (baseline)
+  MpcWeights weights() const { return {Q, R}; }
   // Loads from the mapping `node` whose dotted name is `prefix`; throws ConfigError naming a bad key.
   static MpcSettings load(const YAML::Node& node, const std::string& prefix);
 };
@@ -67,6 +77,10 @@ class UnifiedMpc {
   // the caller decides what is safe.
   MpcOutput solve(const MpcInput& input);
   const MpcSettings& settings() const { return settings_; }
+  // New cost weights from the next solve() on (the warm start is kept: the constraints are unchanged).
+  // Throws ConfigError (MpcWeights::validate, "mpc.Q[i]", "mpc.R") and keeps the previous weights.
+  // Allocates (the weighted states' rows): a reconfiguration, not a per-tick call.
+  void setWeights(const MpcWeights& weights);
   int numStates() const { return settings_.manipulation_states ? kUnifiedStates : kSrbStates; }
   // The input and the QP of the last solve() (for the benchmark's recorded problems).
   const MpcInput& lastInput() const { return last_input_; }
@@ -112,6 +126,8 @@ class UnifiedMpc {
     QpDuals duals;
   };
   QpSlot& slotFor(int num_forces);
+  // sqrt_l_, weighted_states_, sqrt_q_, q_ from settings_.Q.
+  void applyWeights();
   // Aqp_, Bqp_ from Ad_ and ad_pow_bd_, unless done since the last solve().
   void buildPrediction() const;
   // H and g of the QP of the current var_index_ from Ad_, Bd_, ad_pow_bd_, x_free_ and x_des_stack_.

@@ -1,7 +1,8 @@
 #pragma once
-// What the nodes of the graph load, from the YAML files named by the /graph/* params (the same files and
-// the same loaders as the in-process runner: one source of truth), and the topic names (~topics/<key>,
-// config/topics.yaml). The controller nodes load only the controller's files (loadControllerConfig): they
+// What the nodes of the graph load: the controller's settings and the robot's parameters from the parameter
+// server (loaded there from the in-process runner's files, validated by its loaders: one source of truth),
+// the scenario from the file /graph/scenario names, and the topic names (~topics/<key>,
+// config/topics.yaml). The controller nodes load only the controller's params (loadControllerConfig): they
 // run the same on a real robot, where there is no scenario. The simulation-only nodes (sim, metrics,
 // scenario playback) load the scenario (loadGraphConfig).
 // A missing or invalid param throws ParamError whose what() is one line naming it.
@@ -30,14 +31,20 @@ struct GraphConfig {
   ControllerSettings settings;
   RobotParams params;
   std::string controller;  // adaptive | baseline
-  RunOptions options;      // the /graph/* file paths, as the in-process runner gets them
 };
 
-// The controller's side: /graph/controller (adaptive | baseline), /graph/controller_config
-// (config/controller.yaml), /graph/robot_params (config/a1.yaml), /graph/gait (a key of `gaits:`) and
-// /graph/controller_overrides: "" or a YAML file whose `controller:` mapping overrides controller.yaml
-// (same nesting) and whose `gait:`, if there, replaces /graph/gait. A scenario file is such a file (its
-// other keys are not read): that is how the lockstep graph gives the controllers the runner's settings.
+// The parameter server's trees, in the node's namespace (the parent of its private one), which the
+// launch files load from the files the in-process runner reads: config/controller.yaml as `controller`
+// (controller/adaptive/K_D, ...) and config/a1.yaml's a1: as `a1` (a1/trunk/mass, ...). The core's loaders
+// validate them as they validate the files; a bad param stops the node with one line naming it.
+constexpr const char* kControllerParam = "controller";
+constexpr const char* kRobotParam = "a1";
+
+// The controller's side: /graph/controller (adaptive | baseline), the `controller` and `a1` trees,
+// /graph/gait (a key of controller/gaits) and /graph/controller_overrides: "" or a YAML file whose
+// `controller:` mapping overrides the `controller` tree (same nesting, only keys it has) and whose `gait:`,
+// if there, replaces /graph/gait. A scenario file is such a file (its other keys are not read): that is how
+// the lockstep graph gives the controllers the runner's settings.
 struct ControllerConfig {
   ControllerSettings settings;
   RobotParams params;
@@ -45,8 +52,8 @@ struct ControllerConfig {
 };
 ControllerConfig loadControllerConfig(const ros::NodeHandle& nh);
 
-// Reads /graph/{scenario, controller, controller_config, robot_params} and loads the files. The settings
-// are those loadControllerConfig gives when the scenario is the overrides file and its gait the gait.
+// Reads /graph/scenario and /graph/controller and loads the scenario file; the settings are those
+// loadControllerConfig gives when the scenario is the overrides file and its gait the gait.
 GraphConfig loadGraphConfig(const ros::NodeHandle& nh);
 // The sim node's SimSettings: /graph/sim_config (config/sim.yaml) with the scenario's `sim:` overrides,
 // through ScenarioRunner::simSettings (the runner's loader: the same seed gives the same noise in both).

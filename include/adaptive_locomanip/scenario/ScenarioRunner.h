@@ -46,6 +46,9 @@ class ScenarioRunner {
   // overrides, the controller's tick as the physics step, the torque limit from `params`. Throws
   // ConfigError naming a bad field (sim.<key>).
   static SimSettings simSettings(const Scenario& scenario, const RunOptions& options, const RobotParams& params);
+  // The same with the physics step given (control_dt: the controller's control.dt, however it was loaded).
+  static SimSettings simSettings(const Scenario& scenario, const std::string& sim_config_path,
+                                 const RobotParams& params, double control_dt);
 
   // Throws ConfigError for a bad scenario/option before anything runs; a simulator divergence during
   // the run gives Metrics with completed = false and the reason in `error`.

@@ -2,8 +2,11 @@
 
 #include <cmath>
 
+#include <ros/names.h>
+
 #include "adaptive_locomanip/common/ConfigError.h"
 #include "adaptive_locomanip/common/YamlLoad.h"
+#include "adaptive_locomanip/ros/ParamTree.h"
 #include "adaptive_locomanip/scenario/ScenarioRunner.h"
 
 namespace adaptive_locomanip {
@@ -50,58 +53,88 @@ std::string topic(const ros::NodeHandle& private_nh, const std::string& key) {
   return requireString(private_nh, "topics/" + key);
 }
 
+namespace {
+
+// The node's own namespace (its private one's parent): where the launch files load the shared trees.
+std::string graphName(const ros::NodeHandle& private_nh, const std::string& name) {
+  return ros::names::append(ros::names::parentNamespace(private_nh.getNamespace()), name);
+}
+
+// The controller.yaml tree (kControllerParam) with `overrides` and the gait, validated by the core loader.
+ControllerSettings settingsFromServer(const ros::NodeHandle& nh, const YAML::Node& overrides,
+                                      const std::string& gait, const std::string& controller,
+                                      const std::string& overrides_source) {
+  const std::string name = graphName(nh, kControllerParam);
+  const YAML::Node base = requireTree(nh, name);
+  try {
+    return loadControllerSettings(base, name, overrides, gait, controller);
+  } catch (const ConfigError& e) {
+    throw ParamError("param " + name + (overrides_source.empty() ? "" : " with " + overrides_source) + ": " +
+                     e.what());
+  }
+}
+
+RobotParams robotFromServer(const ros::NodeHandle& nh) {
+  const std::string name = graphName(nh, kRobotParam);
+  YAML::Node root;
+  root["a1"] = requireTree(nh, name);
+  try {
+    return RobotParams::load(root);
+  } catch (const ConfigError& e) {
+    throw ParamError("param " + name + ": " + e.what());
+  }
+}
+
+}  // namespace
+
 ControllerConfig loadControllerConfig(const ros::NodeHandle& nh) {
   const std::string controller = requireString(nh, "/graph/controller");
-  const std::string config_path = requireString(nh, "/graph/controller_config");
-  const std::string params_path = requireString(nh, "/graph/robot_params");
   const std::string gait = requireString(nh, "/graph/gait");
   std::string overrides_path;
   if (!nh.getParam("/graph/controller_overrides", overrides_path)) {
     throw ParamError("param " + fullName(nh, "/graph/controller_overrides") + ": missing or not a string (\"\" for none)");
   }
-  const std::string source = overrides_path.empty() ? config_path : overrides_path;
-  try {
-    YAML::Node overrides;
-    std::string gait_name = gait;
-    if (!overrides_path.empty()) {
+  YAML::Node overrides;
+  std::string gait_name = gait;
+  if (!overrides_path.empty()) {
+    try {
       const YAML::Node file = yaml::loadFile(overrides_path);
       if (file["controller"]) overrides = file["controller"];
       if (file["gait"]) gait_name = yaml::getString(file, "", "gait");
+    } catch (const ConfigError& e) {
+      throw ParamError(overrides_path + ": " + e.what());
     }
-    ControllerConfig c;
-    c.settings = loadControllerSettings(config_path, overrides, gait_name, controller);
-    c.params = RobotParams::load(params_path);
-    c.controller = controller;
-    return c;
-  } catch (const ConfigError& e) {
-    throw ParamError(source + ": " + e.what());
   }
+  ControllerConfig c;
+  c.settings = settingsFromServer(nh, overrides, gait_name, controller, overrides_path);
+  c.params = robotFromServer(nh);
+  c.controller = controller;
+  return c;
 }
 
 GraphConfig loadGraphConfig(const ros::NodeHandle& nh) {
   const std::string scenario_path = requireString(nh, "/graph/scenario");
-  RunOptions options;
-  options.controller = requireString(nh, "/graph/controller");
-  options.config_path = requireString(nh, "/graph/controller_config");
-  options.robot_params_path = requireString(nh, "/graph/robot_params");
+  GraphConfig c;
+  c.controller = requireString(nh, "/graph/controller");
   try {
-    GraphConfig c;
     c.scenario = Scenario::load(scenario_path, ScenarioRunner::defaultRobotModelPath());
-    c.settings = ScenarioRunner::controllerSettings(c.scenario, options);
-    c.params = RobotParams::load(options.robot_params_path);
-    c.controller = options.controller;
-    c.options = options;
-    return c;
   } catch (const ConfigError& e) {
     throw ParamError(scenario_path + ": " + e.what());
   }
+  c.settings = settingsFromServer(nh, c.scenario.controller, c.scenario.gait, c.controller, scenario_path);
+  // A run shorter than one control tick never produces the tick that ends it (as ScenarioRunner).
+  if (c.scenario.duration < c.settings.dt) {
+    throw ParamError(scenario_path + ": duration: must be at least one control tick (control.dt = " +
+                     std::to_string(c.settings.dt) + " s), got " + std::to_string(c.scenario.duration));
+  }
+  c.params = robotFromServer(nh);
+  return c;
 }
 
 SimSettings loadSimSettings(const ros::NodeHandle& nh, const GraphConfig& config) {
-  RunOptions options = config.options;
-  options.sim_config_path = requireString(nh, "/graph/sim_config");
+  const std::string sim_config = requireString(nh, "/graph/sim_config");
   try {
-    return ScenarioRunner::simSettings(config.scenario, options, config.params);
+    return ScenarioRunner::simSettings(config.scenario, sim_config, config.params, config.settings.dt);
   } catch (const ConfigError& e) {
     throw ParamError(config.scenario.path + ": " + e.what());
   }

@@ -17,6 +17,7 @@
 #include "adaptive_locomanip/control/PlanBuffer.h"
 #include "adaptive_locomanip/ros/Conversions.h"
 #include "adaptive_locomanip/ros/GraphNodelet.h"
+#include "adaptive_locomanip/ros/NodeDiagnostics.h"
 #include "adaptive_locomanip/ros/TickSync.h"
 
 namespace adaptive_locomanip {
@@ -39,6 +40,9 @@ class LegControllerNodelet : public GraphNodelet {
     stage_ = std::make_unique<LegStage>(config_.params, config_.settings);
     safe_ = std::make_unique<LegController>(config_.params, config_.settings);
     cmd_pub_ = nh.advertise<LowCmdStamped>(topic(pnh, "low_cmd"), kQueueSize);
+    diagnostics_ = std::make_unique<NodeDiagnostics>(nh, pnh, getName(), topic(pnh, "joint_state"),
+                                                     1.0 / config_.settings.dt);
+    diagnostics_->updater().add("control loop", this, &LegControllerNodelet::reportLoop);
     joint_sub_ = subscribe<sensor_msgs::JointState>(nh, topic(pnh, "joint_state"),
                                                     [this](const sensor_msgs::JointStateConstPtr& m) {
                                                       if (realtime_) rt_sync_.add<0>(m); else sync_.add<0>(m);
@@ -66,6 +70,27 @@ class LegControllerNodelet : public GraphNodelet {
     }
   }
 
+  // Real time: the loop's period and the plans' age; a tick without a fresh plan (joint-PD stand) warns.
+  void reportLoop(diagnostic_updater::DiagnosticStatusWrapper& status) {
+    if (!realtime_) {
+      status.summary(diagnostic_msgs::DiagnosticStatus::OK, "lockstep: one command per state");
+      return;
+    }
+    const long stale = stale_ticks_ - stale_reported_;
+    stale_reported_ = stale_ticks_;
+    if (stale > 0) {
+      status.summary(diagnostic_msgs::DiagnosticStatus::WARN,
+                     std::to_string(stale) + " ticks without a fresh MPC plan (stand) in this window");
+    } else {
+      status.summary(diagnostic_msgs::DiagnosticStatus::OK, ticks_ > 0 ? "applying MPC plans" : "waiting for the first plan");
+    }
+    status.add("ticks", ticks_);
+    status.add("stale plan ticks", stale_ticks_);
+    status.add("period ms p99", period_.percentile(0.99));
+    status.add("period ms max", period_.max());
+    status.add("plan age ms p99", plan_age_.percentile(0.99));
+  }
+
   static LowState jointsOf(const sensor_msgs::JointState& joints) {
     checkJointState(joints);
     LowState low;
@@ -80,6 +105,7 @@ class LegControllerNodelet : public GraphNodelet {
               const GaitScheduleConstPtr& gait, const DesiredStateConstPtr& desired,
               const GroundReactionForcesConstPtr& forces, bool repeat) {
     if (!repeat) {
+      diagnostics_->tickInput();
       const LowState low = jointsOf(*joints);
       const EstimationOutput est = fromMsg(*body);
       const TerrainEstimator terrain = terrainFromFootholds(config_.params.foot_radius, est.terrain_footholds);
@@ -113,6 +139,7 @@ class LegControllerNodelet : public GraphNodelet {
     }
     // The period counts from the tick that sent the first command on (before it, the robot side waits).
     const auto now = std::chrono::steady_clock::now();
+    if (!repeat) diagnostics_->tickInput();
     if (!repeat && cmd_) period_.add(std::chrono::duration<double, std::milli>(now - last_tick_).count());
     last_tick_ = now;
     const bool new_plan = plans_->update();
@@ -189,6 +216,8 @@ class LegControllerNodelet : public GraphNodelet {
   LogHistogram plan_age_{kHistogramMinMs, kHistogramMaxMs, kHistogramResolution};
   std::chrono::steady_clock::time_point last_tick_;
   long ticks_ = 0, stale_ticks_ = 0;
+  long stale_reported_ = 0;
+  std::unique_ptr<NodeDiagnostics> diagnostics_;
 };
 
 }  // namespace ros_nodes

@@ -24,6 +24,7 @@
 #include "adaptive_locomanip/control/MpcStage.h"
 #include "adaptive_locomanip/ros/Conversions.h"
 #include "adaptive_locomanip/ros/GraphNodelet.h"
+#include "adaptive_locomanip/ros/NodeDiagnostics.h"
 #include "adaptive_locomanip/ros/TickSync.h"
 #include "adaptive_locomanip/scenario/MetricsRecorder.h"
 #include "adaptive_locomanip/scenario/RunLog.h"
@@ -61,6 +62,9 @@ class MetricsNodelet : public GraphNodelet {
     // controller chain's (real-time) callback thread; nothing is dropped (unbounded queues).
     sub_nh_ = nh;
     if (realtime_) sub_nh_.setCallbackQueue(&queue_);
+    // Only the rate of what it records (ground_truth, one per tick).
+    diagnostics_ = std::make_unique<NodeDiagnostics>(nh, pnh, getName(), topic(pnh, "ground_truth"),
+                                                     1.0 / config_.settings.dt);
     subs_.push_back(subscribe<BodyEstimate>(sub_nh_, topic(pnh, "body_estimate"),
                                             [this](const BodyEstimateConstPtr& m) { tick_sync_.add<0>(m); }, kUnboundedQueue));
     subs_.push_back(subscribe<DesiredState>(sub_nh_, topic(pnh, "desired_state"),
@@ -77,7 +81,10 @@ class MetricsNodelet : public GraphNodelet {
     subs_.push_back(subscribe<FootForces>(sub_nh_, topic(pnh, "foot_forces"),
                                           [this](const FootForcesConstPtr& m) { tick_sync_.add<6>(m); }, kUnboundedQueue));
     subs_.push_back(subscribe<nav_msgs::Odometry>(sub_nh_, topic(pnh, "ground_truth"),
-                                                  [this](const nav_msgs::OdometryConstPtr& m) { truth_sync_.add<0>(m); }, kUnboundedQueue));
+                                                  [this](const nav_msgs::OdometryConstPtr& m) {
+                                                    diagnostics_->tickInput();
+                                                    truth_sync_.add<0>(m);
+                                                  }, kUnboundedQueue));
     subs_.push_back(subscribe<geometry_msgs::PoseStamped>(
         sub_nh_, topic(pnh, "object_pose"),
         [this](const geometry_msgs::PoseStampedConstPtr& m) { truth_sync_.add<1>(m); }, kUnboundedQueue));
@@ -255,6 +262,7 @@ class MetricsNodelet : public GraphNodelet {
   bool realtime_ = false;
   ros::NodeHandle sub_nh_;
   ros::CallbackQueue queue_;
+  std::unique_ptr<NodeDiagnostics> diagnostics_;
   std::unique_ptr<ros::AsyncSpinner> spinner_;
   RunLogRow last_row_;
   bool have_last_row_ = false;

@@ -4,16 +4,56 @@
 // Real time (~realtime true): every tick's inputs go to an MpcThread as the newest observation and this
 // callback returns at once; the MPC thread solves on the newest one when due and publishes the plan over
 // its horizon (mpc_plan, stamped with the observation's time). leg_controller_node applies it.
+// Live cost weights: dynamic_reconfigure (cfg/MpcWeights.cfg), applied before the next solve.
+// Diagnostics: the input rate, solve time p50/p99 and failures.
+#include <mutex>
+
 #include <pluginlib/class_list_macros.hpp>
 
+#include "adaptive_locomanip/MpcWeightsConfig.h"
+#include "adaptive_locomanip/common/Mailbox.h"
+#include "adaptive_locomanip/control/Health.h"
 #include "adaptive_locomanip/control/MpcStage.h"
 #include "adaptive_locomanip/control/MpcThread.h"
 #include "adaptive_locomanip/ros/Conversions.h"
 #include "adaptive_locomanip/ros/GraphNodelet.h"
+#include "adaptive_locomanip/ros/NodeDiagnostics.h"
+#include "adaptive_locomanip/ros/Reconfigure.h"
 #include "adaptive_locomanip/ros/TickSync.h"
 
 namespace adaptive_locomanip {
 namespace ros_nodes {
+
+namespace {
+
+// The offered weights: Q of the 12 physical states (paper order), then R. Q's |g| entry is kept.
+constexpr int kOfferedStates = 12;
+double* offeredQ(MpcWeightsConfig& c, int i) {
+  double* q[kOfferedStates] = {&c.Q_px, &c.Q_py, &c.Q_pz, &c.Q_roll, &c.Q_pitch, &c.Q_yaw,
+                               &c.Q_vx, &c.Q_vy, &c.Q_vz, &c.Q_wx,   &c.Q_wy,    &c.Q_wz};
+  return q[i];
+}
+
+MpcWeightsConfig toConfig(const MpcWeights& w) {
+  MpcWeightsConfig c;
+  for (int i = 0; i < kOfferedStates; ++i) *offeredQ(c, i) = w.Q[i];
+  c.R = w.R;
+  return c;
+}
+
+MpcWeights fromConfig(MpcWeightsConfig c, const MpcWeights& loaded) {
+  MpcWeights w = loaded;
+  for (int i = 0; i < kOfferedStates; ++i) w.Q[i] = *offeredQ(c, i);
+  w.R = c.R;
+  return w;
+}
+
+// What the diagnostics report of the MPC: the stage's statistics, or in real time the MPC thread's plans.
+struct SolveWindow {
+  long solves = 0, failures = 0;  // totals at the end of the last report
+};
+
+}  // namespace
 
 class MpcNodelet : public GraphNodelet {
  public:
@@ -36,6 +76,9 @@ class MpcNodelet : public GraphNodelet {
       stage_ = std::make_unique<MpcStage>(config_.params, config_.settings);
       forces_pub_ = nh.advertise<GroundReactionForces>(topic(pnh, "ground_forces"), kQueueSize);
     }
+    diagnostics_ = std::make_unique<NodeDiagnostics>(nh, pnh, getName(), topic(pnh, "body_estimate"),
+                                                     1.0 / config_.settings.dt);
+    diagnostics_->updater().add("MPC solve", this, &MpcNodelet::reportSolves);
     body_sub_ = subscribe<BodyEstimate>(nh, topic(pnh, "body_estimate"),
                                         [this](const BodyEstimateConstPtr& m) { sync_.add<0>(m); });
     desired_sub_ = subscribe<DesiredState>(nh, topic(pnh, "desired_state"),
@@ -44,12 +87,48 @@ class MpcNodelet : public GraphNodelet {
                                         [this](const GaitScheduleConstPtr& m) { sync_.add<2>(m); });
     force_sub_ = subscribe<geometry_msgs::WrenchStamped>(
         nh, topic(pnh, "manipulation_force"), [this](const geometry_msgs::WrenchStampedConstPtr& m) { sync_.add<3>(m); });
+    const MpcWeights loaded = config_.settings.mpc.weights();
+    reconfigure_ = std::make_unique<ReconfigureServer<MpcWeightsConfig>>(
+        pnh, toConfig(loaded), [this, loaded](const MpcWeightsConfig& c) {
+          const MpcWeights w = fromConfig(c, loaded);
+          w.validate("mpc");
+          if (realtime_) {
+            thread_->setWeights(w);
+          } else {
+            weights_.post(w);
+          }
+        });
+  }
+
+  // Solve times over the whole run (fixed-memory histogram), failures over the last reporting window.
+  void reportSolves(diagnostic_updater::DiagnosticStatusWrapper& status) {
+    long solves = 0, failures = 0;
+    double p50 = 0.0, p99 = 0.0, max = 0.0;
+    {
+      std::lock_guard<std::mutex> lock(stats_mutex_);  // real time: the MPC thread's plans fill it
+      const MpcStats& st = realtime_ ? rt_stats_ : stage_->stats();
+      solves = st.solves;
+      failures = st.failures;
+      p50 = st.solve_ms.percentile(0.5);
+      p99 = st.solve_ms.percentile(0.99);
+      max = st.solve_ms.max();
+    }
+    summarize(status, mpcHealth(solves - window_.solves, failures - window_.failures));
+    status.add("solves", solves);
+    status.add("failures", failures);
+    status.add("solves in window", solves - window_.solves);
+    status.add("failures in window", failures - window_.failures);
+    status.add("solve ms p50", p50);
+    status.add("solve ms p99", p99);
+    status.add("solve ms max", max);
+    window_ = {solves, failures};
   }
 
   void onTick(const BodyEstimateConstPtr& body, const DesiredStateConstPtr& desired, const GaitScheduleConstPtr& gait,
               const geometry_msgs::WrenchStampedConstPtr& force, bool repeat) {
     if (realtime_) {
       if (repeat) return;
+      diagnostics_->tickInput();
       obs_.t = body->header.stamp.toSec();
       obs_.estimation = fromMsg(*body);
       obs_.desired = fromMsg(*desired);
@@ -66,6 +145,8 @@ class MpcNodelet : public GraphNodelet {
       return;
     }
     if (!repeat) {
+      diagnostics_->tickInput();
+      if (weights_.take(&new_weights_)) stage_->setWeights(new_weights_);  // validated when posted
       const EstimationOutput est = fromMsg(*body);
       const TerrainEstimator terrain = terrainFromFootholds(config_.params.foot_radius, est.terrain_footholds);
       const MpcStageOutput& out = stage_->update(est.body, terrain, fromMsg(*desired), fromMsg(*gait),
@@ -83,6 +164,12 @@ class MpcNodelet : public GraphNodelet {
 
   // On the MPC thread.
   void publishPlan(const MpcPlan& plan) {
+    {
+      std::lock_guard<std::mutex> lock(stats_mutex_);
+      rt_stats_.solves = plan.solves;
+      rt_stats_.failures = plan.failures;
+      rt_stats_.solve_ms.add(plan.solve_ms);
+    }
     if (plan.status != QpStatus::Success) {
       NODELET_WARN_THROTTLE(1.0, "MPC solve failed at t=%.3f (%s): the leg controller keeps the previous plan",
                             plan.t0, qpStatusName(plan.status));
@@ -91,6 +178,13 @@ class MpcNodelet : public GraphNodelet {
   }
 
   ControllerConfig config_;
+  Mailbox<MpcWeights> weights_;  // lockstep: from the reconfigure callback to the tick
+  MpcWeights new_weights_;
+  std::unique_ptr<ReconfigureServer<MpcWeightsConfig>> reconfigure_;
+  std::unique_ptr<NodeDiagnostics> diagnostics_;
+  std::mutex stats_mutex_;
+  MpcStats rt_stats_;  // real time, guarded by stats_mutex_
+  SolveWindow window_;
   bool realtime_ = false;
   bool scheduling_reported_ = false;
   std::unique_ptr<MpcStage> stage_;      // lockstep

@@ -9,6 +9,7 @@
 #include "adaptive_locomanip/control/GaitStage.h"
 #include "adaptive_locomanip/ros/Conversions.h"
 #include "adaptive_locomanip/ros/GraphNodelet.h"
+#include "adaptive_locomanip/ros/NodeDiagnostics.h"
 
 namespace adaptive_locomanip {
 namespace ros_nodes {
@@ -28,7 +29,15 @@ class ScenarioPlaybackNodelet : public GraphNodelet {
       }
     }
     cmd_vel_pub_ = nh.advertise<geometry_msgs::Twist>(topic(pnh, "cmd_vel"), kQueueSize, true);
+    diagnostics_ = std::make_unique<NodeDiagnostics>(nh, pnh, getName(), topic(pnh, "imu"), 1.0 / config_.settings.dt);
+    diagnostics_->updater().add("command", [this](diagnostic_updater::DiagnosticStatusWrapper& status) {
+      status.summary(diagnostic_msgs::DiagnosticStatus::OK, have_current_ ? "playing the scenario's command" : "waiting for the robot's clock");
+      status.add("vx", current_.vx);
+      status.add("vy", current_.vy);
+      status.add("yaw_rate", current_.yaw_rate);
+    });
     imu_sub_ = subscribe<sensor_msgs::Imu>(nh, topic(pnh, "imu"), [this](const sensor_msgs::ImuConstPtr& m) {
+      diagnostics_->tickInput();
       onTime(m->header.stamp.toSec());
     });
   }
@@ -47,6 +56,7 @@ class ScenarioPlaybackNodelet : public GraphNodelet {
   bool have_current_ = false;
   ros::Publisher cmd_vel_pub_;
   ros::Subscriber imu_sub_;
+  std::unique_ptr<NodeDiagnostics> diagnostics_;
 };
 
 }  // namespace ros_nodes

@@ -5,6 +5,7 @@
 #include <atomic>
 #include <cstdio>
 #include <memory>
+#include <mutex>
 #include <thread>
 
 #include <geometry_msgs/PoseStamped.h>
@@ -19,6 +20,7 @@
 #include "adaptive_locomanip/control/LegController.h"
 #include "adaptive_locomanip/ros/Conversions.h"
 #include "adaptive_locomanip/ros/GraphNodelet.h"
+#include "adaptive_locomanip/ros/NodeDiagnostics.h"
 #include "adaptive_locomanip/sim/MujocoSim.h"
 
 namespace adaptive_locomanip {
@@ -73,8 +75,11 @@ class SimNodelet : public GraphNodelet {
     // The lockstep loop runs on its own thread and waits on its own callback queue.
     cb_nh_ = nh;
     cb_nh_.setCallbackQueue(&queue_);
+    diagnostics_ = std::make_unique<NodeDiagnostics>(nh, pnh, getName(), topic(pnh, "low_cmd"), 1.0 / config_.settings.dt);
+    diagnostics_->updater().add("simulation", this, &SimNodelet::reportRun);
     low_cmd_sub_ = subscribe<LowCmdStamped>(cb_nh_, topic(pnh, "low_cmd"),
                                                         [this](const LowCmdStampedConstPtr& m) {
+                                                          diagnostics_->tickInput();
                                                           if (m->header.stamp == expected_) {
                                                             received_ = fromMsg(*m);
                                                             have_cmd_ = true;
@@ -88,6 +93,19 @@ class SimNodelet : public GraphNodelet {
     metrics_ready_sub_ = subscribe<std_msgs::Empty>(cb_nh_, topic(pnh, "metrics_ready"),
                                                     [this](const std_msgs::EmptyConstPtr&) { metrics_ready_ = true; });
     worker_ = std::thread([this] { run(); });
+  }
+
+  // The lockstep loop's state (written by its thread): running, finished, or the error that ended it.
+  void reportRun(diagnostic_updater::DiagnosticStatusWrapper& status) {
+    std::string run_status;
+    {
+      std::lock_guard<std::mutex> lock(run_status_mutex_);
+      run_status = run_status_;
+    }
+    const bool error = run_status.rfind("error", 0) == 0;
+    status.summary(error ? diagnostic_msgs::DiagnosticStatus::ERROR : diagnostic_msgs::DiagnosticStatus::OK, run_status);
+    status.add("sim time (s)", sim_time_.load());
+    status.add("scenario", config_.scenario.name);
   }
 
   template <class Done>
@@ -143,6 +161,10 @@ class SimNodelet : public GraphNodelet {
   }
 
   void finish(const std::string& status) {
+    {
+      std::lock_guard<std::mutex> lock(run_status_mutex_);
+      run_status_ = status;
+    }
     std_msgs::String s;
     s.data = status;
     status_pub_.publish(s);
@@ -180,6 +202,7 @@ class SimNodelet : public GraphNodelet {
       }
       expected_ = stamp;
       have_cmd_ = false;
+      sim_time_ = stamp.toSec();
       publishState(stamp);
       if (k == ticks) break;  // the last state closes the metrics; the metrics node ends the graph
       bool got = false;
@@ -196,6 +219,10 @@ class SimNodelet : public GraphNodelet {
           return;
         }
         wall_start = ros::WallTime::now();
+        {
+          std::lock_guard<std::mutex> lock(run_status_mutex_);
+          run_status_ = "running";
+        }
       } else {
         got = waitFor([this] { return have_cmd_; }, command_timeout_);
       }
@@ -253,6 +280,10 @@ class SimNodelet : public GraphNodelet {
   geometry_msgs::Twist ack_;
   bool have_ack_ = false;
   std::atomic<bool> stop_{false};
+  std::mutex run_status_mutex_;
+  std::string run_status_ = "connecting";  // guarded by run_status_mutex_
+  std::atomic<double> sim_time_{0.0};
+  std::unique_ptr<NodeDiagnostics> diagnostics_;
   std::thread worker_;
 };
 

@@ -1,5 +1,7 @@
 // state_estimator_node: imu + joint_state + foot_forces + gait schedule -> EstimationStage -> the full
 // estimate (BodyEstimate), REP-105 odometry and tf odom -> trunk, joint_states for robot_state_publisher.
+#include <cmath>
+
 #include <geometry_msgs/TransformStamped.h>
 #include <pluginlib/class_list_macros.hpp>
 #include <tf2_ros/transform_broadcaster.h>
@@ -7,6 +9,7 @@
 #include "adaptive_locomanip/control/EstimationStage.h"
 #include "adaptive_locomanip/ros/Conversions.h"
 #include "adaptive_locomanip/ros/GraphNodelet.h"
+#include "adaptive_locomanip/ros/NodeDiagnostics.h"
 #include "adaptive_locomanip/ros/TickSync.h"
 
 namespace adaptive_locomanip {
@@ -23,6 +26,8 @@ class StateEstimatorNodelet : public GraphNodelet {
     body_pub_ = nh.advertise<BodyEstimate>(topic(pnh, "body_estimate"), kQueueSize);
     odom_pub_ = nh.advertise<nav_msgs::Odometry>(topic(pnh, "odom"), kQueueSize);
     joints_pub_ = nh.advertise<sensor_msgs::JointState>(topic(pnh, "joint_states"), kQueueSize);
+    diagnostics_ = std::make_unique<NodeDiagnostics>(nh, pnh, getName(), topic(pnh, "imu"), 1.0 / config_.settings.dt);
+    diagnostics_->updater().add("estimator health", this, &StateEstimatorNodelet::reportHealth);
     imu_sub_ = subscribe<sensor_msgs::Imu>(nh, topic(pnh, "imu"),
                                            [this](const sensor_msgs::ImuConstPtr& m) { sync_.add<0>(m); });
     joint_sub_ = subscribe<sensor_msgs::JointState>(
@@ -33,10 +38,26 @@ class StateEstimatorNodelet : public GraphNodelet {
                                         [this](const GaitScheduleConstPtr& m) { sync_.add<3>(m); });
   }
 
+  // The estimate's sanity (Health.h): finite, not fallen, a plausible speed, a trusted velocity.
+  void reportHealth(diagnostic_updater::DiagnosticStatusWrapper& status) {
+    if (!started_) {
+      status.summary(diagnostic_msgs::DiagnosticStatus::OK, "waiting for the first state");
+      return;
+    }
+    const EstimationOutput& est = stage_->output();
+    const Eigen::Matrix<double, 18, 18> P = stage_->estimator().covariance();
+    summarize(status, estimatorHealth(est.body, est.fallen, P));
+    status.add("speed (m/s)", est.body.vel.norm());
+    status.add("velocity std (m/s)", std::sqrt(P.diagonal().segment<3>(3).maxCoeff()));
+    status.add("height (m)", est.body.pos.z());
+    status.add("fallen", est.fallen ? "true" : "false");
+  }
+
   void onTick(const sensor_msgs::ImuConstPtr& imu, const sensor_msgs::JointStateConstPtr& joints,
               const FootForcesConstPtr& feet, const GaitScheduleConstPtr& gait, bool repeat) {
     const ros::Time stamp = imu->header.stamp;
     if (!repeat) {
+      diagnostics_->tickInput();
       const LowState low = lowStateFrom(*imu, *joints, feet.get());
       if (!started_) {
         stage_->reset(low);
@@ -70,6 +91,7 @@ class StateEstimatorNodelet : public GraphNodelet {
   bool publish_tf_ = true;
   bool started_ = false;
   std::unique_ptr<EstimationStage> stage_;
+  std::unique_ptr<NodeDiagnostics> diagnostics_;
   // Published as shared pointers: zero-copy between nodelets.
   BodyEstimateConstPtr body_;
   nav_msgs::OdometryConstPtr odom_;

@@ -17,6 +17,7 @@
 #include <atomic>
 #include <chrono>
 #include <memory>
+#include <mutex>
 #include <thread>
 
 #include <geometry_msgs/PoseStamped.h>
@@ -35,6 +36,7 @@
 #include "adaptive_locomanip/hardware/UnitreeSdkLink.h"
 #include "adaptive_locomanip/ros/Conversions.h"
 #include "adaptive_locomanip/ros/GraphNodelet.h"
+#include "adaptive_locomanip/ros/NodeDiagnostics.h"
 #include "adaptive_locomanip/sim/MujocoSim.h"
 
 namespace adaptive_locomanip {
@@ -138,7 +140,10 @@ class UnitreeBridgeNodelet : public GraphNodelet {
     // The loop thread polls its own queue: the newest command is taken at the top of every period.
     cb_nh_ = nh;
     cb_nh_.setCallbackQueue(&queue_);
+    diagnostics_ = std::make_unique<NodeDiagnostics>(nh, pnh, getName(), topic(pnh, "low_cmd"), 1.0 / period_);
+    diagnostics_->updater().add("bridge mode", this, &UnitreeBridgeNodelet::reportMode);
     low_cmd_sub_ = subscribe<LowCmdStamped>(cb_nh_, topic(pnh, "low_cmd"), [this](const LowCmdStampedConstPtr& m) {
+      diagnostics_->tickInput();
       received_ = fromMsg(*m);
       received_at_ = seconds(Clock::now());
       have_cmd_ = true;
@@ -174,10 +179,7 @@ class UnitreeBridgeNodelet : public GraphNodelet {
   void initSim(ros::NodeHandle& nh) {
     std::string scenario_path;
     nh.getParam("/graph/scenario", scenario_path);
-    RunOptions options;
-    options.controller = controller_.controller;
-    options.config_path = requireString(nh, "/graph/controller_config");
-    options.sim_config_path = requireString(nh, "/graph/sim_config");
+    const std::string sim_config = requireString(nh, "/graph/sim_config");
     Scenario sc;
     try {
       if (scenario_path.empty()) {
@@ -188,9 +190,9 @@ class UnitreeBridgeNodelet : public GraphNodelet {
         ticks_ = std::lround(sc.duration / period_);
       }
       sim_ = std::make_unique<MujocoSim>(sc.robot_model, sc.terrain, sc.object, controller_.params,
-                                         ScenarioRunner::simSettings(sc, options, controller_.params));
+                                         ScenarioRunner::simSettings(sc, sim_config, controller_.params, controller_.settings.dt));
     } catch (const ConfigError& e) {
-      throw ParamError((scenario_path.empty() ? options.sim_config_path : scenario_path) + ": " + e.what());
+      throw ParamError((scenario_path.empty() ? sim_config : scenario_path) + ": " + e.what());
     }
     sim_->reset();
     robot_ = sim_.get();
@@ -205,6 +207,19 @@ class UnitreeBridgeNodelet : public GraphNodelet {
     return out;
   }
 
+  // What the loop thread last handed over (on a mode change, and with its statistics): walk, passive and
+  // stand_up are OK, damping (a fault, the e-stop, a tilt) is an error with its reason.
+  void reportMode(diagnostic_updater::DiagnosticStatusWrapper& status) {
+    std::lock_guard<std::mutex> lock(report_mutex_);
+    status.summary(report_.damping ? diagnostic_msgs::DiagnosticStatus::ERROR : diagnostic_msgs::DiagnosticStatus::OK,
+                   report_.mode);
+    status.add("link", link_);
+    status.add("periods", report_.periods);
+    status.add("periods not in walk", report_.damped);
+    status.add("period ms p99", report_.period_p99_ms);
+    status.add("period ms max", report_.period_max_ms);
+  }
+
   // Latched on bridge_mode, and logged: every mode change and safety action leaves a record.
   void publishMode() {
     const BridgeStatus& st = core_->status();
@@ -217,6 +232,11 @@ class UnitreeBridgeNodelet : public GraphNodelet {
       NODELET_INFO("%s", m.data.c_str());
     }
     mode_pub_.publish(m);
+    {
+      std::lock_guard<std::mutex> lock(report_mutex_);
+      report_.mode = m.data;
+      report_.damping = st.mode == BridgeMode::Damping;
+    }
     published_mode_ = st.mode;
     published_reason_time_ = st.last_reason_time;
   }
@@ -260,6 +280,11 @@ class UnitreeBridgeNodelet : public GraphNodelet {
     s->period_max_ms = period_ms_.max();
     s->stale_plan_ticks = damped;
     stats_pub_.publish(s);
+    std::lock_guard<std::mutex> lock(report_mutex_);
+    report_.periods = periods;
+    report_.damped = damped;
+    report_.period_p99_ms = s->period_p99_ms;
+    report_.period_max_ms = s->period_max_ms;
   }
 
   void finish(const std::string& status) {
@@ -375,6 +400,16 @@ class UnitreeBridgeNodelet : public GraphNodelet {
   LogHistogram work_ms_{kHistogramMinMs, kHistogramMaxMs, kHistogramResolution};       // one period's work, before the sleep
   LogHistogram wake_late_ms_{kHistogramMinMs, kHistogramMaxMs, kHistogramResolution};  // wake-up after the deadline
   std::atomic<bool> stop_{false};
+  // Handed from the loop thread to the diagnostics (the nodelet's own queue).
+  struct Report {
+    std::string mode = "starting";
+    bool damping = false;
+    long periods = 0, damped = 0;
+    double period_p99_ms = 0.0, period_max_ms = 0.0;
+  };
+  std::mutex report_mutex_;
+  Report report_;  // guarded by report_mutex_
+  std::unique_ptr<NodeDiagnostics> diagnostics_;
   std::thread worker_;
 };
 

@@ -1,0 +1,43 @@
+#pragma once
+// A node's diagnostics: a diagnostic_updater on /diagnostics (the updater's own absolute topic; status
+// names start with the node's resolved name, so robots in namespaces stay apart), the rate of the input
+// that drives the node's tick (a FrequencyStatus around the expected rate) and the node's own tasks. It
+// publishes every ~diagnostic_period (diagnostic_updater's param, default 1 s) of ROS time, from a timer:
+// never from the tick.
+#include <memory>
+#include <string>
+
+#include <diagnostic_updater/diagnostic_updater.h>
+#include <diagnostic_updater/update_functions.h>
+#include <ros/node_handle.h>
+
+#include "adaptive_locomanip/control/Health.h"
+
+namespace adaptive_locomanip {
+namespace ros_nodes {
+
+class NodeDiagnostics {
+ public:
+  // `node_name`: the node's resolved name (a nodelet's getName()); `input`: the topic whose messages
+  // tickInput() counts, expected at `expected_rate` Hz (within kRateTolerance).
+  NodeDiagnostics(ros::NodeHandle& nh, ros::NodeHandle& private_nh, const std::string& node_name,
+                  const std::string& input, double expected_rate);
+  // Once per message of the input (a counter under the FrequencyStatus's short lock).
+  void tickInput() { input_rate_.tick(); }
+  diagnostic_updater::Updater& updater() { return updater_; }
+
+  static constexpr double kRateTolerance = 0.1;  // fraction of the expected rate either side
+  static constexpr int kRateWindow = 5;          // reporting periods the rate is averaged over
+
+ private:
+  diagnostic_updater::Updater updater_;
+  double min_rate_, max_rate_;  // both the expected rate: FrequencyStatus reads them through pointers
+  diagnostic_updater::FrequencyStatus input_rate_;
+  ros::Timer timer_;
+};
+
+// The core's verdict into a diagnostic status (level and message).
+void summarize(diagnostic_updater::DiagnosticStatusWrapper& status, const Health& health);
+
+}  // namespace ros_nodes
+}  // namespace adaptive_locomanip
