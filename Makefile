@@ -10,7 +10,7 @@ DEBS := catkin ros-core-dev ros-message-generation ros-message-runtime libroscpp
   python3-rostest python3-catkin-pkg rosbash libstd-msgs-dev libgeometry-msgs-dev libsensor-msgs-dev \
   libnav-msgs-dev libvisualization-msgs-dev libros-rosgraph-msgs-dev libtf2-ros-dev liburdfdom-dev \
   libnodeletlib-dev libnodelet-dev libnodeletlib-tools pluginlib-dev ros-robot-state-publisher \
-  libdynamic-reconfigure-config-init-mutex-dev python3-dynamic-reconfigure libdiagnostic-updater-dev \
+  libdynamic-reconfigure-config-init-mutex-dev python3-dynamic-reconfigure python3-roslib libdiagnostic-updater-dev \
   libdiagnostic-msgs-dev libdiagnostic-aggregator-dev libdiagnostic-aggregator-tools rosdiagnostic \
   python3-rospy python3-std-msgs python3-geometry-msgs python3-sensor-msgs python3-nav-msgs python3-rosgraph-msgs \
   libmujoco-dev libqhull-dev coinor-libipopt-dev libeigen3-dev libyaml-cpp-dev libgtest-dev \

@@ -69,7 +69,9 @@ class DiagnosticsGraph(unittest.TestCase):
             self.assertGreater(int(last["solves"]), 500)  # every 10 ms of sim time for ~7 s
             self.assertGreater(float(last["solve ms p99"]), 0.0)
             print("MPC at t=%.1f: %s" % (mpc[-1][0], last))
-            print("estimator: %s" % statuses["state_estimator_node: estimator health"][-1][3])
+            est = statuses["state_estimator_node: estimator health"]
+            print("estimator: %s; velocity std max over the run %s m/s" % (
+                est[-1][3], max(float(e[3].get("velocity std (m/s)", 0.0)) for e in est)))
             print("adaptive: %s" % statuses["adaptive_force_node: adaptive estimates"][-1][3])
             for part in ["/A1", "/A1/Controller", "/A1/Robot", "/A1/Scenario"]:
                 self.assertIn(part, agg, sorted(agg))

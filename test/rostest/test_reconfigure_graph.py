@@ -1,17 +1,19 @@
 #!/usr/bin/python3
-"""Live reconfiguration through dynamic_reconfigure, on push_5kg (8 s, real time):
+"""Live reconfiguration through dynamic_reconfigure, on push_5kg (8 s, a quarter of real time):
 - a bad gain is refused with the core's reason and the previous values are kept and sent back;
-- `dynparam set /adaptive_force_node` Gamma_f = Gamma_m = 0 before the box: theta_hat and m_hat stay where
-  they were for the rest of the push, although s leaves the boundary layer (the laws would have moved them);
-- `dynparam set /gait_scheduler_node max_abs_vx 0.15` mid-push: the 0.3 m/s command is capped to 0.15 and
-  the desired velocity follows at control.max_accel."""
+- Gamma_f = Gamma_m = 0 before the box (the Python client, dynparam's library): theta_hat and m_hat stay
+  where they were for the rest of the push, although s leaves the boundary layer (the laws would have
+  moved them: theta_hat reaches ~5.5 kg by 7 s with the default gains, test_diagnostics_graph);
+- `rosrun dynamic_reconfigure dynparam set /gait_scheduler_node '{max_abs_vx: 0.15}'` once the 0.3 m/s
+  command is on: the command is capped to 0.15 and the desired velocity follows at control.max_accel."""
+import os
 import subprocess
 import sys
 import threading
 import time
 import unittest
 
-import graph_common  # noqa: F401  (puts the package's generated messages on sys.path)
+import graph_common as gc  # also puts the package's generated messages on sys.path
 import dynamic_reconfigure.client
 import rospy
 import rostest
@@ -19,16 +21,31 @@ from adaptive_locomanip.msg import AdaptiveStateStamped, DesiredState
 
 BOUNDARY_LAYER = 0.07  # config/controller.yaml adaptive.boundary_layer (m/s)
 LAMBDA = 2.0           # config/controller.yaml adaptive.lambda
-LIMIT_AT = 4.5         # s of sim time: the velocity limit is lowered (the robot is pushing since ~2 s)
+COMMAND_AT = 1.0       # s: the scenario's 0.3 m/s command starts (push_5kg_8s.yaml)
 NEW_MAX_VX = 0.15      # m/s, below the scenario's 0.3
 MAX_ACCEL = 1.0        # config/controller.yaml control.max_accel (m/s^2): 0.3 -> 0.15 takes 0.15 s
-END_AT = 7.3           # s of sim time: done before the scenario's 8 s end stops the graph
+END_AT = 7.3           # s of sim time: the last checks (the scenario ends at 8 s)
 GRAPH_TIMEOUT_S = 180.0
+# A quarter of real time: dynparam (a Python program) took 4-11 s of wall clock to start and set on this
+# loaded 2-core machine (measured at 0.5: it landed 5.5 s of sim time after it was started), and the cap
+# must land well before the end of the 8 s scenario.
+REAL_TIME_FACTOR = 0.25
+OUT = "/tmp/adaptive_locomanip_rostest/reconfigure_graph"
+
+
+def start_graph():
+    scenario = os.path.join(gc.package_dir(), "test", "rostest", "scenarios", "push_5kg_8s.yaml")
+    os.makedirs(os.path.dirname(OUT), exist_ok=True)
+    log = open(OUT + ".launch.log", "w")
+    return subprocess.Popen(["roslaunch", "adaptive_locomanip", "sim.launch", "scenario:=" + scenario, "out:=" + OUT,
+                             "rviz:=false", "real_time_factor:=%g" % REAL_TIME_FACTOR], stdout=log, stderr=subprocess.STDOUT)
 
 
 def dynparam_set(node, values):
-    """The user's command line: rosrun dynamic_reconfigure dynparam set NODE '{...}'."""
-    subprocess.run(["rosrun", "dynamic_reconfigure", "dynparam", "set", node, values], check=True, timeout=60)
+    """The user's command line: rosrun dynamic_reconfigure dynparam set NODE '{...}'. dynparam starts with
+    `env python3`: Debian's python3 first (a pyenv python3 lacks the ROS modules), as the Makefile does."""
+    env = dict(os.environ, PATH="/usr/bin:" + os.environ.get("PATH", ""))
+    subprocess.run(["rosrun", "dynamic_reconfigure", "dynparam", "set", node, values], check=True, timeout=60, env=env)
 
 
 class ReconfigureGraph(unittest.TestCase):
@@ -52,6 +69,8 @@ class ReconfigureGraph(unittest.TestCase):
             with lock:
                 return adaptive[-1][0] if adaptive else -1.0
 
+        graph = start_graph()
+        self.addCleanup(graph.wait, GRAPH_TIMEOUT_S)
         deadline = time.monotonic() + GRAPH_TIMEOUT_S
         while now() < 0.0:
             self.assertLess(time.monotonic(), deadline, "no adaptive_state from the graph")
@@ -75,28 +94,31 @@ class ReconfigureGraph(unittest.TestCase):
         reply = mpc.update_configuration({"Q_pz": mpc_loaded["Q_pz"] * 1.2})
         self.assertEqual(reply["result"], "applied")
 
-        # Adaptation off before the box (reached at ~2 s), through the command line.
-        dynparam_set("/adaptive_force_node", "{Gamma_f: 0.0, Gamma_m: 0.0}")
+        # Adaptation off before the box (reached at ~2 s), through the Python client (dynparam's own).
+        reply = client.update_configuration({"Gamma_f": 0.0, "Gamma_m": 0.0})
         t_gains = now()
+        self.assertEqual(reply["result"], "applied")
         self.assertLess(t_gains, 1.8, "the gains came too late to test a push without adaptation")
-        self.assertEqual(client.get_configuration(timeout=30)["Gamma_f"], 0.0)
 
-        while now() < LIMIT_AT:
+        # The velocity limit through the command line, once the 0.3 m/s command is on (t = 1 s). dynparam
+        # is a Python program that takes seconds to start: it lands when it lands, t_limit.
+        while now() < COMMAND_AT:
             self.assertLess(time.monotonic(), deadline)
             time.sleep(0.01)
-        dynparam_set("/gait_scheduler_node", "{max_abs_vx: %g}" % NEW_MAX_VX)
         with lock:
-            t_limit = desired[-1][0]
+            t_request = desired[-1][0]
+        dynparam_set("/gait_scheduler_node", "{max_abs_vx: %g}" % NEW_MAX_VX)
 
         while now() < END_AT:
             self.assertLess(time.monotonic(), deadline)
             time.sleep(0.01)
         for s in subs:
             s.unregister()
+        graph.wait(GRAPH_TIMEOUT_S)
+        self.assertTrue(gc.read_metrics(OUT)["completed"])
         with lock:
             adaptive_after = [a for a in adaptive if a[0] > t_gains + 0.01]
-            desired_after = [d for d in desired if d[0] > t_limit + 0.01]
-            desired_before = [d for d in desired if 3.0 < d[0] <= t_limit]
+            walking = [d for d in desired if d[0] > COMMAND_AT]
 
         # The estimates are frozen from the next tick on ...
         self.assertGreater(len(adaptive_after), 1000)
@@ -109,15 +131,22 @@ class ReconfigureGraph(unittest.TestCase):
         print("t_gains %.3f: m_hat %.4f theta_hat (%.4f, %.4f) kept; max |s_x| after %.3f m/s"
               % (t_gains, first[1], first[2], first[3], max_s))
 
-        # The command was 0.3 and is capped to the new limit; the desired velocity follows at max_accel.
-        self.assertTrue(desired_before and all(abs(d[1] - 0.3) < 1e-12 for d in desired_before))
-        self.assertTrue(all(abs(d[1] - NEW_MAX_VX) < 1e-12 for d in desired_after))
-        settled = [d for d in desired_after if d[0] > t_limit + (0.3 - NEW_MAX_VX) / MAX_ACCEL + 0.05]
+        # The command was 0.3 and is capped to the new limit at one tick (t_limit), after the request; the
+        # desired velocity follows at max_accel. (This node's stamps lag the graph's a little: the tick is
+        # found in the data, not from the time dynparam returned.)
+        capped = [i for i, d in enumerate(walking) if d[1] != 0.3]
+        self.assertTrue(capped, "the command was never capped")
+        t_limit = walking[capped[0]][0]
+        self.assertGreaterEqual(t_limit, t_request)
+        self.assertLess(t_limit, END_AT - 1.0, "dynparam came too late to see the cap")
+        self.assertTrue(all(d[1] == 0.3 for d in walking[:capped[0]]))
+        self.assertTrue(all(abs(d[1] - NEW_MAX_VX) < 1e-12 for d in walking[capped[0]:]),
+                        "the command changed again after the cap")
+        settled = [d for d in walking if d[0] > t_limit + (0.3 - NEW_MAX_VX) / MAX_ACCEL + 0.05]
         self.assertGreater(len(settled), 1000)
         self.assertTrue(all(abs(d[2] - NEW_MAX_VX) < 1e-9 for d in settled), max(d[2] for d in settled))
-        print("t_limit %.3f: command %.3f, heading velocity %.4f at t=%.3f"
-              % (t_limit, desired_after[0][1], settled[-1][2], settled[-1][0]))
-
+        print("requested at t=%.3f, capped at t=%.3f: command %.3f, heading velocity %.4f at t=%.3f"
+              % (t_request, t_limit, walking[capped[0]][1], settled[-1][2], settled[-1][0]))
 
 if __name__ == "__main__":
     rospy.init_node("test_reconfigure_graph")
