@@ -1,5 +1,6 @@
 #include "adaptive_locomanip/ros/GraphConfig.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <ros/names.h>
@@ -60,6 +61,21 @@ std::string graphName(const ros::NodeHandle& private_nh, const std::string& name
   return ros::names::append(ros::names::parentNamespace(private_nh.getNamespace()), name);
 }
 
+// One line naming the bad value: the param ("param /controller/adaptive/K_D: ...") for a key of the tree,
+// the overrides file for one of its keys ("controller.<key>", mergeConfig's names), else the tree's name.
+std::string describe(const ConfigError& e, const std::string& tree, const std::string& overrides_source) {
+  const std::string& field = e.field();
+  const std::string reason = std::string(e.what()).substr(field.size() + 2);
+  if (field.rfind("controller.", 0) == 0) return overrides_source + ": " + e.what();
+  if (field.find('.') == std::string::npos) {
+    return "param " + tree + (overrides_source.empty() ? "" : " with " + overrides_source) + ": " + e.what();
+  }
+  std::string param = field;
+  std::replace(param.begin(), param.end(), '.', '/');
+  return "param " + tree + "/" + param +
+         (overrides_source.empty() ? "" : " (or its override in " + overrides_source + ")") + ": " + reason;
+}
+
 // The controller.yaml tree (kControllerParam) with `overrides` and the gait, validated by the core loader.
 ControllerSettings settingsFromServer(const ros::NodeHandle& nh, const YAML::Node& overrides,
                                       const std::string& gait, const std::string& controller,
@@ -69,8 +85,7 @@ ControllerSettings settingsFromServer(const ros::NodeHandle& nh, const YAML::Nod
   try {
     return loadControllerSettings(base, name, overrides, gait, controller);
   } catch (const ConfigError& e) {
-    throw ParamError("param " + name + (overrides_source.empty() ? "" : " with " + overrides_source) + ": " +
-                     e.what());
+    throw ParamError(describe(e, name, overrides_source));
   }
 }
 
