@@ -21,8 +21,9 @@ struct EstimatorHealthLimits {
   // An A1 does not run faster: Unitree's specification gives 3.3 m/s as its top speed.
   static constexpr double kMaxPlausibleSpeed = 3.3;  // m/s
   // The filter's velocity standard deviation (per world axis) beyond which the estimate is not trusted.
-  // Measured (push_5kg through the graph, noise on): at most 0.035 m/s after the start-up stand; 0.2
-  // leaves a margin of about 6 and is still below the commanded speeds it must resolve.
+  // Measured: at most 0.028 m/s in the 1 s reports of an 8 s push_5kg through the graph, noise on
+  // (test_diagnostics_graph prints it); 0.2 leaves a margin of 7 and is still below the commanded
+  // speeds the estimate must resolve.
   static constexpr double kMaxVelocityStd = 0.2;  // m/s
 };
 
