@@ -72,9 +72,9 @@ class RosparamGraph(unittest.TestCase):
         rosparam("set", "controller/adaptive/K_D", "-1.0")
         out = os.path.join(OUT, "bad_param")
         log = launch(out)  # returns: the graph stopped instead of running the scenario
-        lines = [l for l in log.splitlines() if "adaptive.K_D" in l]
+        lines = [l for l in log.splitlines() if "param /controller/adaptive/K_D" in l]
         self.assertTrue(lines, log[-3000:])
-        self.assertIn("param /controller", lines[0])
+        self.assertIn("out of range", lines[0])
         print(lines[0])
 
 
