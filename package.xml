@@ -21,6 +21,10 @@
   <depend>rosbag_storage</depend>
   <depend>topic_tools</depend>
   <exec_depend>rosbag</exec_depend>
+  <depend>dynamic_reconfigure</depend>
+  <depend>diagnostic_updater</depend>
+  <depend>diagnostic_msgs</depend>
+  <exec_depend>diagnostic_aggregator</exec_depend>
   <exec_depend>robot_state_publisher</exec_depend>
   <exec_depend>rviz</exec_depend>
   <exec_depend>roslaunch</exec_depend>

@@ -14,6 +14,7 @@
   <arg name="ns" default=""/>
   <arg name="record" default="false"/>
   <arg name="bag" default=""/>
+  <arg name="load_params" default="true"/>  <!-- false: the controller/ and a1/ params already on the server -->
   <include file="$(find adaptive_locomanip)/launch/sim.launch">
     <arg name="scenario" value="$(arg scenario)"/>
     <arg name="controller" value="$(arg controller)"/>
@@ -25,5 +26,6 @@
     <arg name="ns" value="$(arg ns)"/>
     <arg name="record" value="$(arg record)"/>
     <arg name="bag" value="$(arg bag)"/>
+    <arg name="load_params" value="$(arg load_params)"/>
   </include>
 </launch>

@@ -43,6 +43,10 @@ class MpcStage {
                                const GaitOutput& gait, const Vec3& F_b_world, bool fallen,
                                const TractionEstimate* traction = nullptr);
 
+  // New cost weights from the next solve on; throws ConfigError (MpcWeights::validate) and keeps the
+  // previous ones when one is bad.
+  void setWeights(const MpcWeights& weights);
+
   const MpcStageOutput& output() const { return out_; }
   const MpcStats& stats() const { return stats_; }
   // The MPC of the last solve (its lastInput(), lastProblem(): benchmark recording).
