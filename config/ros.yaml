@@ -11,6 +11,7 @@ sim_node:
   wait_for_metrics: true   # start only once metrics_node is connected (it must see every tick)
   resend_period: 0.5       # s (wall) between re-sends of the first state / a command while the graph connects
   spin_wait: 0.0002        # s (wall) of polling for the LowCmd before sleeping (0: sleep at once)
+  robot_graphs: false      # true (robots.launch): the scenario's `robots:`, each robot's topics under /<name>/
 graph_manager:
   spin_wait: 0.0002        # s (wall) of polling the callback queue before sleeping (single_thread executor)
 mpc_node:
@@ -38,3 +39,4 @@ metrics_node:
   input_timeout: 4.0       # s (wall) without any input advancing: the run ends, "stalled: <where>" (every other node
                            # reports a stall after 3 s, GraphNodelet.h kInputTimeout: their lines come first)
   realtime: false          # true: the real-time graph's metrics (a1_hardware.launch)
+  robot_graphs: false      # true (robots.launch): every robot of `robots:`, its inputs under /<name>/

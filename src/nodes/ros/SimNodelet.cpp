@@ -2,10 +2,14 @@
 // joint_state, foot_forces), ground truth, the object pose and /clock, all stamped t_k, and steps only
 // when the LowCmd stamped t_k has arrived. Also publishes the scenario's piecewise-constant command on
 // cmd_vel (waiting for the gait node's echo, so a command change reaches tick k deterministically).
+// Several robots (~robot_graphs true, the scenario's `robots:`; launch/robots.launch): the one scene, each
+// robot's topics under <name>/ (its controller graph's namespace) and frames prefixed <name>/, its own
+// command list on <name>/cmd_vel; the scene steps once every robot's LowCmd stamped t_k is in.
 #include <atomic>
 #include <cstdio>
 #include <memory>
 #include <thread>
+#include <vector>
 
 #include <geometry_msgs/PoseStamped.h>
 #include <pluginlib/class_list_macros.hpp>
@@ -32,6 +36,20 @@ class SimNodelet : public GraphNodelet {
   }
 
  private:
+  // One robot's side of the sim: its topics (under prefix), the LowCmd of the tick, its command.
+  struct Link {
+    std::string prefix;  // "" (one robot, at the root) or "<name>/"
+    Frames frames;
+    ros::Publisher imu_pub, joint_pub, feet_pub, truth_pub, object_pub, contact_pub, cmd_vel_pub;
+    ros::Subscriber low_cmd_sub, ack_sub;
+    bool have_cmd = false;
+    LowCmd received;
+    geometry_msgs::Twist ack;
+    bool have_ack = false;
+    VelocityCommand current{};
+    bool have_current = false;
+  };
+
   void init() override {
     ros::NodeHandle& nh = getNodeHandle();
     ros::NodeHandle& pnh = getPrivateNodeHandle();
@@ -48,45 +66,75 @@ class SimNodelet : public GraphNodelet {
     }
     const Scenario& sc = config_.scenario;
     for (const auto& w : sc.warnings) NODELET_WARN("%s: warning: %s", sc.path.c_str(), w.c_str());
-    for (std::size_t i = 0; i < sc.command.size(); ++i) {
-      try {
-        GaitStage::validateCommand(config_.settings.safety, sc.command[i].cmd);
-      } catch (const ConfigError& e) {
-        throw ParamError(sc.path + ": command[" + std::to_string(i) + "]: " + e.what());
+    const bool robot_graphs = requireBool(pnh, "robot_graphs");
+    std::string names;  // the scenario's robots, as robots.launch's `robots` arg lists them
+    for (const ScenarioRobot& r : sc.robots) names += (names.empty() ? "" : " ") + r.placement.name;
+    if (sc.robots_given && !robot_graphs) {
+      throw ParamError(sc.path + ": robots: runs only through roslaunch adaptive_locomanip robots.launch scenario:=" +
+                       sc.path + " robots:=\"" + names + "\"");
+    }
+    if (robot_graphs && !sc.robots_given) {
+      throw ParamError(sc.path + ": no robots: list, but " + pnh.resolveName("robot_graphs") +
+                       " is true (robots.launch): use scenario.launch");
+    }
+    if (robot_graphs && requireString(pnh, "robots") != names) {
+      throw ParamError("param " + pnh.resolveName("robots") + ": \"" + requireString(pnh, "robots") +
+                       "\" are not the robots of " + sc.path + ": robots:=\"" + names + "\"");
+    }
+    for (std::size_t r = 0; r < sc.robots.size(); ++r) {
+      for (std::size_t i = 0; i < sc.robotCommand(r).size(); ++i) {
+        try {
+          GaitStage::validateCommand(config_.settings.safety, sc.robotCommand(r)[i].cmd);
+        } catch (const ConfigError& e) {
+          throw ParamError(sc.path + ": robots[" + std::to_string(r) + "].command[" + std::to_string(i) +
+                           "]: " + e.what());
+        }
       }
     }
     const SimSettings sim_settings = loadSimSettings(pnh, config_);
-    sim_ = std::make_unique<MujocoSim>(sc.robot_model, sc.terrain, sc.object, config_.params, sim_settings);
+    if (robot_graphs) {
+      sim_ = std::make_unique<MujocoSim>(sc.robot_model, sc.terrain, sc.object, config_.params, sim_settings,
+                                         sc.placements());
+    } else {
+      sim_ = std::make_unique<MujocoSim>(sc.robot_model, sc.terrain, sc.object, config_.params, sim_settings);
+    }
     sim_->reset();
-    robot_ = sim_.get();
-    nh.setParam("graph/robot_mass_sim_kg", sim_->totalRobotMass());
     nh.deleteParam(kFaultParam);  // a previous run's, on the same master
 
-    imu_pub_ = nh.advertise<sensor_msgs::Imu>(topic(pnh, "imu"), kQueueSize);
-    joint_pub_ = nh.advertise<sensor_msgs::JointState>(topic(pnh, "joint_state"), kQueueSize);
-    feet_pub_ = nh.advertise<FootForces>(topic(pnh, "foot_forces"), kQueueSize);
-    truth_pub_ = nh.advertise<nav_msgs::Odometry>(topic(pnh, "ground_truth"), kQueueSize);
-    object_pub_ = nh.advertise<geometry_msgs::PoseStamped>(topic(pnh, "object_pose"), kQueueSize);
-    contact_pub_ = nh.advertise<ObjectContact>(topic(pnh, "object_contact"), kQueueSize);
-    cmd_vel_pub_ = nh.advertise<geometry_msgs::Twist>(topic(pnh, "cmd_vel"), kQueueSize);
     status_pub_ = nh.advertise<std_msgs::String>(topic(pnh, "sim_status"), 1, true);
     clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", kQueueSize);
-
     // The lockstep loop runs on its own thread and waits on its own callback queue.
     cb_nh_ = nh;
     cb_nh_.setCallbackQueue(&queue_);
-    low_cmd_sub_ = subscribe<LowCmdStamped>(cb_nh_, topic(pnh, "low_cmd"),
-                                                        [this](const LowCmdStampedConstPtr& m) {
-                                                          if (m->header.stamp == expected_) {
-                                                            received_ = fromMsg(*m);
-                                                            have_cmd_ = true;
-                                                          }
-                                                        });
-    ack_sub_ = subscribe<geometry_msgs::Twist>(cb_nh_, topic(pnh, "cmd_vel_ack"),
-                                               [this](const geometry_msgs::TwistConstPtr& m) {
-                                                 ack_ = *m;
-                                                 have_ack_ = true;
+    for (int r = 0; r < sim_->robotCount(); ++r) {
+      links_.push_back(std::make_unique<Link>());
+      Link& l = *links_.back();
+      // At the root (one robot): the names of topics.yaml and the frames of loadFrames; else the robot's.
+      l.prefix = robot_graphs ? sc.robots[r].placement.name + "/" : "";
+      l.frames = robot_graphs ? Frames::withPrefix(sc.robots[r].placement.name) : frames_;
+      nh.deleteParam(l.prefix + kFaultParam);
+      nh.setParam(l.prefix + "graph/robot_mass_sim_kg", sim_->totalRobotMass(r));
+      l.imu_pub = nh.advertise<sensor_msgs::Imu>(l.prefix + topic(pnh, "imu"), kQueueSize);
+      l.joint_pub = nh.advertise<sensor_msgs::JointState>(l.prefix + topic(pnh, "joint_state"), kQueueSize);
+      l.feet_pub = nh.advertise<FootForces>(l.prefix + topic(pnh, "foot_forces"), kQueueSize);
+      l.truth_pub = nh.advertise<nav_msgs::Odometry>(l.prefix + topic(pnh, "ground_truth"), kQueueSize);
+      l.object_pub = nh.advertise<geometry_msgs::PoseStamped>(l.prefix + topic(pnh, "object_pose"), kQueueSize);
+      l.contact_pub = nh.advertise<ObjectContact>(l.prefix + topic(pnh, "object_contact"), kQueueSize);
+      l.cmd_vel_pub = nh.advertise<geometry_msgs::Twist>(l.prefix + topic(pnh, "cmd_vel"), kQueueSize);
+      Link* lp = &l;
+      l.low_cmd_sub = subscribe<LowCmdStamped>(cb_nh_, l.prefix + topic(pnh, "low_cmd"),
+                                               [this, lp](const LowCmdStampedConstPtr& m) {
+                                                 if (m->header.stamp == expected_) {
+                                                   lp->received = fromMsg(*m);
+                                                   lp->have_cmd = true;
+                                                 }
                                                });
+      l.ack_sub = subscribe<geometry_msgs::Twist>(cb_nh_, l.prefix + topic(pnh, "cmd_vel_ack"),
+                                                  [lp](const geometry_msgs::TwistConstPtr& m) {
+                                                    lp->ack = *m;
+                                                    lp->have_ack = true;
+                                                  });
+    }
     metrics_ready_sub_ = subscribe<std_msgs::Empty>(cb_nh_, topic(pnh, "metrics_ready"),
                                                     [this](const std_msgs::EmptyConstPtr&) { metrics_ready_ = true; });
     worker_ = std::thread([this] { run(); });
@@ -117,15 +165,16 @@ class SimNodelet : public GraphNodelet {
   }
 
   // Publishes the command and waits for the gait node's echo (re-sending while the graph connects).
-  bool sendCommand(const VelocityCommand& cmd) {
+  bool sendCommand(Link& l, const VelocityCommand& cmd) {
     const geometry_msgs::Twist twist = toTwist(cmd);
     auto acked = [&] {
-      return have_ack_ && ack_.linear.x == twist.linear.x && ack_.linear.y == twist.linear.y && ack_.angular.z == twist.angular.z;
+      return l.have_ack && l.ack.linear.x == twist.linear.x && l.ack.linear.y == twist.linear.y &&
+             l.ack.angular.z == twist.angular.z;
     };
-    have_ack_ = false;
+    l.have_ack = false;
     const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(startup_timeout_);
     while (ros::ok() && !stop_ && ros::WallTime::now() < deadline) {
-      cmd_vel_pub_.publish(twist);
+      l.cmd_vel_pub.publish(twist);
       if (waitFor(acked, resend_period_)) return true;
     }
     return false;
@@ -136,18 +185,28 @@ class SimNodelet : public GraphNodelet {
     auto clock = boost::make_shared<rosgraph_msgs::Clock>();
     clock->clock = stamp;
     clock_pub_.publish(clock);
-    const TruthMsgs truth = toTruthMsgs(sim_->groundTruth(), stamp, frames_);
-    truth_pub_.publish(truth.odom);
-    object_pub_.publish(truth.object);
-    contact_pub_.publish(truth.contact);
-    auto imu = boost::make_shared<sensor_msgs::Imu>();
-    auto joints = boost::make_shared<sensor_msgs::JointState>();
-    auto feet = boost::make_shared<FootForces>();
-    toMsgs(robot_->read(), frames_, imu.get(), joints.get(), feet.get());
-    imu->header.stamp = joints->header.stamp = feet->header.stamp = stamp;
-    feet_pub_.publish(feet);
-    joint_pub_.publish(joints);
-    imu_pub_.publish(imu);
+    for (std::size_t r = 0; r < links_.size(); ++r) {
+      Link& l = *links_[r];
+      const TruthMsgs truth = toTruthMsgs(sim_->groundTruth(static_cast<int>(r)), stamp, l.frames);
+      l.truth_pub.publish(truth.odom);
+      l.object_pub.publish(truth.object);
+      l.contact_pub.publish(truth.contact);
+      auto imu = boost::make_shared<sensor_msgs::Imu>();
+      auto joints = boost::make_shared<sensor_msgs::JointState>();
+      auto feet = boost::make_shared<FootForces>();
+      toMsgs(sim_->read(static_cast<int>(r)), l.frames, imu.get(), joints.get(), feet.get());
+      imu->header.stamp = joints->header.stamp = feet->header.stamp = stamp;
+      l.feet_pub.publish(feet);
+      l.joint_pub.publish(joints);
+      l.imu_pub.publish(imu);
+    }
+  }
+
+  bool allCommands() const {
+    for (const auto& l : links_) {
+      if (!l->have_cmd) return false;
+    }
+    return true;
   }
 
   void finish(const std::string& status) {
@@ -158,8 +217,10 @@ class SimNodelet : public GraphNodelet {
 
   void run() {
     auto connected = [this] {
-      return low_cmd_sub_.getNumPublishers() > 0 && cmd_vel_pub_.getNumSubscribers() > 0 &&
-             (metrics_ready_ || !wait_for_metrics_);
+      for (const auto& l : links_) {
+        if (l->low_cmd_sub.getNumPublishers() == 0 || l->cmd_vel_pub.getNumSubscribers() == 0) return false;
+      }
+      return metrics_ready_ || !wait_for_metrics_;
     };
     if (!waitFor(connected, startup_timeout_)) {
       NODELET_ERROR("no controller graph connected within startup_timeout %.1f s (wall)", startup_timeout_);
@@ -169,32 +230,32 @@ class SimNodelet : public GraphNodelet {
     const Scenario& sc = config_.scenario;
     const double dt = config_.settings.dt;
     const long ticks = std::lround(sc.duration / dt);
-    VelocityCommand current{};
-    bool have_current = false;
     ros::WallTime wall_start;
     for (long k = 0; ros::ok() && !stop_; ++k) {
       const ros::Time stamp(sim_->time());
-      if (k < ticks) {
-        const VelocityCommand c = sc.commandAt(k * dt);
-        if (!have_current || c.vx != current.vx || c.vy != current.vy || c.yaw_rate != current.yaw_rate) {
-          if (!sendCommand(c)) {
-            NODELET_ERROR("gait node did not echo cmd_vel within startup_timeout %.1f s (wall)", startup_timeout_);
+      for (std::size_t r = 0; r < links_.size() && k < ticks; ++r) {
+        Link& l = *links_[r];
+        const VelocityCommand c = sc.commandAt(k * dt, r);
+        if (!l.have_current || c.vx != l.current.vx || c.vy != l.current.vy || c.yaw_rate != l.current.yaw_rate) {
+          if (!sendCommand(l, c)) {
+            NODELET_ERROR("gait node of %s did not echo cmd_vel within startup_timeout %.1f s (wall)",
+                          l.prefix.empty() ? "the robot" : l.prefix.c_str(), startup_timeout_);
             finish("error: cmd_vel not acknowledged");
             return;
           }
-          current = c;
-          have_current = true;
+          l.current = c;
+          l.have_current = true;
         }
       }
       expected_ = stamp;
-      have_cmd_ = false;
+      for (auto& l : links_) l->have_cmd = false;
       publishState(stamp);
       if (k == ticks) break;  // the last state closes the metrics; the metrics node ends the graph
       bool got = false;
       if (k == 0) {
         // Until every link of the graph is up, the first state may be lost somewhere: re-send it.
         const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(startup_timeout_);
-        while (!(got = waitFor([this] { return have_cmd_; }, resend_period_)) && ros::ok() && !stop_ &&
+        while (!(got = waitFor([this] { return allCommands(); }, resend_period_)) && ros::ok() && !stop_ &&
                ros::WallTime::now() < deadline) {
           publishState(stamp);
         }
@@ -205,7 +266,7 @@ class SimNodelet : public GraphNodelet {
         }
         wall_start = ros::WallTime::now();
       } else {
-        got = waitFor([this] { return have_cmd_; }, command_timeout_);
+        got = waitFor([this] { return allCommands(); }, command_timeout_);
       }
       if (!ros::ok() || stop_) return;
       if (!got) {
@@ -216,10 +277,10 @@ class SimNodelet : public GraphNodelet {
         holdSafely(stamp.toSec(), k, wall_start);
         return;
       }
-      robot_->write(received_);
+      for (std::size_t r = 0; r < links_.size(); ++r) sim_->write(static_cast<int>(r), links_[r]->received);
       last_command_t_ = stamp.toSec();
       try {
-        robot_->advance();
+        sim_->step();
       } catch (const std::runtime_error& e) {
         NODELET_ERROR("simulation failed at t=%.3f: %s", stamp.toSec(), e.what());
         finish(std::string("error: ") + e.what());
@@ -239,12 +300,19 @@ class SimNodelet : public GraphNodelet {
   // params under kFaultParam and the run ends with an error naming the missing LowCmd.
   void holdSafely(double t, long k, const ros::WallTime& wall_start) {
     const double dt = config_.settings.dt;
-    FaultHold hold(config_.params, config_.settings, config_.scenario.terrain, last_command_t_);
+    // Every robot is held (one whose controller still answers too: the lockstep run is over for all).
+    std::vector<FaultHold> holds;
+    for (std::size_t r = 0; r < links_.size(); ++r) {
+      holds.emplace_back(config_.params, config_.settings, config_.scenario.terrain, last_command_t_);
+    }
     const long steps = std::max(1L, std::lround(fault_hold_ / dt));
     for (long j = 0; j < steps && ros::ok() && !stop_; ++j) {
-      robot_->write(hold.command(sim_->time(), robot_->read(), sim_->groundTruth()));
+      for (std::size_t r = 0; r < links_.size(); ++r) {
+        const int id = static_cast<int>(r);
+        sim_->write(id, holds[r].command(sim_->time(), sim_->read(id), sim_->groundTruth(id)));
+      }
       try {
-        robot_->advance();
+        sim_->step();
       } catch (const std::runtime_error& e) {
         NODELET_ERROR("simulation failed at t=%.3f during the safe stand: %s", sim_->time(), e.what());
         break;
@@ -256,20 +324,24 @@ class SimNodelet : public GraphNodelet {
         if (wait > ros::WallDuration(0)) wait.sleep();
       }
     }
-    const FaultSummary& f = hold.summary();
     ros::NodeHandle& nh = getNodeHandle();
-    nh.setParam(std::string(kFaultParam) + "/t_last_command", f.t_last_command);
-    nh.setParam(std::string(kFaultParam) + "/t_safe", f.t_safe);
-    nh.setParam(std::string(kFaultParam) + "/held_s", f.held_s);
-    nh.setParam(std::string(kFaultParam) + "/trunk_height_min_m", f.trunk_height_min);
-    nh.setParam(std::string(kFaultParam) + "/tilt_max_rad", f.tilt_max);
-    nh.setParam(std::string(kFaultParam) + "/tau_command_max_nm", f.tau_command_max);
-    nh.setParam(std::string(kFaultParam) + "/tau_limit_nm", config_.params.torque_limit);
-    nh.setParam(std::string(kFaultParam) + "/fell", f.fell);
-    NODELET_ERROR("safe stand from t=%.3f (last controller command t=%.3f) for %.3f s: trunk height min %.3f m, "
-                  "tilt max %.3f rad, |tau| asked max %.1f N m (limit %.1f)%s", f.t_safe, f.t_last_command, f.held_s,
-                  f.trunk_height_min, f.tilt_max, f.tau_command_max, config_.params.torque_limit,
-                  f.fell ? ", fell" : "");
+    for (std::size_t r = 0; r < links_.size(); ++r) {
+      const FaultSummary& f = holds[r].summary();
+      const std::string key = links_[r]->prefix + kFaultParam;
+      nh.setParam(key + "/t_last_command", f.t_last_command);
+      nh.setParam(key + "/t_safe", f.t_safe);
+      nh.setParam(key + "/held_s", f.held_s);
+      nh.setParam(key + "/trunk_height_min_m", f.trunk_height_min);
+      nh.setParam(key + "/tilt_max_rad", f.tilt_max);
+      nh.setParam(key + "/tau_command_max_nm", f.tau_command_max);
+      nh.setParam(key + "/tau_limit_nm", config_.params.torque_limit);
+      nh.setParam(key + "/fell", f.fell);
+      NODELET_ERROR("%ssafe stand from t=%.3f (last controller command t=%.3f) for %.3f s: trunk height min %.3f m, "
+                    "tilt max %.3f rad, |tau| asked max %.1f N m (limit %.1f)%s", links_[r]->prefix.c_str(), f.t_safe,
+                    f.t_last_command, f.held_s, f.trunk_height_min, f.tilt_max, f.tau_command_max,
+                    config_.params.torque_limit, f.fell ? ", fell" : "");
+    }
+    const FaultSummary& f = holds.front().summary();
     char status[200];
     std::snprintf(status, sizeof(status),
                   "error: no LowCmd for t=%.3f within command_timeout %.3f s (controller lost): safe stand %.3f s", t,
@@ -289,18 +361,14 @@ class SimNodelet : public GraphNodelet {
   double spin_wait_ = 0.0, fault_hold_ = 0.0;
   double last_command_t_ = 0.0;  // s, sim time of the last step driven by the controller's command
   std::unique_ptr<MujocoSim> sim_;
-  RobotIo* robot_ = nullptr;  // the sim as the controllers' side sees it (state, command, one step)
-  ros::Publisher imu_pub_, joint_pub_, feet_pub_, truth_pub_, object_pub_, contact_pub_, cmd_vel_pub_, status_pub_, clock_pub_;
+  std::vector<std::unique_ptr<Link>> links_;  // robot r's at r (pointers: its callbacks hold it)
+  ros::Publisher status_pub_, clock_pub_;
   ros::NodeHandle cb_nh_;
   ros::CallbackQueue queue_;
-  ros::Subscriber low_cmd_sub_, ack_sub_, metrics_ready_sub_;
+  ros::Subscriber metrics_ready_sub_;
   bool wait_for_metrics_ = true;
   bool metrics_ready_ = false;
   ros::Time expected_;
-  bool have_cmd_ = false;
-  LowCmd received_;
-  geometry_msgs::Twist ack_;
-  bool have_ack_ = false;
   std::atomic<bool> stop_{false};
   std::thread worker_;
 };
