@@ -13,9 +13,10 @@ import graph_common as gc
 
 OUT = "/tmp/adaptive_locomanip_rostest/two_robot_push_8s"
 ROBOTS = ["a1_left", "a1_right"]
+# Measured (graph = runner): vx_rmse 0.0040 (a1_left) / 0.0052 (a1_right), object_displacement_m 1.565 (over the
+# run: 0.25 m/s from t = 1 s would be 1.75 m), no fall; graph realtime factor 0.25 on the loaded 2-core machine.
 VX_RMSE_MAX = 0.06
-OBJECT_DISPLACEMENT_MIN = 0.5   # m over the window [4, 8] s at 0.25 m/s (1.0 m if it kept pace)
-RUNNER_VX_RMSE_TOL = 0.005      # m/s
+OBJECT_DISPLACEMENT_MIN = 1.0   # m
 
 
 def scenario():
@@ -55,13 +56,14 @@ class TwoRobotGraph(unittest.TestCase):
                 self.assertEqual(self.graph[k], v, k)
 
     def test_matches_runner(self):
+        # Lockstep (every message stamped t_k, the sim steps once both robots' low_cmd of t_k are in) computes
+        # exactly what the runner computes: every figure but the wall clock's is equal (measured: none differs;
+        # log.csv and log_a1_right.csv byte-identical).
         self.assertEqual(sorted(self.graph), sorted(self.runner), "metrics.json keys differ")
         for name in ROBOTS:
             g, r = self.graph["robots"][name], self.runner["robots"][name]
             self.assertEqual(sorted(g), sorted(r), name + ": keys differ")
-            self.assertLessEqual(abs(g["vx_rmse"] - r["vx_rmse"]), RUNNER_VX_RMSE_TOL, name)
-            print(name, "graph vs runner, differing non-wall-clock fields:",
-                  {k: (g[k], r[k]) for k in gc.differing_keys(g, r)})
+            self.assertEqual({k: (g.get(k), r.get(k)) for k in gc.differing_keys(g, r)}, {}, name)
 
     def test_scenario_launch_refuses(self):
         out = os.path.join(OUT, "refused")
