@@ -70,8 +70,8 @@ class SimNodelet : public GraphNodelet {
     std::string names;  // the scenario's robots, as robots.launch's `robots` arg lists them
     for (const ScenarioRobot& r : sc.robots) names += (names.empty() ? "" : " ") + r.placement.name;
     if (sc.robots_given && !robot_graphs) {
-      throw ParamError(sc.path + ": robots: runs only through roslaunch adaptive_locomanip robots.launch scenario:=" +
-                       sc.path + " robots:=\"" + names + "\"");
+      throw ParamError(sc.path + ": robots: runs one graph per robot, give its robots: roslaunch adaptive_locomanip "
+                       "scenario.launch (or robots.launch) scenario:=" + sc.path + " robots:=\"" + names + "\"");
     }
     if (robot_graphs && !sc.robots_given) {
       throw ParamError(sc.path + ": no robots: list, but " + pnh.resolveName("robot_graphs") +
