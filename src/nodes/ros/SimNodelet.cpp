@@ -86,8 +86,9 @@ class SimNodelet : public GraphNodelet {
         try {
           GaitStage::validateCommand(config_.settings.safety, sc.robotCommand(r)[i].cmd);
         } catch (const ConfigError& e) {
-          throw ParamError(sc.path + ": robots[" + std::to_string(r) + "].command[" + std::to_string(i) +
-                           "]: " + e.what());
+          // The runner's field names: a robot's own list, else the scenario's `command`.
+          const std::string list = sc.robots[r].own_command ? "robots[" + std::to_string(r) + "].command" : "command";
+          throw ParamError(sc.path + ": " + list + "[" + std::to_string(i) + "]: " + e.what());
         }
       }
     }
