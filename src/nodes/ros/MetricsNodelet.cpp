@@ -115,6 +115,10 @@ class MetricsNodelet : public GraphNodelet {
       writeRunLogHeader(tr.log);
       subscribeTrack(&tr, pnh);
     }
+    // The sim's status is the root's (one sim for every robot).
+    subs_.push_back(subscribe<std_msgs::String>(sub_nh_, topic(pnh, "sim_status"), [this](const std_msgs::StringConstPtr& m) {
+      if (m->data.rfind("error", 0) == 0) finish(false, m->data + "; cause: " + diagnoseInputs());
+    }, kUnboundedQueue));
     ready_pub_ = nh.advertise<std_msgs::Empty>(topic(pnh, "metrics_ready"), 1, true);
     ready_timer_ = sub_nh_.createWallTimer(ros::WallDuration(kReadyPoll), [this](const ros::WallTimerEvent&) {
       announceWhenConnected();
@@ -164,11 +168,6 @@ class MetricsNodelet : public GraphNodelet {
     // The leg controller's command only tells where a stopped graph broke (InputWatch).
     low_cmd_subs_.push_back(subscribe<LowCmdStamped>(sub_nh_, pre + topic(pnh, "low_cmd"),
                                                      [](const LowCmdStampedConstPtr&) {}, kUnboundedQueue));
-    if (tracks_.size() == 1) {  // the sim's status is global: one subscription
-      subs_.push_back(subscribe<std_msgs::String>(sub_nh_, topic(pnh, "sim_status"), [this](const std_msgs::StringConstPtr& m) {
-        if (m->data.rfind("error", 0) == 0) finish(false, m->data + "; cause: " + diagnoseInputs());
-      }, kUnboundedQueue));
-    }
     if (realtime_) {
       subs_.push_back(subscribe<MpcPlanStamped>(sub_nh_, pre + topic(pnh, "mpc_plan"), [tp](const MpcPlanStampedConstPtr& m) {
         // The MPC thread's own counts; solve time and iterations per plan.
