@@ -33,6 +33,8 @@ unitree_bridge_node:
   realtime_priority: 80    # SCHED_FIFO of the 1 kHz loop where the system allows it (else a warning, normal scheduling)
 state_estimator_node:
   publish_tf: true         # odom -> trunk (REP-105)
+  wait_for_forces: true    # lockstep: tick k+1's traction estimate waits for tick k's ground_forces (as the runner);
+                           # false (a1_hardware.launch, replay.launch): the newest ones received
 metrics_node:
   log_every: 10            # ticks between log.csv rows (as the runner)
   input_timeout: 4.0       # s (wall) without any input advancing: the run ends, "stalled: <where>" (every other node

@@ -64,6 +64,7 @@
   <param name="unitree_bridge_node/sim_command_timeout" value="$(arg sim_command_timeout)"/>
   <param name="unitree_bridge_node/wait_for_metrics" value="$(arg has_scenario)"/>
   <param name="mpc_node/realtime" value="true"/>
+  <param name="state_estimator_node/wait_for_forces" value="false"/>
   <param name="leg_controller_node/realtime" value="true"/>
   <param name="metrics_node/realtime" value="true"/>
   <param name="metrics_node/out_dir" value="$(arg out_dir)"/>

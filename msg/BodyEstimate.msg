@@ -14,3 +14,13 @@ geometry_msgs/Vector3[4] foot_velocity_body  # relative to the trunk, trunk fram
 geometry_msgs/Point[4] terrain_footholds     # last firm stance position per foot (the terrain plane's data)
 geometry_msgs/Point[4] liftoff               # estimated foot position at its last lift-off
 bool fallen                                  # latched: tilted beyond safety.max_tilt, safe damping mode
+# The traction estimate (control/TractionStage.h) from this tick's estimate and the ground forces applied at
+# the previous tick. traction_enabled false (baseline, traction.enabled false): the controller nodes run on
+# mpc.mu and the fields below stay the estimator's start values.
+bool traction_enabled
+float64 traction_mu                          # friction coefficient for the MPC's pyramid
+float64 traction_force_limit                 # N per horizontal axis on F_b (+inf while traction_mu is the nominal mu)
+float64 slip                                 # m/s, the last finished stance episode's slip
+float64 slip_drift                           # m/s, the running episode's odometry-accelerometer disagreement
+bool slipping                                # the last finished episode slipped
+int64 slips                                  # episodes that slipped since the start

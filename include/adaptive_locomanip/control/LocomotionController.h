@@ -3,7 +3,8 @@
 // composition of its stages (the ROS nodes call one stage each, in the same order, tick for tick):
 //   GaitStage (schedule, desired trajectory) -> EstimationStage (state, terrain, fall check)
 //   -> TractionStage (slip, mu_hat) -> AdaptiveStage (F_b) -> MpcStage (ground reaction forces, when due)
-//   -> LegStage (LowCmd). The ROS graph has no traction node yet: its stages run on mpc.mu.
+//   -> LegStage (LowCmd). In the ROS graph state_estimator_node runs the TractionStage (on ground_forces of
+//   the previous tick) and BodyEstimate carries its output to adaptive_force_node and mpc_node.
 #include <string>
 #include <vector>
 

@@ -20,6 +20,7 @@
 #include "adaptive_locomanip/control/MpcStage.h"
 #include "adaptive_locomanip/control/PlanBuffer.h"
 #include "adaptive_locomanip/control/StageTypes.h"
+#include "adaptive_locomanip/estimation/TractionEstimator.h"
 #include "adaptive_locomanip/model/RobotParams.h"
 
 namespace adaptive_locomanip {
@@ -31,6 +32,8 @@ struct MpcObservation {
   DesiredSample desired;
   GaitOutput gait;
   Vec3 F_b_world = Vec3::Zero();
+  bool traction_enabled = false;  // false: the MPC's configured mu
+  TractionEstimate traction;      // the traction stage's output of the tick
 };
 
 class MpcPlanner {

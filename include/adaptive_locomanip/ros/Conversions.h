@@ -24,6 +24,7 @@
 #include "adaptive_locomanip/control/DesiredTrajectory.h"
 #include "adaptive_locomanip/control/PlanBuffer.h"
 #include "adaptive_locomanip/control/StageTypes.h"
+#include "adaptive_locomanip/estimation/TractionEstimator.h"
 #include "adaptive_locomanip/ros/Frames.h"
 
 namespace adaptive_locomanip {
@@ -58,6 +59,9 @@ geometry_msgs::Twist toTwist(const VelocityCommand& cmd);
 
 BodyEstimate toMsg(const EstimationOutput& est, const Frames& frames);
 EstimationOutput fromMsg(const BodyEstimate& msg);
+// The traction fields of BodyEstimate.
+void setTraction(const TractionEstimate& traction, bool enabled, BodyEstimate* msg);
+TractionEstimate tractionFrom(const BodyEstimate& msg);
 // REP-105 odometry: pose in odom, twist in the base frame (= trunk's axes).
 nav_msgs::Odometry toOdometry(const BodyState& body, const Frames& frames);
 

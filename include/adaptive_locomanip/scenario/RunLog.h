@@ -1,7 +1,6 @@
 #pragma once
 // log.csv: one row per `log_every` ticks, written by the in-process runner and by the graph's metrics
-// node alike (scripts/plot_run.py reads either). The graph has no traction estimate (NaN) and its ground
-// truth no foot slip (-1).
+// node alike (scripts/plot_run.py reads either). The graph's ground truth has no foot slip (-1).
 #include <limits>
 #include <ostream>
 

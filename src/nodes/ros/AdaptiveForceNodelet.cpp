@@ -1,5 +1,5 @@
 // adaptive_force_node: estimate + desired state -> AdaptiveStage -> F_b (WrenchStamped, odom frame) and
-// the adaptive law's state (m_hat, theta_hat, s).
+// the adaptive law's state (m_hat, theta_hat, s). F_b's bound from traction comes in BodyEstimate.
 #include <pluginlib/class_list_macros.hpp>
 
 #include "adaptive_locomanip/control/AdaptiveStage.h"
@@ -30,7 +30,9 @@ class AdaptiveForceNodelet : public GraphNodelet {
   void onTick(const BodyEstimateConstPtr& body, const DesiredStateConstPtr& desired, bool repeat) {
     if (!repeat) {
       const EstimationOutput est = fromMsg(*body);
-      const AdaptiveOutput& out = stage_->update(est.body, fromMsg(*desired), est.fallen);
+      const TractionEstimate traction = tractionFrom(*body);
+      const AdaptiveOutput& out =
+          stage_->update(est.body, fromMsg(*desired), est.fallen, body->traction_enabled ? &traction : nullptr);
       auto force = boost::make_shared<geometry_msgs::WrenchStamped>(toWrench(out, frames_));
       auto state = boost::make_shared<AdaptiveStateStamped>(toMsg(out, stage_->enabled()));
       force->header.stamp = state->header.stamp = body->header.stamp;

@@ -177,6 +177,27 @@ EstimationOutput fromMsg(const BodyEstimate& m) {
   return est;
 }
 
+void setTraction(const TractionEstimate& t, bool enabled, BodyEstimate* m) {
+  m->traction_enabled = enabled;
+  m->traction_mu = t.mu;
+  m->traction_force_limit = t.force_limit;
+  m->slip = t.slip;
+  m->slip_drift = t.drift;
+  m->slipping = t.slipping;
+  m->slips = t.slips;
+}
+
+TractionEstimate tractionFrom(const BodyEstimate& m) {
+  TractionEstimate t;
+  t.mu = m.traction_mu;
+  t.force_limit = m.traction_force_limit;
+  t.slip = m.slip;
+  t.drift = m.slip_drift;
+  t.slipping = m.slipping;
+  t.slips = m.slips;
+  return t;
+}
+
 nav_msgs::Odometry toOdometry(const BodyState& body, const Frames& frames) {
   nav_msgs::Odometry o;
   o.header.frame_id = frames.odom;

@@ -159,6 +159,10 @@ class MetricsNodelet : public GraphNodelet {
     const EstimationOutput est = fromMsg(*body);
     row.estimate = est.body;
     row.fallen = est.fallen;
+    const TractionEstimate traction = tractionFrom(*body);
+    row.traction_mu = traction.mu;
+    row.slip = traction.slip;
+    row.slip_drift = traction.drift;
     row.desired = fromMsg(*desired);
     const GaitOutput g = fromMsg(*gait);
     row.contact = g.contact;

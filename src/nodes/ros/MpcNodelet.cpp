@@ -56,6 +56,8 @@ class MpcNodelet : public GraphNodelet {
       obs_.desired = fromMsg(*desired);
       obs_.gait = fromMsg(*gait);
       obs_.F_b_world = toEigen(force->wrench.force);
+      obs_.traction_enabled = body->traction_enabled;
+      obs_.traction = tractionFrom(*body);
       thread_->setObservation(obs_);
       if (!scheduling_reported_) {
         const std::string applied = thread_->schedulingApplied();
@@ -69,8 +71,10 @@ class MpcNodelet : public GraphNodelet {
     if (!repeat) {
       const EstimationOutput est = fromMsg(*body);
       const TerrainEstimator terrain = terrainFromFootholds(config_.params.foot_radius, est.terrain_footholds);
+      const TractionEstimate traction = tractionFrom(*body);
       const MpcStageOutput& out = stage_->update(est.body, terrain, fromMsg(*desired), fromMsg(*gait),
-                                                 toEigen(force->wrench.force), est.fallen);
+                                                 toEigen(force->wrench.force), est.fallen,
+                                                 body->traction_enabled ? &traction : nullptr);
       if (out.fresh && out.status != QpStatus::Success) {
         NODELET_WARN_THROTTLE(1.0, "MPC solve failed at t=%.3f (%s): holding / standing forces",
                               body->header.stamp.toSec(), qpStatusName(out.status));

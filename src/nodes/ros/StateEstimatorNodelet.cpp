@@ -1,10 +1,19 @@
 // state_estimator_node: imu + joint_state + foot_forces + gait schedule -> EstimationStage -> the full
 // estimate (BodyEstimate), REP-105 odometry and tf odom -> trunk, joint_states for robot_state_publisher.
+// The traction estimate (TractionStage) runs here too, on the forces the legs applied at the previous tick
+// (ground_forces), and goes out in BodyEstimate. ~wait_for_forces true (lockstep): tick k+1 waits for tick
+// k's ground_forces, so it uses exactly the forces the in-process runner does; false (real time, replay):
+// the newest ones received before it.
+#include <cstdint>
+#include <map>
+#include <memory>
+
 #include <geometry_msgs/TransformStamped.h>
 #include <pluginlib/class_list_macros.hpp>
 #include <tf2_ros/transform_broadcaster.h>
 
 #include "adaptive_locomanip/control/EstimationStage.h"
+#include "adaptive_locomanip/control/TractionStage.h"
 #include "adaptive_locomanip/ros/Conversions.h"
 #include "adaptive_locomanip/ros/GraphNodelet.h"
 #include "adaptive_locomanip/ros/TickSync.h"
@@ -20,7 +29,9 @@ class StateEstimatorNodelet : public GraphNodelet {
     config_ = loadControllerConfig(pnh);
     frames_ = loadFrames(pnh);
     publish_tf_ = pnh.param("publish_tf", true);
+    wait_for_forces_ = requireBool(pnh, "wait_for_forces");
     stage_ = std::make_unique<EstimationStage>(config_.params, config_.settings);
+    traction_ = std::make_unique<TractionStage>(config_.params, config_.settings);
     body_pub_ = nh.advertise<BodyEstimate>(topic(pnh, "body_estimate"), kQueueSize);
     odom_pub_ = nh.advertise<nav_msgs::Odometry>(topic(pnh, "odom"), kQueueSize);
     joints_pub_ = nh.advertise<sensor_msgs::JointState>(topic(pnh, "joint_states"), kQueueSize);
@@ -32,36 +43,104 @@ class StateEstimatorNodelet : public GraphNodelet {
                                       [this](const FootForcesConstPtr& m) { sync_.add<2>(m); });
     gait_sub_ = subscribe<GaitSchedule>(nh, topic(pnh, "gait_schedule"),
                                         [this](const GaitScheduleConstPtr& m) { sync_.add<3>(m); });
+    forces_sub_ = subscribe<GroundReactionForces>(nh, topic(pnh, "ground_forces"),
+                                                  [this](const GroundReactionForcesConstPtr& m) { onForces(m); });
   }
+
+  static std::int64_t nsec(const ros::Time& t) { return static_cast<std::int64_t>(t.toNSec()); }
+
+  void onForces(const GroundReactionForcesConstPtr& m) {
+    const std::int64_t stamp = nsec(m->header.stamp);
+    if (stamp < last_stamp_) return;
+    forces_[stamp] = m;
+    if (waiting_ && stamp == last_stamp_) {
+      waiting_ = false;
+      estimate(waiting_for_);
+    }
+  }
+
+  // The forces applied at the tick before `stamp`; nullptr while they are still to come (lockstep).
+  // The first tick has none: the runner's MPC then holds its standing forces (vertical, commanded ratio 0),
+  // which give the same estimate as no forces.
+  bool appliedForces(MpcStageOutput* applied) {
+    if (last_stamp_ < 0) return true;
+    auto it = forces_.upper_bound(last_stamp_);
+    if (wait_for_forces_) {
+      it = forces_.find(last_stamp_);
+      if (it == forces_.end()) return false;
+    } else if (it == forces_.begin()) {
+      return true;
+    } else {
+      --it;
+    }
+    *applied = fromMsg(*it->second);
+    forces_.erase(forces_.begin(), it);
+    return true;
+  }
+
+  struct TickInputs {
+    sensor_msgs::ImuConstPtr imu;
+    sensor_msgs::JointStateConstPtr joints;
+    FootForcesConstPtr feet;
+    GaitScheduleConstPtr gait;
+  };
 
   void onTick(const sensor_msgs::ImuConstPtr& imu, const sensor_msgs::JointStateConstPtr& joints,
               const FootForcesConstPtr& feet, const GaitScheduleConstPtr& gait, bool repeat) {
-    const ros::Time stamp = imu->header.stamp;
-    if (!repeat) {
-      LowState low;
-      try {
-        low = lowStateFrom(*imu, *joints, feet.get());
-      } catch (const std::invalid_argument& e) {
-        NODELET_ERROR_THROTTLE(kBadMessageLogPeriod, "%s (message dropped)", e.what());
-        return;
-      }
-      if (!started_) {
-        stage_->reset(low);
-        started_ = true;
-      }
-      const EstimationOutput& est = stage_->update(low, fromMsg(*gait));
-      auto body = boost::make_shared<BodyEstimate>(toMsg(est, frames_));
-      body->header.stamp = stamp;
-      auto odom = boost::make_shared<nav_msgs::Odometry>(toOdometry(est.body, frames_));
-      odom->header.stamp = stamp;
-      body_ = body;
-      odom_ = odom;
-      joint_states_ = joints;
+    if (repeat) {
+      if (!waiting_ && body_) publish(false);  // else the pending tick publishes once its forces are in
+      return;
     }
+    const TickInputs in{imu, joints, feet, gait};
+    MpcStageOutput applied;
+    if (!appliedForces(&applied)) {
+      waiting_ = true;
+      waiting_for_ = in;
+      return;
+    }
+    estimate(in, applied);
+  }
+
+  void estimate(const TickInputs& in) {
+    MpcStageOutput applied;
+    appliedForces(&applied);
+    estimate(in, applied);
+  }
+
+  void estimate(const TickInputs& in, const MpcStageOutput& applied) {
+    const ros::Time stamp = in.imu->header.stamp;
+    LowState low;
+    try {
+      low = lowStateFrom(*in.imu, *in.joints, in.feet.get());
+    } catch (const std::invalid_argument& e) {
+      NODELET_ERROR_THROTTLE(kBadMessageLogPeriod, "%s (message dropped)", e.what());
+      return;
+    }
+    if (!started_) {
+      stage_->reset(low);
+      traction_->reset();
+      started_ = true;
+    }
+    const EstimationOutput& est = stage_->update(low, fromMsg(*in.gait));
+    const TractionEstimate& traction =
+        traction_->enabled() ? traction_->update(*stage_, applied) : traction_->output();
+    auto body = boost::make_shared<BodyEstimate>(toMsg(est, frames_));
+    setTraction(traction, traction_->enabled(), body.get());
+    body->header.stamp = stamp;
+    auto odom = boost::make_shared<nav_msgs::Odometry>(toOdometry(est.body, frames_));
+    odom->header.stamp = stamp;
+    body_ = body;
+    odom_ = odom;
+    joint_states_ = in.joints;
+    last_stamp_ = nsec(stamp);
+    publish(true);
+  }
+
+  void publish(bool fresh) {
     body_pub_.publish(body_);
     odom_pub_.publish(odom_);
     joints_pub_.publish(joint_states_);
-    if (publish_tf_ && !repeat) {
+    if (publish_tf_ && fresh) {
       geometry_msgs::TransformStamped tf;
       tf.header = odom_->header;
       tf.child_frame_id = odom_->child_frame_id;
@@ -77,14 +156,20 @@ class StateEstimatorNodelet : public GraphNodelet {
   Frames frames_;  // the robot's tf prefix applied (loadFrames)
   bool publish_tf_ = true;
   bool started_ = false;
+  bool wait_for_forces_ = true;
   std::unique_ptr<EstimationStage> stage_;
+  std::unique_ptr<TractionStage> traction_;
+  std::map<std::int64_t, GroundReactionForcesConstPtr> forces_;  // ground_forces by stamp (ns), not yet used
+  std::int64_t last_stamp_ = -1;  // ns, the last tick estimated
+  bool waiting_ = false;          // lockstep: waiting_for_ waits for the previous tick's forces
+  TickInputs waiting_for_;
   // Published as shared pointers: zero-copy between nodelets.
   BodyEstimateConstPtr body_;
   nav_msgs::OdometryConstPtr odom_;
   sensor_msgs::JointStateConstPtr joint_states_;
   tf2_ros::TransformBroadcaster tf_;
   ros::Publisher body_pub_, odom_pub_, joints_pub_;
-  ros::Subscriber imu_sub_, joint_sub_, feet_sub_, gait_sub_;
+  ros::Subscriber imu_sub_, joint_sub_, feet_sub_, gait_sub_, forces_sub_;
   TickSync<sensor_msgs::Imu, sensor_msgs::JointState, FootForces, GaitSchedule> sync_{
       [this](const sensor_msgs::ImuConstPtr& i, const sensor_msgs::JointStateConstPtr& j, const FootForcesConstPtr& f,
              const GaitScheduleConstPtr& g, bool r) { onTick(i, j, f, g, r); }};
