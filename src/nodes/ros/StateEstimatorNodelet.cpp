@@ -59,7 +59,8 @@ class StateEstimatorNodelet : public GraphNodelet {
     }
   }
 
-  // The forces applied at the tick before `stamp`; nullptr while they are still to come (lockstep).
+  // *applied: the forces applied at the tick before the one to estimate; false while they are still to come
+  // (lockstep).
   // The first tick has none: the runner's MPC then holds its standing forces (vertical, commanded ratio 0),
   // which give the same estimate as no forces.
   bool appliedForces(MpcStageOutput* applied) {
@@ -101,7 +102,7 @@ class StateEstimatorNodelet : public GraphNodelet {
     estimate(in, applied);
   }
 
-  void estimate(const TickInputs& in) {
+  void estimate(const TickInputs& in) {  // its forces are in
     MpcStageOutput applied;
     appliedForces(&applied);
     estimate(in, applied);
