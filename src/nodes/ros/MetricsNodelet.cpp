@@ -231,6 +231,10 @@ class MetricsNodelet : public GraphNodelet {
     const EstimationOutput est = fromMsg(*body);
     row.estimate = est.body;
     row.fallen = est.fallen;
+    const TractionEstimate traction = tractionFrom(*body);
+    row.traction_mu = traction.mu;
+    row.slip = traction.slip;
+    row.slip_drift = traction.drift;
     row.desired = fromMsg(*desired);
     if (!tr->offset.isZero()) {  // the runner's world frame (ScenarioRunner: toWorld)
       row.estimate.pos += tr->offset;
