@@ -67,6 +67,8 @@
         required="true">
     <param name="executor" value="$(arg executor)"/>
     <param name="num_worker_threads" value="2"/>  <!-- executor nodelet only -->
+    <!-- A scenario with robots: one set of controller nodelets per robot under /<robot>/ (graph_manager_node.cpp). -->
+    <param name="expand_robots" value="true"/>
     <!-- bag_recorder before metrics_node: subscribed before the sim starts (it waits for metrics_node). -->
     <param name="nodelets" type="yaml" value="$(eval str(['sim_node/SimNodelet', 'gait_scheduler_node/GaitSchedulerNodelet',
       'state_estimator_node/StateEstimatorNodelet', 'adaptive_force_node/AdaptiveForceNodelet', 'mpc_node/MpcNodelet',

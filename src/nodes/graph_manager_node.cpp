@@ -14,6 +14,13 @@
 //     loaded, where the system allows it (a1_hardware.launch: the real-time controller chain).
 //   nodelet: nodelet::Loader with ~num_worker_threads workers. Use it when the graph runs against
 //     hardware in real time, where a 2 ms MPC solve must not hold up the 1 kHz leg controller.
+//
+// ~expand_robots (sim.launch: true): when graph/scenario has a `robots:` list, the controller nodelets of
+// ~nodelets are loaded once per robot, as /<ns>/<robot>/<node>, with the params the launch loaded for the
+// one-robot graph copied under /<ns>/<robot>/ (controller/, a1/, graph/, each node's own) and tf_prefix
+// <robot>; sim_node and metrics_node stay in the manager's namespace and serve every robot (robot_graphs).
+// roslaunch cannot read the scenario, so this is how `scenario.launch scenario:=...` runs a robots: file;
+// launch/robots.launch does the same with one manager per robot (and nodelets:=false).
 #include <memory>
 #include <string>
 #include <vector>
@@ -24,8 +31,11 @@
 #include <ros/callback_queue.h>
 #include <ros/ros.h>
 
+#include "adaptive_locomanip/common/ConfigError.h"
 #include "adaptive_locomanip/common/ThreadPriority.h"
 #include "adaptive_locomanip/ros/GraphNodelet.h"
+#include "adaptive_locomanip/scenario/Scenario.h"
+#include "adaptive_locomanip/scenario/ScenarioRunner.h"
 
 namespace {
 
@@ -49,6 +59,66 @@ bool parseEntries(const ros::NodeHandle& pnh, std::vector<Entry>* entries) {
     entries->push_back({ros::names::append(ros::this_node::getNamespace(), entry.substr(0, slash)),
                         "adaptive_locomanip/" + entry.substr(slash + 1)});
   }
+  return true;
+}
+
+// The nodelets that serve every robot of a scene from the manager's namespace; the others are per robot.
+bool isSceneNodelet(const std::string& type) {
+  return type == "adaptive_locomanip/SimNodelet" || type == "adaptive_locomanip/MetricsNodelet" ||
+         type == "adaptive_locomanip/BagRecorderNodelet";
+}
+
+bool copyParam(const std::string& from, const std::string& to) {
+  XmlRpc::XmlRpcValue v;
+  if (!ros::param::get(from, v)) {
+    ROS_FATAL("param %s: missing (needed for each robot of the scenario's robots:)", from.c_str());
+    return false;
+  }
+  ros::param::set(to, v);
+  return true;
+}
+
+// See ~expand_robots above. False (and one line) when the scenario cannot be read or a param is missing.
+bool expandRobotGraphs(std::vector<Entry>* entries) {
+  const std::string ns = ros::this_node::getNamespace();
+  const auto at = [&](const std::string& name) { return ros::names::append(ns, name); };
+  std::string path;
+  if (!ros::param::get(at("graph/scenario"), path)) {
+    ROS_FATAL("param %s: missing or not a string", at("graph/scenario").c_str());
+    return false;
+  }
+  adaptive_locomanip::Scenario sc;
+  try {
+    sc = adaptive_locomanip::Scenario::load(path, adaptive_locomanip::ScenarioRunner::defaultRobotModelPath());
+  } catch (const adaptive_locomanip::ConfigError& e) {
+    ROS_FATAL("%s: %s", path.c_str(), e.what());
+    return false;
+  }
+  if (!sc.robots_given) return true;
+  std::vector<Entry> expanded;
+  std::string names;
+  for (const Entry& e : *entries) {
+    if (isSceneNodelet(e.type)) expanded.push_back(e);
+  }
+  for (const adaptive_locomanip::ScenarioRobot& r : sc.robots) {
+    const std::string robot = at(r.placement.name);
+    names += (names.empty() ? "" : " ") + r.placement.name;
+    for (const char* tree : {"controller", "a1", "graph"}) {
+      if (!copyParam(at(tree), ros::names::append(robot, tree))) return false;
+    }
+    ros::param::set(ros::names::append(robot, "tf_prefix"), r.placement.name);
+    for (const Entry& e : *entries) {
+      if (isSceneNodelet(e.type)) continue;
+      const std::string node = ros::names::append(robot, e.name.substr(e.name.rfind('/') + 1));
+      if (!copyParam(e.name, node)) return false;
+      expanded.push_back({node, e.type});
+    }
+  }
+  ros::param::set(at("sim_node/robot_graphs"), true);
+  ros::param::set(at("sim_node/robots"), names);
+  ros::param::set(at("metrics_node/robot_graphs"), true);
+  ROS_INFO("scenario %s: robots %s, each with its own controller nodelets", path.c_str(), names.c_str());
+  *entries = expanded;
   return true;
 }
 
@@ -118,6 +188,12 @@ int main(int argc, char** argv) {
   ros::NodeHandle pnh("~");
   std::vector<Entry> entries;
   if (!parseEntries(pnh, &entries)) return 1;
+  bool expand_robots = false;
+  if (pnh.hasParam("expand_robots") && !pnh.getParam("expand_robots", expand_robots)) {
+    ROS_FATAL("param %s: not a bool", pnh.resolveName("expand_robots").c_str());
+    return 1;
+  }
+  if (expand_robots && !expandRobotGraphs(&entries)) return 1;
   std::string executor = "single_thread";
   if (pnh.hasParam("executor") && !pnh.getParam("executor", executor)) {
     ROS_FATAL("param %s: not a string", pnh.resolveName("executor").c_str());

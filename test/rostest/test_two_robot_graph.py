@@ -1,8 +1,11 @@
 #!/usr/bin/python3
 """two_robot_push (8 s) through the graph (robots.launch: one sim, one controller graph per robot namespace):
 both robots walk and push the box, and the graph's per-robot metrics are the in-process runner's; and the
-single-robot scenario.launch refuses a robots: scenario in one line naming robots.launch."""
+plain scenario.launch (as nodelets) runs a robots: scenario the same way; as processes it refuses in one line
+naming robots.launch."""
+import json
 import os
+import shutil
 import signal
 import subprocess
 import sys
@@ -170,11 +173,32 @@ class TwoRobotGraph(unittest.TestCase):
             self.assertLessEqual(r["fault_reaction_ms"], REACTION_MAX_MS)
             self.assertGreaterEqual(r["fault_trunk_height_min_m"], TRUNK_MIN_M, name)
 
-    def test_scenario_launch_refuses(self):
+    def test_scenario_launch_runs_robots_without_the_arg(self):
+        # As nodelets, graph_manager reads the scenario and loads one set of controller nodelets per robot
+        # (graph_manager_node.cpp ~expand_robots): the same run as robots.launch, so the runner's figures.
+        # Measured: no figure differs; log.csv equal but for the true_slip_* columns (ground truth the graph
+        # does not publish).
+        out = os.path.join(OUT, "expanded")
+        shutil.rmtree(out, ignore_errors=True)  # no metrics.json of an earlier run
+        subprocess.run(["roslaunch", "adaptive_locomanip", "scenario.launch", "scenario:=" + scenario(),
+                        "out:=" + out], stdout=subprocess.DEVNULL, stderr=subprocess.STDOUT,
+                       timeout=gc.GRAPH_TIMEOUT_S)
+        with open(os.path.join(out, "metrics.json")) as f:
+            m = json.load(f)
+        self.assertEqual(sorted(m["robots"]), sorted(ROBOTS))
+        for name in ROBOTS:
+            g, r = m["robots"][name], self.runner["robots"][name]
+            self.assertTrue(g["completed"], g.get("error"))
+            self.assertFalse(g["fell"], name)
+            self.assertEqual({k: (g.get(k), r.get(k)) for k in gc.differing_keys(g, r)}, {}, name)
+
+    def test_processes_refuse_without_the_arg(self):
+        # One process per node: roslaunch cannot read the scenario, so robots:= must be given (one line says so).
         out = os.path.join(OUT, "refused")
+        shutil.rmtree(out, ignore_errors=True)
         res = subprocess.run(["roslaunch", "adaptive_locomanip", "scenario.launch", "scenario:=" + scenario(),
-                              "out:=" + out], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
-                             timeout=gc.GRAPH_TIMEOUT_S)
+                              "nodelets:=false", "out:=" + out], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                             text=True, timeout=gc.GRAPH_TIMEOUT_S)
         self.assertIn("robots.launch", res.stdout)
         self.assertFalse(os.path.exists(os.path.join(out, "metrics.json")))
 
