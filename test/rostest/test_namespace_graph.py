@@ -25,7 +25,10 @@ OUT = "/tmp/adaptive_locomanip_rostest/namespace"
 NS = "a1"
 # Topics outside the namespace a namespaced graph may use: one clock for all robots, tf (frames prefixed
 # instead), and the logging of every ROS node.
-GLOBAL_TOPICS = {"/clock", "/tf", "/tf_static", "/rosout", "/rosout_agg"}
+# /diagnostics is diagnostic_updater's absolute topic (statuses carry the node's namespaced name) and the
+# aggregator's outputs are global by convention: one health view for every robot.
+GLOBAL_TOPICS = {"/clock", "/tf", "/tf_static", "/rosout", "/rosout_agg", "/diagnostics", "/diagnostics_agg",
+                 "/diagnostics_toplevel_state"}
 # The lockstep graph's topics (config/topics.yaml keys); the others are real time or rviz only.
 LOCKSTEP_KEYS = ["imu", "joint_state", "foot_forces", "low_cmd", "ground_truth", "object_pose", "object_contact",
                  "cmd_vel", "cmd_vel_ack", "metrics_ready", "sim_status", "body_estimate", "odom", "joint_states",
@@ -106,9 +109,12 @@ class NamespaceGraph(unittest.TestCase):
     def test_graph_params_live_under_the_namespace(self):
         params = self.ns.params
         self.assertFalse(any(p.startswith("/graph/") for p in params), "a /graph/ param at the root")
-        for key in ("controller", "controller_config", "robot_params", "gait", "controller_overrides",
-                    "scenario", "sim_config", "robot_mass_sim_kg"):
+        for key in ("controller", "gait", "controller_overrides", "scenario", "sim_config", "robot_mass_sim_kg"):
             self.assertIn("/%s/graph/%s" % (NS, key), params)
+        # The controller's settings and the robot's parameters, as trees (GraphConfig.h).
+        self.assertIn("/%s/controller/adaptive/K_D" % NS, params)
+        self.assertIn("/%s/a1/trunk/mass" % NS, params)
+        self.assertFalse(any(p.startswith("/controller/") for p in params), "a controller/ tree at the root")
         self.assertIn("/%s/tf_prefix" % NS, params)
 
     def test_frames_carry_the_prefix(self):
