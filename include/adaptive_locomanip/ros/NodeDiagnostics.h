@@ -28,8 +28,13 @@ class NodeDiagnostics {
 
   static constexpr double kRateTolerance = 0.1;  // fraction of the expected rate either side
   static constexpr int kRateWindow = 5;          // reporting periods the rate is averaged over
+  // Outgoing queue of /diagnostics. The nodelets of one process share one publication of the topic, whose
+  // queue the first advertiser sets; diagnostic_updater advertises with 1, so the arrays that every node's
+  // timer publishes at the same ROS time dropped one another (the MPC's status went missing in a 7 s run).
+  static constexpr int kDiagnosticsQueue = 100;
 
  private:
+  ros::Publisher queue_keeper_;  // advertised before updater_: the publication gets kDiagnosticsQueue
   diagnostic_updater::Updater updater_;
   double min_rate_, max_rate_;  // both the expected rate: FrequencyStatus reads them through pointers
   diagnostic_updater::FrequencyStatus input_rate_;

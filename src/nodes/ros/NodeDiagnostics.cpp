@@ -7,7 +7,8 @@ namespace ros_nodes {
 
 NodeDiagnostics::NodeDiagnostics(ros::NodeHandle& nh, ros::NodeHandle& private_nh, const std::string& node_name,
                                  const std::string& input, double expected_rate)
-    : updater_(nh, private_nh, node_name),
+    : queue_keeper_(nh.advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", kDiagnosticsQueue)),
+      updater_(nh, private_nh, node_name),
       min_rate_(expected_rate),
       max_rate_(expected_rate),
       input_rate_(diagnostic_updater::FrequencyStatusParam(&min_rate_, &max_rate_, kRateTolerance, kRateWindow),
