@@ -1,8 +1,10 @@
 """Helpers of the graph rostests: run a scenario through the graph or the in-process runner, read metrics."""
 import json
 import os
+import signal
 import subprocess
 import sys
+import time
 
 # catkin's run_tests runs with the environment cached at the first configure, before the devel space
 # existed (PYTHONPATH empty): put the devel space's generated Python messages on the path ourselves.
@@ -57,3 +59,36 @@ def read_metrics(out_dir):
 
 def differing_keys(a, b):
     return sorted(k for k in set(a) | set(b) if k not in WALL_CLOCK_KEYS and a.get(k) != b.get(k))
+
+
+def tf_transforms(raw, cache):
+    """The transforms of a /tf or /tf_static message taken as rospy.AnyMsg. tf2_msgs has no Python package
+    among the build's Debian dependencies: its class is made once from the definition the publisher sends (as
+    rosbag does) and kept in cache["tf_class"]."""
+    if cache.get("tf_class") is None:
+        import genpy.dynamic
+        header = raw._connection_header
+        cache["tf_class"] = genpy.dynamic.generate_dynamic(header["type"], header["message_definition"])[header["type"]]
+    return cache["tf_class"]().deserialize(raw._buff).transforms
+
+
+def wait_for_file(path, timeout_s):
+    """Waits up to timeout_s for path to appear, then 0.5 s more (metrics.json is written in one go)."""
+    deadline = time.time() + timeout_s
+    while not os.path.exists(path) and time.time() < deadline:
+        time.sleep(0.1)
+    time.sleep(0.5)
+
+
+def resume_and_wait(graph, stopped_pids, timeout_s):
+    """SIGCONT for the processes a test stopped (those still there), then the graph's end (killed after timeout_s)."""
+    for pid in stopped_pids:
+        try:
+            os.kill(pid, signal.SIGCONT)
+        except ProcessLookupError:
+            pass
+    try:
+        graph.wait(timeout=timeout_s)
+    except subprocess.TimeoutExpired:
+        graph.kill()
+        graph.wait()

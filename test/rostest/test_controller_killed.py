@@ -80,21 +80,9 @@ class ControllerKilled(unittest.TestCase):
                     os.kill(pid, sig)
                 if sig == signal.SIGSTOP:
                     stopped = pids
-                deadline = time.time() + END_WALL_S
-                while not os.path.exists(metrics_path) and time.time() < deadline:
-                    time.sleep(0.1)
-                time.sleep(0.5)  # metrics.json is written in one go; let it land
+                gc.wait_for_file(metrics_path, END_WALL_S)
             finally:
-                for pid in stopped:
-                    try:
-                        os.kill(pid, signal.SIGCONT)
-                    except ProcessLookupError:
-                        pass
-                try:
-                    graph.wait(timeout=END_WALL_S)
-                except subprocess.TimeoutExpired:
-                    graph.kill()
-                    graph.wait()
+                gc.resume_and_wait(graph, stopped, END_WALL_S)
         with open(log_path) as f:
             text = f.read()
         self.assertTrue(os.path.exists(metrics_path), "no metrics.json after the fault; see " + log_path)

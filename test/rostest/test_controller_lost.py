@@ -50,21 +50,9 @@ class ControllerLost(unittest.TestCase):
                 self.assertTrue(stalled, "no leg_controller_node process")
                 for pid in stalled:
                     os.kill(pid, signal.SIGSTOP)
-                deadline = time.time() + END_WALL_S
-                while not os.path.exists(metrics_path) and time.time() < deadline:
-                    time.sleep(0.1)
-                time.sleep(0.5)  # metrics.json is written in one go; let it land
+                gc.wait_for_file(metrics_path, END_WALL_S)
             finally:
-                for pid in stalled:
-                    try:
-                        os.kill(pid, signal.SIGCONT)
-                    except ProcessLookupError:
-                        pass
-                try:
-                    graph.wait(timeout=END_WALL_S)
-                except subprocess.TimeoutExpired:
-                    graph.kill()
-                    graph.wait()
+                gc.resume_and_wait(graph, stalled, END_WALL_S)
         self.assertTrue(os.path.exists(metrics_path), "the run did not end after the controller stalled")
         m = gc.read_metrics(out_dir)
         self.assertFalse(m["completed"])

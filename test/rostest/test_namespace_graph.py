@@ -18,7 +18,6 @@ import yaml
 
 import graph_common as gc
 
-import genpy.dynamic
 import sensor_msgs.msg
 
 OUT = "/tmp/adaptive_locomanip_rostest/namespace"
@@ -44,7 +43,7 @@ class NamespacedRun:
         self.lock = threading.Lock()
         imu_topic = "/%s/%s" % (NS, yaml.safe_load(open(os.path.join(gc.package_dir(), "config", "topics.yaml")))
                                 ["topics"]["imu"])
-        self.tf_class = None
+        self.tf_cache = {}
         subs = [rospy.Subscriber("/tf", rospy.AnyMsg, self.on_tf, queue_size=10),
                 rospy.Subscriber("/tf_static", rospy.AnyMsg, self.on_tf, queue_size=10),
                 rospy.Subscriber(imu_topic, sensor_msgs.msg.Imu, self.on_imu, queue_size=1)]
@@ -69,15 +68,8 @@ class NamespacedRun:
         self.metrics = gc.read_metrics(out_dir)
 
     def on_tf(self, raw):
-        # tf2_msgs has no Python package among the build's Debian dependencies: the class from the definition
-        # the publisher sends (as rosbag does).
         with self.lock:
-            if self.tf_class is None:
-                header = raw._connection_header
-                self.tf_class = genpy.dynamic.generate_dynamic(header["type"], header["message_definition"])[
-                    header["type"]]
-            msg = self.tf_class().deserialize(raw._buff)
-            self.tf_pairs.update((t.header.frame_id, t.child_frame_id) for t in msg.transforms)
+            self.tf_pairs.update((t.header.frame_id, t.child_frame_id) for t in gc.tf_transforms(raw, self.tf_cache))
 
     def on_imu(self, msg):
         with self.lock:

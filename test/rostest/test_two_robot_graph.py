@@ -13,7 +13,6 @@ import threading
 import time
 import unittest
 
-import genpy.dynamic
 import rosgraph
 import rospy
 import rostest
@@ -52,7 +51,7 @@ class RobotsRun:
     def __init__(self, out_dir, robots):
         self.topics, self.tf_pairs = set(), set()
         self.lock = threading.Lock()
-        self.tf_class = None
+        self.tf_cache = {}
         sub = rospy.Subscriber("/tf", rospy.AnyMsg, self.on_tf, queue_size=10)
         cmd = ["roslaunch", "adaptive_locomanip", "scenario.launch", "scenario:=" + scenario(),
                "robots:=" + " ".join(robots), "out:=" + out_dir]
@@ -73,15 +72,8 @@ class RobotsRun:
         self.metrics = gc.read_metrics(out_dir)
 
     def on_tf(self, raw):
-        # tf2_msgs has no Python package among the build's dependencies: the class from the publisher's
-        # definition (as test_namespace_graph does).
         with self.lock:
-            if self.tf_class is None:
-                header = raw._connection_header
-                self.tf_class = genpy.dynamic.generate_dynamic(header["type"], header["message_definition"])[
-                    header["type"]]
-            msg = self.tf_class().deserialize(raw._buff)
-            self.tf_pairs.update((t.header.frame_id, t.child_frame_id) for t in msg.transforms)
+            self.tf_pairs.update((t.header.frame_id, t.child_frame_id) for t in gc.tf_transforms(raw, self.tf_cache))
 
 
 class TwoRobotGraph(unittest.TestCase):
