@@ -185,5 +185,5 @@ foreach(t ${INSTALLED_EXECUTABLES})
 endforeach()
 install(DIRECTORY config mjcf urdf launch rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY test/models DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/test)
-install(PROGRAMS scripts/plot_scenario scripts/plot_run.py scripts/compare_metrics.py scripts/record_graph scripts/play_graph
+install(PROGRAMS scripts/plot_scenario scripts/rviz_for_robot scripts/plot_run.py scripts/compare_metrics.py scripts/record_graph scripts/play_graph
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -45,5 +45,7 @@
     <param name="path_min_spacing" value="0.01"/>          <!-- m: 2000 points cover >= 20 m of path -->
   </node>
 
-  <node pkg="rviz" type="rviz" name="rviz" args="-d $(arg rviz_config) -f $(arg frame_prefix)odom" if="$(arg gui)"/>
+  <!-- rviz on a copy of the config with the frames prefixed (its topics are relative: this namespace's). -->
+  <node pkg="adaptive_locomanip" type="rviz_for_robot" name="rviz" if="$(arg gui)"
+        args="--config $(arg rviz_config) --tf-prefix '$(arg tf_prefix)' -f $(arg frame_prefix)odom"/>
 </launch>
