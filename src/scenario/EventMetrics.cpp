@@ -29,18 +29,23 @@ EventMetrics::EventMetrics(const TerrainSpec& terrain, const std::vector<ObjectE
 }
 
 void EventMetrics::record(double t, double v_mean, double v_cmd, const Vec3& trunk, bool has_object,
-                          const Vec3& object) {
+                          const Vec3& object, const Vec3* object_front) {
   samples_.push_back({t, v_mean, v_cmd});
   const double robot_mu = terrain_.frictionAt(trunk.x(), trunk.y());
   const double robot_slope = terrain_.slopeAngleAt(trunk.x(), trunk.y());
   const double object_mu = has_object ? terrain_.frictionAt(object.x(), object.y()) : 0.0;
+  const bool front = has_object && object_front != nullptr;
+  const double front_mu = front ? terrain_.frictionAt(object_front->x(), object_front->y()) : 0.0;
+  auto add = [&](const char* kind) {
+    EventMetric m;
+    m.t = t;
+    m.kind = kind;
+    events_.push_back(m);
+  };
+  if (object_follows_ground_ && front && have_front_ && front_mu != front_mu_) add("friction_under_object_front");
+  have_front_ = front;
+  front_mu_ = front_mu;
   if (have_prev_) {
-    auto add = [&](const char* kind) {
-      EventMetric m;
-      m.t = t;
-      m.kind = kind;
-      events_.push_back(m);
-    };
     if (robot_mu != robot_mu_) add("friction_under_robot");
     if (robot_slope != robot_slope_) add("slope_under_robot");
     // A removed object jumps far away: only a change while it is being pushed along counts.

@@ -98,6 +98,7 @@ MetricsRecorder::MetricsRecorder(const TerrainSpec& terrain, double window_start
       dt_(dt),
       events_(terrain, object.enabled ? object.events : std::vector<ObjectEvent>{},
               object.enabled && !object.friction_given),
+      object_size_(object.size),
       window_len_(static_cast<std::size_t>(std::lround(kMovingMeanWindow / dt))) {}
 
 Vec3 MetricsRecorder::forwardDirection(double yaw, const VelocityCommand& cmd, double x, double y,
@@ -116,6 +117,16 @@ Vec3 MetricsRecorder::forwardDirection(double yaw, const VelocityCommand& cmd, d
   Vec3 d = Eigen::AngleAxisd(yaw, Vec3::UnitZ()) * d_heading;
   d.z() = std::tan(terrain_.slopeAngleAt(x, y)) * d.x();  // the slope rises along +x
   return d.normalized();
+}
+
+Vec3 MetricsRecorder::objectFront(const GroundTruth& truth, const Vec3& d) const {
+  const Mat3 R = truth.object_quat.toRotationMatrix();
+  int axis = 0;
+  for (int i = 1; i < 3; ++i) {
+    if (std::abs(R.col(i).dot(d)) > std::abs(R.col(axis).dot(d))) axis = i;
+  }
+  const double sign = R.col(axis).dot(d) >= 0.0 ? 1.0 : -1.0;
+  return truth.object_pos + sign * 0.5 * object_size_[axis] * R.col(axis);
 }
 
 double MetricsRecorder::MovingMean::add(double v, std::size_t len) {
@@ -148,7 +159,8 @@ void MetricsRecorder::record(const MetricsSample& s) {
   const double yaw_rate = (s.truth.quat.toRotationMatrix() * s.truth.omega_body).z();
   const double yaw_rate_mean = yaw_rate_.add(yaw_rate, window_len_);
 
-  events_.record(s.t, fwd_mean_, v_cmd, s.truth.pos, s.truth.has_object, s.truth.object_pos);
+  const Vec3 front = objectFront(s.truth, d);
+  events_.record(s.t, fwd_mean_, v_cmd, s.truth.pos, s.truth.has_object, s.truth.object_pos, &front);
 
   if (!fell_ && isFallen(s.truth)) {
     fell_ = true;

@@ -18,28 +18,23 @@
 #include <stdexcept>
 
 #include "adaptive_locomanip/common/Rotation.h"
+#include "adaptive_locomanip/sim/GroundFriction.h"
 #include "adaptive_locomanip/sim/MotorModel.h"
 
 namespace adaptive_locomanip {
 
 namespace {
 
-// Friction patches are thin boxes whose top face is this far above z = 0: a foot on a patch then
-// touches the patch and stays clear of the ground plane below it (MuJoCo would otherwise create
-// contacts with both and mix their frictions by the geom priority rule, not by location).
-constexpr double kPatchStep = 0.0005;
-constexpr double kPatchHalfThickness = 0.005;
 // Terrain contacts (they win foot-terrain pairs by priority) are stiffer than MuJoCo's default solref
-// (0.02 s time constant): with the default a standing foot sinks 0.4-0.6 mm, more than the patch step,
-// and would touch the ground plane under a patch too. At 5 ms (5 physics steps, within MuJoCo's 2-step
-// stability bound) it sinks about 16 times less, and hard floors are closer to that anyway.
+// (0.02 s time constant): with the default a standing foot sinks 0.4-0.6 mm. At 5 ms (5 physics steps,
+// within MuJoCo's 2-step stability bound) it sinks about 16 times less, and hard floors are closer to that.
 constexpr const char* kTerrainSolref = "0.005 1";
 constexpr double kRemoveSideDistance = 10.0;  // m, where Remove puts the object, beside the robot
 constexpr int kGroundPriority = 1;
-constexpr int kObjectPriority = 2;  // object friction wins against ground, patches, slope and robot
+constexpr int kObjectPriority = 2;  // object friction wins against ground, slope and robot
 // An object without its own friction: the terrain geom under it wins (its friction and stiffness), so a
-// patch changes the object's sliding friction where it lies. Against the robot's geoms (priority 0 too)
-// MuJoCo mixes by taking the larger friction.
+// patch changes the object's sliding friction where it lies (GroundFriction). Against the robot's geoms
+// (priority 0 too) MuJoCo mixes by taking the larger friction.
 constexpr int kGroundFrictionObjectPriority = 0;
 // The object's contacts are detected this far out (margin) but enter the solver only when touching
 // (gap = margin): no change to the physics. The head "touches" the object within it, so the sub-mm
@@ -291,6 +286,7 @@ struct MujocoSim::Impl {
   double object_mass0 = 0.0;
   std::array<double, 3> object_inertia0{};
 
+  GroundFriction ground_friction;  // the patches: friction regions of the ground, no geometry
   std::optional<MotorModel> motor;
   Vec3 object_force = Vec3::Zero();
   long steps = 0;
@@ -307,12 +303,7 @@ struct MujocoSim::Impl {
   }
   RobotSlot& robot(int r) { return const_cast<RobotSlot&>(static_cast<const Impl*>(this)->robot(r)); }
 
-  double groundHeight(double x, double y) const {
-    double h = terrain.heightAt(x, y);
-    for (const auto& p : terrain.patches)
-      if (x >= p.x_min && x <= p.x_max && y >= p.y_min && y <= p.y_max) h = std::max(h, kPatchStep);
-    return h;
-  }
+  double groundHeight(double x, double y) const { return terrain.heightAt(x, y); }
 
   std::string sceneBlock(const std::string& robotText, bool hasImu) const {
     std::ostringstream s;
@@ -324,18 +315,13 @@ struct MujocoSim::Impl {
     s << "  <worldbody>\n";
     s << "    <light name=\"scene_light\" pos=\"0 0 4\" dir=\"0 0 -1\" directional=\"true\"/>\n";
     const auto fr = [](double mu) { return num(mu) + " 0.005 0.0001"; };
-    s << "    <geom name=\"ground\" type=\"plane\" size=\"0 0 0.05\" friction=\"" << fr(terrain.friction)
-      << "\" priority=\"" << kGroundPriority << "\" condim=\"3\" solref=\"" << kTerrainSolref << "\"/>\n";
     for (std::size_t i = 0; i < terrain.patches.size(); ++i) {
       const auto& p = terrain.patches[i];
       if (!(p.x_max > p.x_min) || !(p.y_max > p.y_min))
         throw std::runtime_error("MujocoSim: friction patch " + std::to_string(i) + " has an empty area");
-      s << "    <geom name=\"patch_" << i << "\" type=\"box\" pos=\""
-        << vec3(0.5 * (p.x_min + p.x_max), 0.5 * (p.y_min + p.y_max), kPatchStep - kPatchHalfThickness)
-        << "\" size=\"" << vec3(0.5 * (p.x_max - p.x_min), 0.5 * (p.y_max - p.y_min), kPatchHalfThickness)
-        << "\" friction=\"" << fr(p.friction) << "\" priority=\"" << kGroundPriority
-        << "\" condim=\"3\" solref=\"" << kTerrainSolref << "\" rgba=\"0.8 0.5 0.2 1\"/>\n";
     }
+    s << "    <geom name=\"ground\" type=\"plane\" size=\"0 0 0.05\" friction=\"" << fr(terrain.friction)
+      << "\" priority=\"" << kGroundPriority << "\" condim=\"3\" solref=\"" << kTerrainSolref << "\"/>\n";
     if (terrain.slope.enabled) {
       const double h = -0.5 * terrain.slope.angle;  // rotation about y by -angle: rises along +x
       s << "    <geom name=\"slope\" type=\"plane\" size=\"0 0 0.05\" pos=\"" << vec3(terrain.slope.start_x, 0, 0)
@@ -421,6 +407,9 @@ struct MujocoSim::Impl {
   void findParts(const std::string& mjcfPath) {
     const int ground = mj_name2id(m, mjOBJ_GEOM, "ground");
     const int slope = mj_name2id(m, mjOBJ_GEOM, "slope");
+    std::vector<int> terrainGeoms{ground};
+    if (slope >= 0) terrainGeoms.push_back(slope);
+    ground_friction = GroundFriction(terrain, terrainGeoms);
     for (int g = 0; g < m->ngeom; ++g) {
       if (m->geom_type[g] == mjGEOM_PLANE && g != ground && g != slope) {
         m->geom_contype[g] = 0;  // the robot file's own floor: ours is the only ground
@@ -613,7 +602,7 @@ struct MujocoSim::Impl {
     }
     if (object.enabled) placeObject(object.x, object.y, 0.0);
     applyObjectForce();
-    mj_forward(m, d);
+    forwardWithGroundFriction(m, d, ground_friction);
     const Vec3 up = -Vec3(m->opt.gravity[0], m->opt.gravity[1], m->opt.gravity[2]);
     for (RobotSlot& r : robots) {
       r.accel_body = trunkRotation(r).transpose() * up;
@@ -717,7 +706,7 @@ struct MujocoSim::Impl {
       applyEvent(events[next_event++]);
       changed = true;
     }
-    if (changed) mj_step1(m, d);  // an event moved the object or changed its mass: redo positions
+    if (changed) step1WithGroundFriction(m, d, ground_friction);  // an event moved the object or changed its mass: redo positions
 
     for (RobotSlot& r : robots) applyMotors(r);
     applyObjectForce();
@@ -726,13 +715,13 @@ struct MujocoSim::Impl {
     ++steps;
     checkDiverged(tOld);
     // mj_step2 computed accelerations, contact forces and the accelerometer for the state before
-    // integration: the step just taken. Kept before mj_step1 replaces the contacts.
+    // integration: the step just taken. Kept before step1WithGroundFriction replaces the contacts.
     for (RobotSlot& r : robots) {
       r.accel_body = r.imu_in_trunk * sensorVec3(r.accel_adr);
       r.foot_force = contactNormalForces(r);
       r.object_push_force = objectPushForce(r);
     }
-    mj_step1(m, d);
+    step1WithGroundFriction(m, d, ground_friction);
     checkDiverged(tNew);
     for (RobotSlot& r : robots) r.measured = r.sensors->measure(idealState(r));
   }

@@ -1,6 +1,7 @@
 // Slippery ground (issue 12), through the runner with the adaptive controller and its traction estimate:
 // mixed_friction (feet on mu 0.3, a 5 kg box on its own mu 0.6) and variations of both frictions, and
-// friction_transition's hardwood (no fall at the patch; its recovery is a known limit, test_scenarios.cpp). The
+// friction_transition (no fall pushing onto the grass; the robot on the hardwood cannot push the box on the
+// grass at the command, a known limit measured in test_scenarios.cpp). The
 // controller is told neither friction. What is asked: no fall ("degraded tracking is acceptable, a fall is
 // not"), the head stays on the box, the box is moved, and the feet do not slide unseen (the estimator's
 // velocity stays close to the truth, which it did not when F_b wound up: est_vx_rmse 0.112 on main).
@@ -68,16 +69,29 @@ INSTANTIATE_TEST_SUITE_P(
                       FrictionCase{"box_0_5", 0.3, 0.5, 12.0}, FrictionCase{"box_0_7", 0.3, 0.7, 12.0}),
     [](const ::testing::TestParamInfo<FrictionCase>& info) { return std::string(info.param.name); });
 
-// friction_transition as shipped: pushing on the mu 0.3 hardwood, then stalled at the patch's edge (see
-// test_scenarios.cpp's known limits). Measured: no fall, vx_mean 0.019, est_vx_rmse 0.072 (main: 0.301,
-// the feet sliding unseen with F_b at force_max), object contact 0.98, box moved 1.78 m.
-TEST(FrictionTransition, NoFallAndNoUnseenSlideAtThePatch) {
+// friction_transition as shipped: pushing on the mu 0.3 hardwood at the command, then onto the grass beyond
+// the robot's traction (test_scenarios.cpp, known limits). Measured (adaptive, noise on, seed 1): no fall,
+// vx_mean 0.048, est_vx_rmse 0.062, contact 1.0, box moved 2.03 m, its centre on the grass at 15.6 s; the
+// dip after the front face reaches the patch (friction_under_object_front) 0.017 m/s, not recovered. With the
+// former 0.5 mm patch step the box stopped with its centre at 2.20-2.23 m (its front face on the edge).
+TEST(FrictionTransition, NoFallAndTheBoxGetsOntoTheGrass) {
   Scenario s = loadScenario("friction_transition");
   const Metrics m = runScenario(s, "adaptive");
+  for (const EventMetric& e : m.events) {
+    std::printf("[event] friction_transition t=%.3f %s vx_min=%.3f recovery_time_s=%.3f\n", e.t, e.kind.c_str(),
+                e.vx_min, e.recovery_time_s);
+  }
   ASSERT_TRUE(m.completed) << m.error;
   EXPECT_FALSE(m.fell) << "fell at " << m.fell_time << " s";
   EXPECT_EQ(m.mpc_failures, 0);
   EXPECT_LE(m.est_vx_rmse, 0.1);
   EXPECT_GE(m.object_contact_fraction, kContactMin);
-  EXPECT_GE(m.object_displacement_m, 1.0);  // the hardwood part (1.45 m to the patch's edge)
+  const double edge = s.terrain.patches[0].x_min;
+  bool front = false, centre = false;
+  for (const EventMetric& e : m.events) {
+    front = front || e.kind == "friction_under_object_front";
+    centre = centre || e.kind == "friction_under_object";
+  }
+  EXPECT_TRUE(front) << "the box's front face never reached the patch at x = " << edge;
+  EXPECT_TRUE(centre) << "the box's centre never got onto the patch at x = " << edge << ": caught on its edge";
 }

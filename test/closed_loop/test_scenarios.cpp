@@ -95,13 +95,12 @@ TEST_P(Scenarios, AdaptiveHolds) {
   if (present < 1.0) {
     EXPECT_LE(m.object_contact_fraction, present + 0.02) << "no contact while the box is away";
   }
-  // Every scheduled object event is reported, and the robot gets back to the command after each.
+  // Every scheduled object event is reported, and the robot gets back to the command after each event,
+  // the terrain's (a patch under the box's front face, its centre, the trunk) included.
   std::size_t object_events = 0;
   for (const EventMetric& e : m.events) {
-    if (e.kind == "add_mass" || e.kind == "remove" || e.kind == "place_ahead") {
-      ++object_events;
-      EXPECT_TRUE(std::isfinite(e.recovery_time_s)) << e.kind << " at " << e.t << " s: never recovered";
-    }
+    if (e.kind == "add_mass" || e.kind == "remove" || e.kind == "place_ahead") ++object_events;
+    EXPECT_TRUE(std::isfinite(e.recovery_time_s)) << e.kind << " at " << e.t << " s: never recovered";
   }
   EXPECT_EQ(object_events, s.object.events.size());
 }
@@ -141,6 +140,30 @@ INSTANTIATE_TEST_SUITE_P(
                s->object.friction = 0.25;
                s->duration = s->window_end = 14.0;
              }},
+        // Friction patches (see the known limits below for the shipped 5 kg friction_transition).
+        Case{"friction_transition_patch_at_hardwood_mu", "friction_transition",
+             [](Scenario* s) { s->terrain.patches[0].friction = s->terrain.friction; }},
+        Case{"friction_transition_0.8_to_0.3", "friction_transition",
+             [](Scenario* s) {
+               s->terrain.friction = 0.8;
+               s->terrain.patches[0].friction = 0.3;
+             }},
+        Case{"friction_transition_2kg", "friction_transition", [](Scenario* s) { s->object.mass = 2.0; }},
+        Case{"friction_transition_2kg_patch_at_2m", "friction_transition",
+             [](Scenario* s) {
+               s->object.mass = 2.0;
+               s->terrain.patches[0].x_min = 2.0;
+             }},
+        Case{"friction_transition_2kg_patch_at_3_5m", "friction_transition",
+             [](Scenario* s) {
+               s->object.mass = 2.0;
+               s->terrain.patches[0].x_min = 3.5;
+             }},
+        Case{"friction_transition_2kg_patch_ends_at_4m", "friction_transition",
+             [](Scenario* s) {
+               s->object.mass = 2.0;
+               s->terrain.patches[0].x_max = 4.0;
+             }},
         Case{"push_fast", "push_fast", nullptr},
         // 0.55 m/s (measured 0.016 / 1.0 before) is beyond safety.max_abs_vx = 0.5 since the cmd_vel limits
         // were measured in closed loop (config/controller.yaml): the variation is in mass and speed below it.
@@ -153,19 +176,19 @@ INSTANTIATE_TEST_SUITE_P(
     caseName);
 
 // Known limits, measured (runner, noise on, seed 1) and kept runnable with --gtest_also_run_disabled_tests:
-// - friction_transition as shipped (with the traction estimate; its no-fall is test_friction's): the robot
-//   pushes at 0.3 m/s on the hardwood, then stalls when the box's front face reaches the patch (box
-//   centre 2.20 m, front face 2.50 m, from 7 s to the end; vx_mean 0.019, no fall, est_vx_rmse 0.072, on
-//   main 0.301). The stall is not traction: a 3 kg and a 4 kg box (23.5 / 31.4 N on the grass, far below
-//   what the robot pushes on the hardwood) stop at the same place (vx_mean 0.020 / 0.019; box centre
-//   2.200-2.234 m from 8 s on, the 3 kg box tipping up against the edge, its centre rising from 0.200 to
-//   0.245 m), and so did main's 5 kg run (2.197-2.202 m); with the patch's friction set to the
-//   hardwood's 0.3 the 5 kg push stalls the same (vx_mean 0.019). So the patch's 0.5 mm step (MujocoSim: patches are thin boxes raised above the ground plane) is a curb for
-//   a sliding box. The recovery after the patch cannot be tested until the sim's patch edge is fixed
-//   (ramps made of tilted boxes were tried: MuJoCo's box-box contact with them threw a box backwards).
-// - friction_transition_patch_at_2m: measured before the traction estimate: the robot stood still
-//   (vx_mean 0.000) with its feet slipping, read then as "the box reaches the grass while the feet are on
-//   the hardwood"; by the finding above the patch's edge is the likelier cause (not re-measured).
+// - friction_transition as shipped and its 5 kg variations are beyond the robot's traction on the hardwood
+//   (patches are friction regions of a flat ground since the sim's 0.5 mm patch step was removed: the box no
+//   longer catches on the edge, friction_transition_patch_at_hardwood_mu tracks). The box fully on the grass
+//   needs 0.8 * 5 * 9.81 = 39.2 N, while the 12.45 kg robot standing on mu 0.3 can push with at most
+//   0.3 * 12.45 * 9.81 = 36.6 N in all (its feet reach the grass 0.3 m after the box's rear face does); with
+//   the joints' losses in the commanded forces (docs/ARCHITECTURE.md "Slippery ground") it pushes less, and
+//   already slows once the box's front face is on the grass. Measured (vx_rmse / vx_mean, dip = lowest
+//   0.5 s moving mean after the front face reaches the patch, friction_under_object_front's vx_min): as
+//   shipped 0.261 / 0.048 (dip 0.017 m/s, never recovered; box centre on the grass at 15.6 s; no fall,
+//   contact 1.0); patch at 2.0 m 0.271 / 0.029; patch at 3.5 m 0.224 / 0.114; 3 kg 0.127 / 0.211 (23.5 N on
+//   the grass: dip to 0.095, back 4.4 s after the trunk reaches the grass); 6 kg 0.270 / 0.040; hardwood 0.4
+//   to grass 0.9 (44 N against 49 N) 0.217 / 0.092; a patch ending at 4.0 m as shipped (the 5 kg box never
+//   gets there). The 2 kg box (15.7 N on the grass, about what 5 kg takes on the hardwood) tracks: below.
 // - push_fast_0.45_6kg: 35 N of box friction plus the joint drag at 0.45 m/s is more than the MPC's
 //   friction pyramid lets it command (as push_7kg in test_pushing): vx_rmse 0.108, vx_mean 0.34, no fall.
 // mixed_friction (ground 0.3, box 0.6) no longer falls with the traction estimate: test_friction.cpp.
@@ -175,6 +198,15 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"friction_transition", "friction_transition", nullptr},
         Case{"friction_transition_patch_at_2m", "friction_transition",
              [](Scenario* s) { s->terrain.patches[0].x_min = 2.0; }},
+        Case{"friction_transition_patch_at_3_5m", "friction_transition",
+             [](Scenario* s) { s->terrain.patches[0].x_min = 3.5; }},
+        Case{"friction_transition_3kg", "friction_transition", [](Scenario* s) { s->object.mass = 3.0; }},
+        Case{"friction_transition_6kg", "friction_transition", [](Scenario* s) { s->object.mass = 6.0; }},
+        Case{"friction_transition_0.4_to_0.9", "friction_transition",
+             [](Scenario* s) {
+               s->terrain.friction = 0.4;
+               s->terrain.patches[0].friction = 0.9;
+             }},
         Case{"push_fast_0.45_6kg", "push_fast",
              [](Scenario* s) {
                setCommandSpeed(s, 0.45);

@@ -105,6 +105,46 @@ TEST(EventMetrics, TerrainChangesUnderRobotAndObjectAreEventsAndNoRecoveryIsNaN)
   EXPECT_EQ(own_ev[0].recovery_time_s, 0.0) << "never left the band";
 }
 
+// The box's front face reaching a patch is its own event (friction_under_object_front), before its centre
+// does: box 0.6 m deep pushed at 0.5 m/s, centre at 0.5 t + 0.5, patch from x = 2 -> front at 2.4 s, centre
+// at 3 s; the moving mean dips to 0.2 from 2.4 s and is back at 3.4 s.
+TEST(EventMetrics, FrontFaceOntoAPatchIsAnEventWithItsDipAndRecovery) {
+  TerrainSpec t;
+  t.friction = 0.3;
+  t.patches.push_back(FrictionPatch{2.0, 10.0, -1.0, 1.0, 0.8});
+  EventMetrics em(t, {}, true);
+  for (long k = 1; k <= 6000; ++k) {
+    const double tk = k * kDt;
+    const Vec3 centre(0.5 * tk + 0.5, 0, 0.2);
+    const Vec3 front = centre + Vec3(0.3, 0, 0);
+    em.record(tk, dip(tk, 2.4, 0.5, 0.2), 0.5, Vec3(0.5 * tk - 0.5, 0, 0.3), true, centre, &front);
+  }
+  const auto ev = em.finish();
+  ASSERT_GE(ev.size(), 2u);
+  EXPECT_EQ(ev[0].kind, "friction_under_object_front");
+  EXPECT_NEAR(ev[0].t, 2.4, 2 * kDt);
+  EXPECT_NEAR(ev[0].vx_min, 0.2, 1e-3);
+  // Outside the 0.03 m/s band while v < 0.47: from 2.45 s to 3.35 s.
+  EXPECT_NEAR(ev[0].recovery_time_s, 0.95, 2 * kDt);
+  EXPECT_EQ(ev[1].kind, "friction_under_object");
+  EXPECT_NEAR(ev[1].t, 3.0, 2 * kDt);
+}
+
+// MetricsRecorder finds the front face along the command from the box's pose: a box yawed by 90 degrees
+// shows its y extent ahead.
+TEST(MetricsRecorder, ObjectFrontIsTheFaceAheadAlongTheCommand) {
+  ObjectSpec box;
+  box.enabled = true;
+  box.size = Vec3(0.6, 0.4, 0.4);
+  MetricsRecorder r(TerrainSpec{}, 0.0, 1.0, kDt, box);
+  GroundTruth gt;
+  gt.object_pos = Vec3(1.0, 0.0, 0.2);
+  EXPECT_TRUE(r.objectFront(gt, Vec3::UnitX()).isApprox(Vec3(1.3, 0.0, 0.2)));
+  EXPECT_TRUE(r.objectFront(gt, -Vec3::UnitX()).isApprox(Vec3(0.7, 0.0, 0.2)));
+  gt.object_quat = Quat(Eigen::AngleAxisd(M_PI / 2, Vec3::UnitZ()));
+  EXPECT_TRUE(r.objectFront(gt, Vec3::UnitX()).isApprox(Vec3(1.2, 0.0, 0.2)));
+}
+
 TEST(MetricsRecorder, PushForceIsTheWindowMeanAlongTheCommandWhenMeasured) {
   // Window [1, 3] s, command along +x: 10 N up to 2 s, 30 N after (and 5 N across, not counted): 1001
   // samples of 10 N and 1000 of 30 N in the window -> 40010 / 2001 = 19.995 N.

@@ -218,7 +218,7 @@ TEST_F(MujocoSimTest, FrictionPatchFrictionIsInEffectForAFootOnIt) {
   t.patches.push_back(p);
   MujocoSim sim(model_, t, none_, params_, settings_);
   const auto feet = feetWorld(sim);
-  EXPECT_NEAR(feet[FR].z() - params_.foot_radius, 0.0005, 1e-9) << "the FR foot starts on the patch top";
+  EXPECT_NEAR(feet[FR].z() - params_.foot_radius, 0.0, 1e-9) << "the FR foot starts on the flat ground: patches have no height";
   sim.write(standCmd());
   run(sim, 0.5);
   for (int leg = 0; leg < kNumLegs; ++leg) {

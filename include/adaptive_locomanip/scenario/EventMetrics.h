@@ -1,6 +1,9 @@
 #pragma once
 // The velocity dip and recovery after each scenario event (an object event, or the terrain under the
 // robot or under the object changing friction or slope). Per event at t_e:
+//   friction_under_object: the friction under the object's centre changes; friction_under_object_front:
+//     under the centre of its front face (the face ahead along the commanded direction), the moment the
+//     box starts to cross a patch edge (paper Fig. 4: the dip of a box pushed onto grass);
 //   recovery_time_s: the first t_r >= t_e from which the 0.5 s moving mean of the forward velocity stays
 //     within kRecoveryTolerance of the command for kRecoveryHold, minus t_e; absent (NaN) when the run
 //     ends before that;
@@ -16,7 +19,9 @@ namespace adaptive_locomanip {
 
 struct EventMetric {
   double t = 0.0;
-  std::string kind;  // add_mass | remove | place_ahead | friction_under_robot | friction_under_object | slope_under_robot
+  // add_mass | remove | place_ahead | friction_under_robot | friction_under_object |
+  // friction_under_object_front | slope_under_robot
+  std::string kind;
   double vx_min = 0.0, vx_max = 0.0;
   double recovery_time_s = 0.0;  // NaN: not recovered before the run ended
 };
@@ -30,8 +35,9 @@ class EventMetrics {
   // friction change under it is an event too.
   EventMetrics(const TerrainSpec& terrain, const std::vector<ObjectEvent>& object_events, bool object_follows_ground);
   // One tick: time after the step, the forward velocity's moving mean, the commanded speed along it, the
-  // trunk's and (if any) the object's position.
-  void record(double t, double v_mean, double v_cmd, const Vec3& trunk, bool has_object, const Vec3& object);
+  // trunk's and (if any) the object's position and, if known, the centre of its front face.
+  void record(double t, double v_mean, double v_cmd, const Vec3& trunk, bool has_object, const Vec3& object,
+              const Vec3* object_front = nullptr);
   std::vector<EventMetric> finish() const;
 
  private:
@@ -44,6 +50,8 @@ class EventMetrics {
   std::vector<Sample> samples_;
   bool have_prev_ = false;
   double robot_mu_ = 0.0, robot_slope_ = 0.0, object_mu_ = 0.0;
+  bool have_front_ = false;
+  double front_mu_ = 0.0;
 };
 
 }  // namespace adaptive_locomanip

@@ -80,6 +80,8 @@ class MetricsRecorder {
   Vec3 forwardDirection(double yaw, const VelocityCommand& cmd, double x, double y, double* speed) const;
   // True when the trunk is below 0.15 m above the ground under it or tilted over 0.8 rad relative to it.
   bool isFallen(const GroundTruth& truth) const;
+  // Centre of the object's face ahead along d (the box's local axis most aligned with d).
+  Vec3 objectFront(const GroundTruth& truth, const Vec3& d) const;
 
  private:
   TerrainSpec terrain_;
@@ -91,6 +93,7 @@ class MetricsRecorder {
   };
   MovingMean fwd_, lat_, yaw_rate_;
   EventMetrics events_;
+  Vec3 object_size_;
   double fwd_mean_ = 0.0;
   std::size_t window_len_;
   // Accumulators over the metrics window.

@@ -5,10 +5,11 @@
 // LowCmd with the motor PD law at every physics step, and reports LowState. Ground truth is for
 // metrics and visualisation only.
 //
-// Contact model: terrain geoms (ground, patches, slope) have priority 1 and the object priority 2, so a
-// foot sees the terrain's friction and the object (on the ground or against the robot) its own. An object
-// without its own friction (ObjectSpec::friction_given false) has priority 0: it slides with the friction
-// of the terrain geom under it. Friction patches are boxes whose top face is 0.5 mm above z = 0.
+// Contact model: terrain geoms (ground, slope) have priority 1 and the object priority 2, so a foot sees
+// the terrain's friction and the object (on the ground or against the robot) its own. An object without
+// its own friction (ObjectSpec::friction_given false) has priority 0: it slides with the ground's friction.
+// Friction patches have no geometry: the ground is flat (or the slope) and a contact whose friction is
+// the ground's takes the patch's under the contact point (GroundFriction.h).
 //
 // The robot's side (SimSettings): LowState comes from MuJoCo's own sensors on the trunk's `imu` site
 // (added at the trunk origin when the robot file has none): accelerometer, gyro and framequat, passed
@@ -17,7 +18,8 @@
 // runs at every step on the true q, dq and MotorModel limits its torque by the joint speed.
 //
 // Stepping follows MuJoCo's mj_step1 / set controls / mj_step2 idiom (for the Euler integrator the same
-// physics as mj_step): after a step, mj_step1 has computed the new state's positions, velocities and
+// physics as mj_step; mj_step1 and mj_forward are MuJoCo's own stages run by GroundFriction.h, with the
+// patches' friction set between collision detection and the constraints): after a step, mj_step1 has computed the new state's positions, velocities and
 // contacts, so gyro and quaternion are of the state read() reports. The accelerometer and the foot
 // forces are those of the step that led to it (MuJoCo computes accelerations in mj_step2, for the state
 // before integration): the specific force and the contact normal forces the robot felt on its way there.
