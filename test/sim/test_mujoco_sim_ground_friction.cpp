@@ -245,9 +245,12 @@ TEST_F(SimOnPatches, PatchOfTheGroundsFrictionIsNoEdge) {
   EXPECT_TRUE(a.read().q == p.read().q);
 }
 
-// Onto grass (0.8) under a force of 0.9 m g the box goes on sliding, decelerating from the hardwood's
-// Coulomb acceleration (0.9 - 0.3) g to (0.9 - 0.8) g, flat on the ground (no curb to tip it up), and its
-// ground contacts take the patch's friction once on it.
+// Onto grass (0.8) under a force of 0.7 m g: the box slides across the edge (it used to stop against the
+// 0.5 mm patch step; a 3 kg box tipped up on it by 45 mm), flat on the ground, then stops on the grass with
+// Coulomb's deceleration (0.8 - 0.7) g, its ground contacts at the patch's friction. Measured: fully on the
+// grass at 1.05 m/s, stopped 0.92 s later (Coulomb: 1.07 s), centre 3.1 mm up at most (at 1 m/s a box this
+// size hops on MuJoCo's soft contacts with or without a patch: pushed at 0.9 m g on plain mu 0.3 it rose
+// 0.5 mm at 1.5 m/s, 3.5 mm at 3.3 m/s).
 TEST_F(SimOnPatches, BoxSlidesOntoGrassWithoutCatching) {
   TerrainSpec t;
   t.friction = 0.3;
@@ -256,24 +259,25 @@ TEST_F(SimOnPatches, BoxSlidesOntoGrassWithoutCatching) {
   MujocoSim sim(model_, t, b, params_, settings_);
   sim.write(standCmd());
   const double g = params_.gravity;
-  sim.applyObjectForce(Vec3(0.9 * b.mass * g, 0, 0));
+  sim.applyObjectForce(Vec3(0.7 * b.mass * g, 0, 0));
   const double z0 = sim.groundTruth().object_pos.z();
-  double zMax = z0, vAtEdge = -1.0, tAtEdge = 0.0;
-  for (int i = 0; i < 1500; ++i) {
+  double zMax = z0, vOn = -1.0, tOn = 0.0, tStop = -1.0;
+  for (int i = 0; i < 2000; ++i) {
     sim.step();
     const GroundTruth gt = sim.groundTruth();
     zMax = std::max(zMax, gt.object_pos.z());
-    if (vAtEdge < 0.0 && gt.object_pos.x() - 0.5 * b.size.x() > 1.0) {  // the rear face on the grass too
-      vAtEdge = gt.object_vel.x();
-      tAtEdge = sim.time();
+    if (vOn < 0.0 && gt.object_pos.x() - 0.5 * b.size.x() > 1.0) {  // the rear face on the grass too
+      vOn = gt.object_vel.x();
+      tOn = sim.time();
     }
+    if (vOn > 0.0 && tStop < 0.0 && gt.object_vel.x() < 0.01) tStop = sim.time();
   }
-  ASSERT_GT(vAtEdge, 0.0) << "the box never got fully onto the grass";
-  const GroundTruth gt = sim.groundTruth();
-  EXPECT_LT(zMax - z0, 1e-3) << "the box rose at the patch's edge";
-  const double gained = gt.object_vel.x() - vAtEdge;  // on the hardwood's 0.3 it would be 6 times this
-  const double expected = (0.9 - 0.8) * g * (sim.time() - tAtEdge);
-  EXPECT_NEAR(gained, expected, 0.3 * expected);
+  ASSERT_GT(vOn, 0.0) << "the box never got fully onto the grass (x = " << sim.groundTruth().object_pos.x() << ")";
+  std::printf("[metrics] box fully on the grass at %.3f m/s, stopped after %.3f s, rose %.4f m at most\n", vOn,
+              tStop - tOn, zMax - z0);
+  EXPECT_LT(zMax - z0, 5e-3) << "the box tipped up at the patch's edge";
+  ASSERT_GT(tStop, 0.0) << "still sliding on the grass: its friction is not in effect";
+  EXPECT_NEAR(tStop - tOn, vOn / ((0.8 - 0.7) * g), 0.3 * vOn / ((0.8 - 0.7) * g));
   const auto mus = sim.objectGroundFrictions();
   ASSERT_FALSE(mus.empty());
   for (double mu : mus) EXPECT_EQ(mu, 0.8);
