@@ -72,7 +72,7 @@ INSTANTIATE_TEST_SUITE_P(
 // friction_transition as shipped: pushing on the mu 0.3 hardwood at the command, then onto the grass beyond
 // the robot's traction (test_scenarios.cpp, known limits). Measured (adaptive, noise on, seed 1): no fall,
 // vx_mean 0.048, est_vx_rmse 0.062, contact 1.0, box moved 2.03 m, its centre on the grass at 15.6 s; the
-// dip after the front face reaches the patch (friction_under_object_front) 0.017 m/s, not recovered. With the
+// dip after the front face reaches the patch (friction_under_object_front) 0.014 m/s, not recovered. With the
 // former 0.5 mm patch step the box stopped with its centre at 2.20-2.23 m (its front face on the edge).
 TEST(FrictionTransition, NoFallAndTheBoxGetsOntoTheGrass) {
   Scenario s = loadScenario("friction_transition");
