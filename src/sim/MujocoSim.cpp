@@ -28,6 +28,9 @@ namespace {
 // Terrain contacts (they win foot-terrain pairs by priority) are stiffer than MuJoCo's default solref
 // (0.02 s time constant): with the default a standing foot sinks 0.4-0.6 mm. At 5 ms (5 physics steps,
 // within MuJoCo's 2-step stability bound) it sinks about 16 times less, and hard floors are closer to that.
+// (It was first set so that a foot would not sink through the former 0.5 mm patch step; it stays on its own
+// merits: with the default the loaded feet creep, push_5kg runs at vx_rmse 0.037 / est_vx_rmse 0.050 instead
+// of 0.0064 / 0.0070, the 2 kg friction_transition at 0.058 instead of 0.038; runner, noise on, seed 1.)
 constexpr const char* kTerrainSolref = "0.005 1";
 constexpr double kRemoveSideDistance = 10.0;  // m, where Remove puts the object, beside the robot
 constexpr int kGroundPriority = 1;

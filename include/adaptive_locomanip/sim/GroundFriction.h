@@ -12,9 +12,10 @@
 // ground.
 //
 // No global MuJoCo callback (mjcb_contactfilter etc. are process-wide, shared by every sim in the process):
-// the sim runs MuJoCo 2.2.2's position stage itself (step1WithGroundFriction, forwardWithGroundFriction) with the friction applied
-// between mj_collision and mj_makeConstraint. Without patches nothing is touched and these two are
-// mj_step1 / mj_forward call for call (test_ground_friction checks they are bit-identical).
+// the sim runs MuJoCo 2.2.2's position stage itself (step1WithGroundFriction, forwardWithGroundFriction)
+// with the friction applied between mj_collision and mj_makeConstraint. Without patches nothing is touched
+// and these two are mj_step1 / mj_forward call for call (test_mujoco_sim_ground_friction checks that they
+// are bit-identical).
 #include <vector>
 
 #include <mujoco/mujoco.h>
