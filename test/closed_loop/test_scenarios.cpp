@@ -192,10 +192,12 @@ INSTANTIATE_TEST_SUITE_P(
 //   already slows once the box's front face is on the grass. Measured (vx_rmse / vx_mean, dip = lowest
 //   0.5 s moving mean after the front face reaches the patch, friction_under_object_front's vx_min): as
 //   shipped 0.261 / 0.048 (dip 0.014 m/s at 6.6 s, never recovered; box centre on the grass at 15.6 s; no fall,
-//   contact 1.0); patch at 2.0 m 0.271 / 0.029; patch at 3.5 m 0.224 / 0.114; 3 kg 0.127 / 0.211 (23.5 N on
-//   the grass: the moving mean down to 0.095, back 4.4 s after the trunk reaches the grass); 6 kg 0.270 / 0.040; hardwood 0.4
-//   to grass 0.9 (44 N, within the 49 N of 0.4 m g but not with the losses) 0.217 / 0.092; a patch ending at 4.0 m as shipped (the 5 kg box never
-//   gets there). The 2 kg box (15.7 N on the grass, about what 5 kg takes on the hardwood) tracks: above.
+//   contact 1.0); patch at 2.0 m 0.271 / 0.029 (dip 0.008); patch at 3.5 m 0.224 / 0.114 (dip 0.010); 3 kg
+//   0.127 / 0.211 (23.5 N on the grass: dip 0.094, recovered 10.5 s after the front face reached the patch,
+//   4.4 s after the trunk did); 6 kg 0.270 / 0.040 (dip 0.004); hardwood 0.4 to grass 0.9 (44 N, within
+//   the 49 N of 0.4 m g but not with the losses) 0.217 / 0.092 (dip 0.024); none recovered but 3 kg, none
+//   fell; a patch ending at 4.0 m runs as shipped (the 5 kg box never gets there). The 2 kg box (15.7 N on the grass, about what 5 kg takes on
+//   the hardwood) tracks: above.
 // - push_fast_0.45_6kg: 35 N of box friction plus the joint drag at 0.45 m/s is more than the MPC's
 //   friction pyramid lets it command (as push_7kg in test_pushing): vx_rmse 0.108, vx_mean 0.34, no fall.
 // mixed_friction (ground 0.3, box 0.6) no longer falls with the traction estimate: test_friction.cpp.
