@@ -26,7 +26,7 @@ constexpr double kContactMin = 0.9;
 //   1.0, push_fast_0.55_4kg 0.016 / 1.0 (before the cmd_vel limit); recovery
 //   after each object event 0-1.2 s (remove 0.83-0.87 s, place_ahead 0.99-1.17 s, add_mass 0 s:
 //   the 0.5 s moving mean never leaves the 0.03 m/s band, dips to 0.27-0.29 m/s).
-//   Friction patches (commit after 214e8a0; vx_rmse / vx_mean; the front face's dip = vx_min and recovery
+//   Friction patches (at 5c45875; vx_rmse / vx_mean; the front face's dip = vx_min and recovery
 //   of friction_under_object_front; the trunk's friction_under_robot): patch_at_hardwood_mu 0.0052 / 0.304
 //   (no event: the friction does not change); 0.8_to_0.3 0.018 / 0.302 (0.264 m/s, 1.61 s; trunk 0.283,
 //   0 s); 2kg 0.038 / 0.290 (0.262, 0.95 s; trunk 0.187, 3.74 s); 2kg_patch_at_2m 0.0589 / 0.282 (0.262,
