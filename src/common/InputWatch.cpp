@@ -48,7 +48,10 @@ std::string InputWatch::describe(const Culprit& c) const {
   if (c.index < 0) return "";
   const Input& in = inputs_[c.index];
   char buf[256];
-  if (!in.seen) {
+  if (!in.seen && !std::isfinite(c.others)) {
+    std::snprintf(buf, sizeof(buf), "%s (never came, nor did any other input of this node: none ever reported a time)",
+                  in.name.c_str());
+  } else if (!in.seen) {
     std::snprintf(buf, sizeof(buf), "%s (never came; the others reached t=%.3f)", in.name.c_str(), c.others);
   } else if (c.last == c.others) {
     std::snprintf(buf, sizeof(buf), "%s (newest t=%.3f, as every input: the stall is here or upstream)", in.name.c_str(), c.last);

@@ -15,36 +15,74 @@ const char* objectEventKind(ObjectEvent::Type type) {
   }
   return "unknown";
 }
+// Time comparisons tolerate this much rounding of t = k * dt.
+constexpr double kTimeEps = 1e-9;
 }  // namespace
 
 EventMetrics::EventMetrics(const TerrainSpec& terrain, const std::vector<ObjectEvent>& object_events,
                            bool object_follows_ground)
     : terrain_(terrain), object_follows_ground_(object_follows_ground) {
-  for (const ObjectEvent& e : object_events) {
-    EventMetric m;
-    m.t = e.t;
-    m.kind = objectEventKind(e.type);
-    events_.push_back(m);
+  capacity_ = object_events.size() + kMaxTerrainEvents;
+  events_.reserve(capacity_);
+  for (const ObjectEvent& e : object_events) add(e.t, objectEventKind(e.type));
+}
+
+EventMetrics::Tracker* EventMetrics::add(double t, const char* kind) {
+  if (events_.size() >= capacity_) {
+    ++dropped_;
+    return nullptr;
+  }
+  Tracker e;
+  e.t = t;
+  e.kind = kind;
+  events_.push_back(e);  // within the reserved capacity: no allocation
+  return &events_.back();
+}
+
+// The recovery rule, one sample at a time: a stretch within the band starts at the first sample after the
+// latest one outside it (at the event's first sample if none); recovered once a stretch lasts kRecoveryHold.
+void EventMetrics::Tracker::update(double ts, double v_mean, double v_cmd) {
+  if (state == State::Done) return;
+  if (state == State::Pending) {
+    if (ts < t - kTimeEps) return;
+    state = State::Active;
+    first_t = start_t = ts;
+    restart = false;
+    vx_min = std::numeric_limits<double>::infinity();
+    vx_max = -std::numeric_limits<double>::infinity();
+    recovery_time_s = std::numeric_limits<double>::quiet_NaN();
+  }
+  vx_min = std::min(vx_min, v_mean);
+  vx_max = std::max(vx_max, v_mean);
+  if (!(std::abs(v_mean - v_cmd) <= kRecoveryTolerance)) {
+    restart = true;
+    return;
+  }
+  if (restart) {
+    start_t = ts;
+    restart = false;
+  }
+  if (ts - start_t >= kRecoveryHold - kTimeEps) {
+    recovery_time_s = start_t - first_t;
+    state = State::Done;
   }
 }
 
 void EventMetrics::record(double t, double v_mean, double v_cmd, const Vec3& trunk, bool has_object,
                           const Vec3& object) {
-  samples_.push_back({t, v_mean, v_cmd});
+  for (Tracker& e : events_) e.update(t, v_mean, v_cmd);
   const double robot_mu = terrain_.frictionAt(trunk.x(), trunk.y());
   const double robot_slope = terrain_.slopeAngleAt(trunk.x(), trunk.y());
   const double object_mu = has_object ? terrain_.frictionAt(object.x(), object.y()) : 0.0;
   if (have_prev_) {
-    auto add = [&](const char* kind) {
-      EventMetric m;
-      m.t = t;
-      m.kind = kind;
-      events_.push_back(m);
+    // A change at this sample: its tracker starts with this sample.
+    auto change = [&](const char* kind) {
+      if (Tracker* e = add(t, kind)) e->update(t, v_mean, v_cmd);
     };
-    if (robot_mu != robot_mu_) add("friction_under_robot");
-    if (robot_slope != robot_slope_) add("slope_under_robot");
+    if (robot_mu != robot_mu_) change("friction_under_robot");
+    if (robot_slope != robot_slope_) change("slope_under_robot");
     // A removed object jumps far away: only a change while it is being pushed along counts.
-    if (object_follows_ground_ && has_object && object_mu != object_mu_) add("friction_under_object");
+    if (object_follows_ground_ && has_object && object_mu != object_mu_) change("friction_under_object");
   }
   have_prev_ = true;
   robot_mu_ = robot_mu;
@@ -54,33 +92,15 @@ void EventMetrics::record(double t, double v_mean, double v_cmd, const Vec3& tru
 
 std::vector<EventMetric> EventMetrics::finish() const {
   std::vector<EventMetric> out;
-  for (EventMetric e : events_) {
-    const auto first = std::lower_bound(samples_.begin(), samples_.end(), e.t - 1e-9,
-                                        [](const Sample& s, double t) { return s.t < t; });
-    if (first == samples_.end()) continue;  // after the run's end
-    // Recovery starts after the latest sample outside the tolerance band.
-    auto within = [](const Sample& s) { return std::abs(s.v_mean - s.v_cmd) <= kRecoveryTolerance; };
-    auto start = first;
-    auto end = samples_.end();
-    e.recovery_time_s = std::numeric_limits<double>::quiet_NaN();
-    for (auto it = first; it != samples_.end(); ++it) {
-      if (!within(*it)) {
-        start = it + 1;
-        continue;
-      }
-      if (it->t - start->t >= kRecoveryHold - 1e-9) {
-        e.recovery_time_s = start->t - first->t;
-        end = it + 1;
-        break;
-      }
-    }
-    e.vx_min = std::numeric_limits<double>::infinity();
-    e.vx_max = -std::numeric_limits<double>::infinity();
-    for (auto it = first; it != end; ++it) {
-      e.vx_min = std::min(e.vx_min, it->v_mean);
-      e.vx_max = std::max(e.vx_max, it->v_mean);
-    }
-    out.push_back(e);
+  for (const Tracker& e : events_) {
+    if (e.state == Tracker::State::Pending) continue;  // after the run's end
+    EventMetric m;
+    m.t = e.t;
+    m.kind = e.kind;
+    m.vx_min = e.vx_min;
+    m.vx_max = e.vx_max;
+    m.recovery_time_s = e.recovery_time_s;
+    out.push_back(m);
   }
   std::stable_sort(out.begin(), out.end(), [](const EventMetric& a, const EventMetric& b) { return a.t < b.t; });
   return out;

@@ -96,9 +96,12 @@ MetricsRecorder::MetricsRecorder(const TerrainSpec& terrain, double window_start
       window_start_(window_start),
       window_end_(window_end),
       dt_(dt),
+      window_len_(std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(kMovingMeanWindow / dt)))),
+      fwd_(window_len_),
+      lat_(window_len_),
+      yaw_rate_(window_len_),
       events_(terrain, object.enabled ? object.events : std::vector<ObjectEvent>{},
-              object.enabled && !object.friction_given),
-      window_len_(static_cast<std::size_t>(std::lround(kMovingMeanWindow / dt))) {}
+              object.enabled && !object.friction_given) {}
 
 Vec3 MetricsRecorder::forwardDirection(double yaw, const VelocityCommand& cmd, double x, double y,
                                        double* speed) const {
@@ -118,14 +121,16 @@ Vec3 MetricsRecorder::forwardDirection(double yaw, const VelocityCommand& cmd, d
   return d.normalized();
 }
 
-double MetricsRecorder::MovingMean::add(double v, std::size_t len) {
-  values.push_back(v);
+double MetricsRecorder::MovingMean::add(double v) {
   sum += v;
-  if (values.size() > len) {
-    sum -= values.front();
-    values.pop_front();
+  if (count == values.size()) {
+    sum -= values[next];  // the oldest leaves
+  } else {
+    ++count;
   }
-  return sum / values.size();
+  values[next] = v;
+  next = (next + 1) % values.size();
+  return sum / static_cast<double>(count);
 }
 
 bool MetricsRecorder::isFallen(const GroundTruth& truth) const {
@@ -143,10 +148,10 @@ void MetricsRecorder::record(const MetricsSample& s) {
   double v_cmd = 0.0;
   const Vec3 d = forwardDirection(s.desired_yaw, s.command, s.truth.pos.x(), s.truth.pos.y(), &v_cmd);
   const Vec3 across = Vec3::UnitZ().cross(d).normalized();
-  fwd_mean_ = fwd_.add(s.truth.vel.dot(d), window_len_);
-  const double lat_mean = lat_.add(s.truth.vel.dot(across), window_len_);
+  fwd_mean_ = fwd_.add(s.truth.vel.dot(d));
+  const double lat_mean = lat_.add(s.truth.vel.dot(across));
   const double yaw_rate = (s.truth.quat.toRotationMatrix() * s.truth.omega_body).z();
-  const double yaw_rate_mean = yaw_rate_.add(yaw_rate, window_len_);
+  const double yaw_rate_mean = yaw_rate_.add(yaw_rate);
 
   events_.record(s.t, fwd_mean_, v_cmd, s.truth.pos, s.truth.has_object, s.truth.object_pos);
 
@@ -189,6 +194,7 @@ void MetricsRecorder::finish(Metrics* m) const {
   m->fell_time = fell_time_;
   m->object_displacement_m = object_path_;
   m->events = events_.finish();
+  if (events_.droppedEvents() > 0) m->extra.emplace_back("events_dropped", static_cast<double>(events_.droppedEvents()));
   if (n_ > 0) {
     m->vx_rmse = std::sqrt(sum_v_err2_ / n_);
     m->vx_mean = sum_v_ / n_;

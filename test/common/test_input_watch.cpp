@@ -70,6 +70,16 @@ TEST(InputWatch, AnInputThatNeverCameIsBlamed) {
   EXPECT_EQ(w.describe(w.culprit()), "b (never came; the others reached t=0.500)");
 }
 
+TEST(InputWatch, NoInputEverCameSaysSoInsteadOfATime) {
+  // A node shut down before any message: the record said "the others reached t=-inf" (issue 11).
+  InputWatch w;
+  w.add("a", 0);
+  w.add("b", 3);
+  const std::string d = w.describe(w.culprit());
+  EXPECT_EQ(d, "a (never came, nor did any other input of this node: none ever reported a time)");
+  EXPECT_EQ(d.find("inf"), std::string::npos);
+}
+
 TEST(InputWatch, StallReportedOnceAfterTheTimeoutAndOnlyPastTheFirstStamp) {
   InputWatch w;
   const int a = w.add("a", 0);

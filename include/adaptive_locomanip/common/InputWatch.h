@@ -23,7 +23,7 @@ class InputWatch {
   struct Culprit {
     int index = -1;         // -1: no input registered
     double last = 0.0;      // s, its newest stamp (-inf: never came)
-    double others = 0.0;    // s, the newest stamp over all inputs
+    double others = 0.0;    // s, the newest stamp over all inputs (-inf: none ever came)
   };
 
   // Registers an input; returns its index for feed(). Inputs are registered before the first feed.
@@ -37,7 +37,8 @@ class InputWatch {
   Culprit culprit() const;
   // "NAME (newest t=..., the others reached t=...)"; with every input at one stamp, "... as every input: the
   // stall is here or upstream" (a node that does not see the sim's topics can only name its earliest input);
-  // "" without inputs.
+  // "NAME (never came; the others reached t=...)" or, when no input ever came, "NAME (never came, nor did any
+  // other input of this node: none ever reported a time)"; "" without inputs.
   std::string describe(const Culprit& c) const;
 
   const std::vector<Input>& inputs() const { return inputs_; }

@@ -2,7 +2,8 @@
 // Accumulates one run's ground truth, estimate and desired trajectory, and computes metrics.json
 // (CONTRACT.md): tracking along the commanded direction (along the slope on a slope) with a 0.5 s
 // moving mean of the forward velocity, position error, estimator error, fall detection.
-#include <deque>
+// Every figure is a streaming computation (running sums, a fixed ring for the moving mean, EventMetrics'
+// per-event state): memory is fixed at construction and record() does not allocate (test_metrics_streaming).
 #include <ostream>
 #include <string>
 #include <utility>
@@ -72,6 +73,9 @@ class MetricsRecorder {
   void record(const MetricsSample& s);
   // Fills the tracking / estimation / fall fields of `m`.
   void finish(Metrics* m) const;
+  // Terrain changes beyond EventMetrics::kMaxTerrainEvents (not in `events`; finish() adds the count to
+  // `extra` as events_dropped when there were any).
+  long droppedEvents() const { return events_.droppedEvents(); }
   double forwardVelocityMean() const { return fwd_mean_; }
 
   // Along-ground unit vector of the commanded direction at (x, y): the heading-frame x axis when the
@@ -84,15 +88,19 @@ class MetricsRecorder {
  private:
   TerrainSpec terrain_;
   double window_start_, window_end_, dt_;
+  // The mean of the last `len` values, in a ring allocated once: the same sums, in the same order, as
+  // the deque it replaced (add v, then subtract the value that leaves), so the same bits.
   struct MovingMean {
-    std::deque<double> values;
+    explicit MovingMean(std::size_t len) : values(len) {}
+    std::vector<double> values;
+    std::size_t next = 0, count = 0;
     double sum = 0.0;
-    double add(double v, std::size_t len);
+    double add(double v);
   };
+  std::size_t window_len_;
   MovingMean fwd_, lat_, yaw_rate_;
   EventMetrics events_;
   double fwd_mean_ = 0.0;
-  std::size_t window_len_;
   // Accumulators over the metrics window.
   double sum_lat2_ = 0, sum_yaw_rate_err2_ = 0;
   double n_contact_ = 0;
