@@ -32,6 +32,9 @@ unitree_bridge_node:
   resend_period: 0.02      # s (wall) between re-sends of the first state while the controller starts (its first MPC solve)
   wait_for_metrics: false  # with a scenario (a1_hardware.launch sets it): start once metrics_node is connected
   realtime_priority: 80    # SCHED_FIFO of the 1 kHz loop where the system allows it (else a warning, normal scheduling)
+                           # and mlockall of the process (else a warning, pageable)
+  fault_hold: 0.5          # link sim with a scenario: s of robot time the damping after a lost controller (command
+                           # watchdog in walk) is recorded before the run ends (metrics.json's fault_* keys, as sim_node's)
 state_estimator_node:
   publish_tf: true         # odom -> trunk (REP-105)
   wait_for_forces: true    # lockstep: tick k+1's traction estimate waits for tick k's ground_forces (as the runner);

@@ -24,6 +24,10 @@
        respawned when it dies: the leg loop stands on the stale plan meanwhile and walks on with the new
        process' plans (rostest a1_sim test_mpc_killed_respawns_and_walks_on). -->
   <arg name="mpc_process" default="false"/>
+  <!-- Further nodes as processes of their own (not respawned), comma-separated, from gait_scheduler_node,
+       state_estimator_node, adaptive_force_node, leg_controller_node, unitree_bridge_node: to kill or stop one
+       and see the rest of the graph react (rostest a1_faults). Default: all in graph_manager's process. -->
+  <arg name="processes" default=""/>
   <!-- The bridge's first mode: passive on a real robot (step it with
        `rosservice call /unitree_bridge_node/set_mode stand_up`, then `walk`); a simulated A1 is reset standing
        and starts in walk (start_mode:=passive to rehearse the real procedure in the sim). -->
@@ -90,14 +94,26 @@
     <param name="num_worker_threads" value="2"/>  <!-- executor nodelet only -->
     <!-- SCHED_FIFO for the callback thread (the controller chain) where allowed: below the bridge loop's 80. -->
     <param name="realtime_priority" value="$(eval 70 if arg('executor') == 'single_thread' and arg('fifo') else 0)"/>
-    <param name="nodelets" type="yaml" value="$(eval str(['unitree_bridge_node/UnitreeBridgeNodelet',
+    <!-- (arg() is not visible inside a comprehension's condition under eval: zipped in.) -->
+    <param name="nodelets" type="yaml" value="$(eval str([n for n, own in zip(['unitree_bridge_node/UnitreeBridgeNodelet',
       'gait_scheduler_node/GaitSchedulerNodelet', 'state_estimator_node/StateEstimatorNodelet',
-      'adaptive_force_node/AdaptiveForceNodelet', 'leg_controller_node/LegControllerNodelet']
+      'adaptive_force_node/AdaptiveForceNodelet', 'leg_controller_node/LegControllerNodelet'],
+      [str(arg('processes')).split(',')] * 5) if n.split('/')[0] not in own]
       + ([] if arg('mpc_process') else ['mpc_node/MpcNodelet'])
       + (['scenario_playback_node/ScenarioPlaybackNodelet', 'metrics_node/MetricsNodelet'] if arg('has_scenario') else [])))"/>
   </node>
   <node if="$(arg mpc_process)" pkg="adaptive_locomanip" type="mpc_node" name="mpc_node" output="screen"
         respawn="true"/>
+  <node if="$(eval 'gait_scheduler_node' in str(arg('processes')).split(','))" pkg="adaptive_locomanip"
+        type="gait_scheduler_node" name="gait_scheduler_node" output="screen"/>
+  <node if="$(eval 'state_estimator_node' in str(arg('processes')).split(','))" pkg="adaptive_locomanip"
+        type="state_estimator_node" name="state_estimator_node" output="screen"/>
+  <node if="$(eval 'adaptive_force_node' in str(arg('processes')).split(','))" pkg="adaptive_locomanip"
+        type="adaptive_force_node" name="adaptive_force_node" output="screen"/>
+  <node if="$(eval 'leg_controller_node' in str(arg('processes')).split(','))" pkg="adaptive_locomanip"
+        type="leg_controller_node" name="leg_controller_node" output="screen"/>
+  <node if="$(eval 'unitree_bridge_node' in str(arg('processes')).split(','))" pkg="adaptive_locomanip"
+        type="unitree_bridge_node" name="unitree_bridge_node" output="screen"/>
 
   <rosparam command="load" file="$(find adaptive_locomanip)/config/topics.yaml" ns="unitree_bridge_node"/>
   <rosparam command="load" file="$(find adaptive_locomanip)/config/topics.yaml" ns="gait_scheduler_node"/>

@@ -14,10 +14,21 @@ FaultHold::FaultHold(const RobotParams& params, const ControllerSettings& settin
 }
 
 LowCmd FaultHold::command(double t, const LowState& state, const GroundTruth& truth) {
+  LowCmd cmd;
+  if (summary_.fell || fall_check_.isFallen(truth)) {
+    legs_.damping(&cmd);
+    ++summary_.damped_steps;
+  } else {
+    legs_.stand(&cmd);
+  }
+  observe(t, cmd, state, truth);
+  return cmd;
+}
+
+void FaultHold::observe(double t, const LowCmd& cmd, const LowState& state, const GroundTruth& truth) {
   const double height = truth.pos.z() - terrain_.heightAt(truth.pos.x(), truth.pos.y());
   const double tilt = std::acos(std::clamp(truth.quat.toRotationMatrix()(2, 2), -1.0, 1.0));
-  const bool first = summary_.t_safe < 0.0;
-  if (first) {
+  if (summary_.t_safe < 0.0) {
     summary_.t_safe = t;
     summary_.trunk_height_min = height;
   }
@@ -25,18 +36,10 @@ LowCmd FaultHold::command(double t, const LowState& state, const GroundTruth& tr
   summary_.tilt_max = std::max(summary_.tilt_max, tilt);
   summary_.held_s = t + dt_ - summary_.t_safe;
   if (fall_check_.isFallen(truth)) summary_.fell = true;
-  LowCmd cmd;
-  if (summary_.fell) {
-    legs_.damping(&cmd);
-    ++summary_.damped_steps;
-  } else {
-    legs_.stand(&cmd);
-  }
   for (int i = 0; i < kNumJoints; ++i) {
     summary_.tau_command_max =
         std::max(summary_.tau_command_max, std::abs(predictedTorque(cmd.motor[i], state.q[i], state.dq[i])));
   }
-  return cmd;
 }
 
 }  // namespace adaptive_locomanip

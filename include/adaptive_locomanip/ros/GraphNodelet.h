@@ -30,12 +30,15 @@ class GraphNodelet : public nodelet::Nodelet {
  protected:
   virtual void init() = 0;
 
+  // stage: the tick stage that publishes the topic, when not its type's (kTickStage; e.g. ground_forces comes
+  // from the leg controller in real time); -1: not watched.
   template <class M, class F>
   ros::Subscriber subscribe(ros::NodeHandle& nh, const std::string& topic_name, F&& callback,
-                            int queue_size = kQueueSize) {
+                            int queue_size = kQueueSize, int stage = kTickStage<M>) {
     boost::function<void(const boost::shared_ptr<const M>&)> cb(std::forward<F>(callback));
     if constexpr (kTickStage<M> >= 0) {
-      const int index = watchInput(nh.resolveName(topic_name), kTickStage<M>);
+      if (stage < 0) return nh.subscribe<M>(topic_name, queue_size, cb, ros::VoidConstPtr(), transportHints());
+      const int index = watchInput(nh.resolveName(topic_name), stage);
       cb = [this, index, inner = cb](const boost::shared_ptr<const M>& m) {
         fedInput(index, m->header.stamp.toSec());
         inner(m);

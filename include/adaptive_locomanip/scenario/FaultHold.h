@@ -5,7 +5,8 @@
 // or joint damping once it has fallen; and a record of how it went, for metrics.json: the sim time from
 // the controller's last command to the first safe one, the lowest trunk height above the ground, the
 // largest tilt and the largest torque the safe command asks of a motor at the measured state (before
-// the motor's own saturation, so that a command beyond the motors shows).
+// the motor's own saturation, so that a command beyond the motors shows). observe() keeps the record of a
+// safe command given by someone else (the real-time bridge's damping, UnitreeBridgeNodelet).
 #include "adaptive_locomanip/common/Types.h"
 #include "adaptive_locomanip/control/ControllerSettings.h"
 #include "adaptive_locomanip/control/LegController.h"
@@ -32,6 +33,9 @@ class FaultHold {
             double t_last_command);
   // The safe command for the step starting at sim time t, at the measured state and the sim's truth.
   LowCmd command(double t, const LowState& state, const GroundTruth& truth);
+  // Only the record, of a safe command someone else gave for the step starting at t (the real-time
+  // bridge's damping after its watchdog fired): command() records through it.
+  void observe(double t, const LowCmd& cmd, const LowState& state, const GroundTruth& truth);
   const FaultSummary& summary() const { return summary_; }
 
  private:

@@ -156,9 +156,10 @@ class MetricsNodelet : public GraphNodelet {
         [tp](const AdaptiveStateStampedConstPtr& m) { tp->tick_sync->add<3>(m); }, kUnboundedQueue));
     subs_.push_back(subscribe<geometry_msgs::WrenchStamped>(sub_nh_, pre + topic(pnh, "manipulation_force"),
         [tp](const geometry_msgs::WrenchStampedConstPtr& m) { tp->tick_sync->add<4>(m); }, kUnboundedQueue));
+    // Real time: the forces the leg controller applied (its own output), not the MPC's.
     subs_.push_back(subscribe<GroundReactionForces>(
         sub_nh_, pre + topic(pnh, "ground_forces"), [tp](const GroundReactionForcesConstPtr& m) { tp->tick_sync->add<5>(m); },
-        kUnboundedQueue));
+        kUnboundedQueue, realtime_ ? kTickStage<LowCmdStamped> : kTickStage<GroundReactionForces>));
     subs_.push_back(subscribe<FootForces>(sub_nh_, pre + topic(pnh, "foot_forces"),
                                           [tp](const FootForcesConstPtr& m) { tp->tick_sync->add<6>(m); }, kUnboundedQueue));
     subs_.push_back(subscribe<nav_msgs::Odometry>(sub_nh_, pre + topic(pnh, "ground_truth"),
@@ -183,7 +184,7 @@ class MetricsNodelet : public GraphNodelet {
         tp->mpc_stats.solve_ms.add(m->solve_ms);
         ++tp->plans_received;
         tp->plan_iterations += m->iterations;
-      }, kUnboundedQueue));
+      }, kUnboundedQueue, -1));  // not watched: a plan per solve, its newest stamp lags the ticks' by up to a solve
       subs_.push_back(subscribe<ControlLoopStats>(sub_nh_, pre + topic(pnh, "control_stats"),
                                                   [tp](const ControlLoopStatsConstPtr& m) { tp->loop_stats = m; },
                                                   kUnboundedQueue));

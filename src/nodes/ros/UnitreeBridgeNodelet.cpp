@@ -1,5 +1,5 @@
 // unitree_bridge_node: the robot side of the real-time graph. A 1 kHz loop on the wall clock
-// (steady_clock, absolute deadlines) that, every period, takes the newest LowCmd, passes it through gate()
+// (steady_clock, absolute deadlines: clock_nanosleep TIMER_ABSTIME; SCHED_FIFO and mlockall where allowed) that, every period, takes the newest LowCmd, passes it through gate()
 // (the safety layer, hardware/BridgeCore.h: mode machine, watchdogs, joint/torque/power limits, from
 // config/hardware.yaml), hands it to the robot link (RobotIo), lets one period pass (advance) and publishes
 // the state it reads back (imu, joint_state, foot_forces, stamped with the robot's clock). It never waits
@@ -8,6 +8,9 @@
 //   ~link sim: a MuJoCo A1 (terrain and object from /graph/scenario when it is set, else flat ground),
 //              stepped once per period; also publishes ground truth, the object pose and its contact with
 //              the head (metrics, rviz).
+//              With a scenario, a watchdog's damping in walk (the controller lost: no LowCmd for
+//              command_timeout) is recorded for ~fault_hold s (FaultHold's record: graph/sim_fault, metrics.json's
+//              fault_* keys) and then the run ends with "error: controller lost: ..." on sim_status.
 //              Before the loop starts it holds the sim and re-sends the first state until the first LowCmd
 //              comes (the robot is "switched on" once the controller is up). With a scenario it stops at
 //              `duration`.
@@ -16,6 +19,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cstdio>
 #include <limits>
 #include <memory>
 #include <mutex>
@@ -38,6 +42,7 @@
 #include "adaptive_locomanip/ros/Conversions.h"
 #include "adaptive_locomanip/ros/GraphNodelet.h"
 #include "adaptive_locomanip/ros/NodeDiagnostics.h"
+#include "adaptive_locomanip/scenario/FaultHold.h"
 #include "adaptive_locomanip/sim/MujocoSim.h"
 
 namespace adaptive_locomanip {
@@ -96,6 +101,7 @@ class UnitreeBridgeNodelet : public GraphNodelet {
     wait_for_metrics_ = requireBool(pnh, "wait_for_metrics");
     priority_ = requireInt(pnh, "realtime_priority", 0, 99);
     period_ = controller_.settings.dt;
+    fault_hold_ = requireDouble(pnh, "fault_hold", 0.0, 60.0);
     if (link_ == "sim") {
       initSim(nh);
     } else if (link_ == "sdk") {
@@ -148,6 +154,7 @@ class UnitreeBridgeNodelet : public GraphNodelet {
       diagnostics_->tickInput();
       received_ = fromMsg(*m);
       received_at_ = seconds(Clock::now());
+      received_stamp_ = m->header.stamp.toSec();
       have_cmd_ = true;
     });
     metrics_ready_sub_ = subscribe<std_msgs::Empty>(cb_nh_, topic(pnh, "metrics_ready"),
@@ -199,6 +206,7 @@ class UnitreeBridgeNodelet : public GraphNodelet {
     }
     sim_->reset();
     robot_ = sim_.get();
+    terrain_ = sc.terrain;
     nh.setParam("graph/robot_mass_sim_kg", sim_->totalRobotMass());
   }
 
@@ -322,6 +330,10 @@ class UnitreeBridgeNodelet : public GraphNodelet {
     if (priority_ > 0 && !setRealtimePriority(priority_, &why)) {
       NODELET_WARN("bridge loop keeps normal scheduling (SCHED_FIFO %d refused: %s)", priority_, why.c_str());
     }
+    // The process' pages locked in RAM (no page fault inside a period), with the same switch as SCHED_FIFO.
+    if (priority_ > 0 && !lockProcessMemory(&why)) {
+      NODELET_WARN("bridge loop's process memory stays pageable (mlockall refused: %s)", why.c_str());
+    }
 
     const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(period_));
     Clock::time_point next = Clock::now();
@@ -341,6 +353,7 @@ class UnitreeBridgeNodelet : public GraphNodelet {
       const double now_s = seconds(now);
       const LowCmd cmd = gate(received_, state_, now_s);
       if (core_->mode() != BridgeMode::Walk) ++damped;
+      if (recordFault(cmd)) break;
       robot_->write(cmd);
       try {
         robot_->advance();
@@ -364,14 +377,56 @@ class UnitreeBridgeNodelet : public GraphNodelet {
         dropped += (after - next) / period;
         next = after;
       }
-      std::this_thread::sleep_until(next);
+      sleepUntil(next);  // absolute deadline (clock_nanosleep TIMER_ABSTIME)
     }
     NODELET_INFO("bridge loop done: period p99 %.3f ms, max %.3f ms over %ld periods (work p99 %.3f ms, max %.3f; "
                  "woken late p99 %.3f ms, max %.3f); %ld deadlines dropped, %ld ticks damped",
                  period_ms_.percentile(0.99), period_ms_.max(), static_cast<long>(period_ms_.count()),
                  work_ms_.percentile(0.99), work_ms_.max(), wake_late_ms_.percentile(0.99), wake_late_ms_.max(), dropped,
                  damped);
+    if (fault_) {
+      reportFault();
+      return;
+    }
     finish("finished");
+  }
+
+  // link sim with a scenario: the watchdogs' damping in walk (not the e-stop, not a requested mode) means the
+  // controller was lost. Its damping is recorded (FaultHold::observe) until it has lasted fault_hold; true
+  // then (the run ends). A real robot (link sdk) stays in damping until the user acts.
+  bool recordFault(const LowCmd& cmd) {
+    if (!sim_ || ticks_ == 0 || fault_hold_ <= 0.0) return false;
+    const BridgeMode mode = core_->mode();
+    if (!fault_ && was_walk_ && mode == BridgeMode::Damping && !core_->status().estop_latched) {
+      fault_ = std::make_unique<FaultHold>(controller_.params, controller_.settings, terrain_, received_stamp_);
+      fault_reason_ = core_->status().last_reason;
+    }
+    was_walk_ = mode == BridgeMode::Walk;
+    if (!fault_) return false;
+    fault_->observe(robot_->time(), cmd, state_, sim_->groundTruth());
+    return fault_->summary().held_s >= fault_hold_ - 1e-9;
+  }
+
+  // After the loop (the parameter server's calls may block): the record for metrics_node, before the status
+  // that makes it write metrics.json (as sim_node's holdSafely).
+  void reportFault() {
+    const FaultSummary& f = fault_->summary();
+    ros::NodeHandle& nh = getNodeHandle();
+    const std::string key = "graph/sim_fault";
+    nh.setParam(key + "/t_last_command", f.t_last_command);
+    nh.setParam(key + "/t_safe", f.t_safe);
+    nh.setParam(key + "/held_s", f.held_s);
+    nh.setParam(key + "/trunk_height_min_m", f.trunk_height_min);
+    nh.setParam(key + "/tilt_max_rad", f.tilt_max);
+    nh.setParam(key + "/tau_command_max_nm", f.tau_command_max);
+    nh.setParam(key + "/tau_limit_nm", controller_.params.torque_limit);
+    nh.setParam(key + "/fell", f.fell);
+    char status[400];
+    std::snprintf(status, sizeof(status),
+                  "error: controller lost: no LowCmd since t=%.3f; the bridge damped from t=%.3f (%s) for %.2f s",
+                  f.t_last_command, f.t_safe, fault_reason_.c_str(), f.held_s);
+    NODELET_ERROR("%s", status);
+    finish(status);
   }
 
   static constexpr double kPollSlice = 0.001;  // s (wall) of one wait on the callback queue
@@ -382,6 +437,11 @@ class UnitreeBridgeNodelet : public GraphNodelet {
   double startup_timeout_ = 0.0, resend_period_ = 0.0, period_ = 0.0;
   bool wait_for_metrics_ = false;
   int priority_ = 0;
+  double fault_hold_ = 0.0;  // s of robot time a lost controller's damping is recorded before the run ends
+  TerrainSpec terrain_;      // link sim: the scenario's (the fault record's trunk height above it)
+  std::unique_ptr<FaultHold> fault_;
+  std::string fault_reason_;
+  bool was_walk_ = false;
   long late_periods_ = 0;  // the loop thread's own: periods over kLatePeriodFactor periods
   long ticks_ = 0;  // with a scenario: its duration in periods; else 0 (run until shut down)
   std::unique_ptr<MujocoSim> sim_;
@@ -401,6 +461,7 @@ class UnitreeBridgeNodelet : public GraphNodelet {
   // The loop thread's own (its callback queue runs on it).
   LowCmd received_;
   double received_at_ = -1e9;
+  double received_stamp_ = 0.0;  // s, robot time of the state the newest LowCmd answered
   bool have_cmd_ = false;
   bool metrics_ready_ = false;
   LowState state_;

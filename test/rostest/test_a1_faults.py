@@ -1,0 +1,182 @@
+#!/usr/bin/python3
+"""Faults of the real-time graph (a1_hardware.launch link:=sim, push_5kg_8s), each node under test as a process
+of its own (processes:=NODE), kill -9 or SIGSTOP 2.5 s in (walking, against the box). The MPC's own faults are
+rostest a1_sim's (its plan ages: the leg loop stands, a respawned MPC walks on).
+- The leg controller, the estimator, the gait scheduler: no LowCmd reaches the bridge, whose command watchdog
+  (sim_command_timeout 15 ms here) damps the robot; the damping is recorded for fault_hold (0.5 s) and the run
+  ends: completed false, "controller lost", the cause (the input that stopped first, its node, that node's
+  process gone or stopped), the reaction <= 20 ms of robot time, the trunk up, no torque asked over the limit.
+- The adaptive force estimator: the MPC waits for its force, so plans stop and the leg loop stands on the
+  stale plan after control.max_plan_age (0.1 s: the plan is valid that long, so the reaction is that age, not
+  20 ms). The bridge keeps getting commands; the run ends when nothing advances after the scenario's end
+  (metrics_node input_timeout): "stalled:", naming the adaptive node's topic and process.
+- The sim link (unitree_bridge_node, the robot side): the controllers get no state; the record says the robot
+  side stalled, naming its process, never a lost controller. (A stopped or killed sim cannot be asked about
+  its trunk: nothing is asserted about the robot.)"""
+import os
+import re
+import signal
+import subprocess
+import sys
+import time
+import unittest
+
+import graph_common as gc  # first: puts the devel space's messages on the path
+import rospy
+import rostest
+from adaptive_locomanip.msg import ControlLoopStats
+
+OUT = os.path.join(os.environ.get("TMPDIR", "/tmp"), "adaptive_locomanip_rostest", "a1_faults")
+SCENARIO = os.path.join(os.path.dirname(os.path.abspath(__file__)), "scenarios", "push_5kg_8s.yaml")
+FAULT_AFTER_PERIODS = 2500   # bridge periods (2.5 s of robot time): walking from 1 s, the box met at about 1.5 s
+STARTUP_WALL_S = 300.0
+END_WALL_S = 90.0            # after the fault: the hold (0.5 s) or the scenario's end + input_timeout (4 s), the shutdown
+# The bridge's command watchdog for these runs: under the 20 ms reaction of issue 11 with a period to spare.
+COMMAND_TIMEOUT_S = 0.015
+REACTION_MAX_MS = 20.0
+# Trunk height above the ground while the bridge damps for 0.5 s (nominal 0.30 m; fell is < 0.15 m).
+TRUNK_MIN_M = 0.15
+
+# node -> the topics the cause may name (any of them: the first that stopped, ties to the earliest stage)
+COMMAND_LOST = {
+    "leg_controller_node": ("/a1/low_cmd", "/mpc/ground_forces"),
+    "state_estimator_node": ("/state_estimator/body",),
+    "gait_scheduler_node": ("/gait/schedule", "/desired/state"),
+}
+ADAPTIVE_TOPICS = ("/adaptive/force", "/adaptive/state")
+ROBOT_SIDE_TOPICS = ("/ground_truth/odom", "/ground_truth/object", "/ground_truth/object_contact")
+
+
+def pids_of(node):
+    out = subprocess.run(["pgrep", "-f", "lib/adaptive_locomanip/" + node], capture_output=True, text=True).stdout
+    return [int(p) for p in out.split()]
+
+
+class A1Faults(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        rospy.init_node("a1_faults_test", anonymous=True)
+        cls.periods = [0]
+        rospy.Subscriber("/bridge/stats", ControlLoopStats, lambda m: cls.periods.__setitem__(0, m.ticks), queue_size=1)
+
+    def run_fault(self, node, sig, extra_args=()):
+        """a1_hardware.launch link:=sim with `node` in its own process, `sig` to it after FAULT_AFTER_PERIODS;
+        returns (metrics, launch log text, wall seconds of the run)."""
+        name = "%s_%s" % (node, "killed" if sig == signal.SIGKILL else "stopped")
+        out_dir = os.path.join(OUT, name)
+        metrics_path = os.path.join(out_dir, "metrics.json")
+        if os.path.exists(metrics_path):
+            os.remove(metrics_path)
+        os.makedirs(OUT, exist_ok=True)
+        self.periods[0] = 0
+        log_path = out_dir + ".launch.log"
+        cmd = ["roslaunch", "adaptive_locomanip", "a1_hardware.launch", "link:=sim", "scenario:=" + SCENARIO,
+               "out:=" + out_dir, "processes:=" + node] + list(extra_args)
+        stopped = []
+        started = time.monotonic()
+        with open(log_path, "w") as log:
+            graph = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT)
+            try:
+                deadline = time.monotonic() + STARTUP_WALL_S
+                while self.periods[0] < FAULT_AFTER_PERIODS and time.monotonic() < deadline and graph.poll() is None:
+                    time.sleep(0.005)
+                self.assertGreaterEqual(self.periods[0], FAULT_AFTER_PERIODS, "the bridge did not reach the fault; see "
+                                        + log_path)
+                pids = pids_of(node)
+                self.assertTrue(pids, "no %s process" % node)
+                for pid in pids:
+                    os.kill(pid, sig)
+                if sig == signal.SIGSTOP:
+                    stopped = pids
+                gc.wait_for_file(metrics_path, END_WALL_S)
+            finally:
+                gc.resume_and_wait(graph, stopped, END_WALL_S)
+        wall = time.monotonic() - started
+        with open(log_path) as f:
+            text = f.read()
+        self.assertTrue(os.path.exists(metrics_path), "no metrics.json after the fault; see " + log_path)
+        return gc.read_metrics(out_dir), text, wall
+
+    def check_command_lost(self, node, sig):
+        m, _, wall = self.run_fault(node, sig, ["sim_command_timeout:=%g" % COMMAND_TIMEOUT_S])
+        state = "gone" if sig == signal.SIGKILL else "stopped"
+        print("%s %s: %s | reaction %.1f ms, held %.3f s, trunk min %.3f m, tilt max %.3f rad, |tau| asked max %.1f "
+              "N m (limit %.1f); %.0f s wall" % (
+                  "kill -9" if sig == signal.SIGKILL else "SIGSTOP", node, m.get("error"), m["fault_reaction_ms"],
+                  m["fault_held_s"], m["fault_trunk_height_min_m"], m["fault_tilt_max_rad"],
+                  m["fault_tau_command_max_nm"], m["fault_tau_limit_nm"], wall))
+        self.assertFalse(m["completed"])
+        error = m.get("error", "")
+        self.assertIn("controller lost", error)
+        self.assertIn("no LowCmd", error)
+        cause = error.split("; cause: ", 1)[-1]
+        self.assertTrue(any(cause.startswith(t + " ") for t in COMMAND_LOST[node]), cause)
+        self.assertRegex(cause, r"/%s \(pid \d+: %s\)" % (node, state))
+        self.assertGreater(m["fault_reaction_ms"], 0.0)
+        self.assertLessEqual(m["fault_reaction_ms"], REACTION_MAX_MS)
+        self.assertGreaterEqual(m["fault_held_s"], 0.5 - 1e-6)  # ros.yaml unitree_bridge_node/fault_hold
+        self.assertEqual(m["fault_fell"], 0)
+        self.assertGreaterEqual(m["fault_trunk_height_min_m"], TRUNK_MIN_M)
+        self.assertLessEqual(m["fault_tau_command_max_nm"], m["fault_tau_limit_nm"])
+        self.assertFalse(m["fell"])
+
+    def check_adaptive_lost(self, sig):
+        node = "adaptive_force_node"
+        m, _, wall = self.run_fault(node, sig)
+        state = "gone" if sig == signal.SIGKILL else "stopped"
+        print("%s %s: %s | stale_plan_ticks %d, fell %s; %.0f s wall" % (
+            "kill -9" if sig == signal.SIGKILL else "SIGSTOP", node, m.get("error"), m["stale_plan_ticks"], m["fell"],
+            wall))
+        self.assertFalse(m["completed"])
+        error = m.get("error", "")
+        self.assertTrue(error.startswith("stalled: "), error)
+        self.assertTrue(any(t + " " in error for t in ADAPTIVE_TOPICS), error)
+        self.assertRegex(error, r"/%s \(pid \d+: %s\)" % (node, state))
+        self.assertGreater(m["stale_plan_ticks"], 0, "the leg loop never stood on the stale plan")
+        self.assertFalse(m["fell"])
+
+    def check_robot_side_lost(self, sig):
+        node = "unitree_bridge_node"
+        m, log, wall = self.run_fault(node, sig)
+        state = "gone" if sig == signal.SIGKILL else "stopped"
+        print("%s %s: %s; %.0f s wall" % ("kill -9" if sig == signal.SIGKILL else "SIGSTOP", node, m.get("error"), wall))
+        self.assertFalse(m["completed"])
+        error = m.get("error", "")
+        self.assertTrue(error.startswith("stalled: "), error)
+        self.assertNotIn("controller lost", error)
+        self.assertTrue(any(t + " " in error for t in ROBOT_SIDE_TOPICS), error)
+        self.assertRegex(error, r"/%s \(pid \d+: %s\)" % (node, state))
+
+    def test_kill_leg_controller_node(self):
+        self.check_command_lost("leg_controller_node", signal.SIGKILL)
+
+    def test_stop_leg_controller_node(self):
+        self.check_command_lost("leg_controller_node", signal.SIGSTOP)
+
+    def test_kill_state_estimator_node(self):
+        self.check_command_lost("state_estimator_node", signal.SIGKILL)
+
+    def test_stop_state_estimator_node(self):
+        self.check_command_lost("state_estimator_node", signal.SIGSTOP)
+
+    def test_kill_gait_scheduler_node(self):
+        self.check_command_lost("gait_scheduler_node", signal.SIGKILL)
+
+    def test_stop_gait_scheduler_node(self):
+        self.check_command_lost("gait_scheduler_node", signal.SIGSTOP)
+
+    def test_kill_adaptive_force_node(self):
+        self.check_adaptive_lost(signal.SIGKILL)
+
+    def test_stop_adaptive_force_node(self):
+        self.check_adaptive_lost(signal.SIGSTOP)
+
+    def test_kill_sim_link(self):
+        self.check_robot_side_lost(signal.SIGKILL)
+
+    def test_stop_sim_link(self):
+        self.check_robot_side_lost(signal.SIGSTOP)
+
+
+if __name__ == "__main__":
+    rostest.rosrun("adaptive_locomanip", "a1_faults", A1Faults, sys.argv)
