@@ -15,7 +15,7 @@
 #include "adaptive_locomanip/scenario/EventMetrics.h"
 #include "adaptive_locomanip/scenario/MetricsRecorder.h"
 
-#include "MallocCounter.h"
+#include "../common/MallocCounter.h"
 
 using namespace adaptive_locomanip;
 

@@ -306,6 +306,13 @@ class UnitreeBridgeNodelet : public GraphNodelet {
   }
 
   void run() {
+    // The process' pages locked in RAM (no page fault inside a period), with the same switch as SCHED_FIFO;
+    // before the start-up handshake: locking (and faulting in) the whole process took ~60 ms here, which in
+    // between the first command and the first period made that command stale.
+    std::string why;
+    if (priority_ > 0 && !lockProcessMemory(&why)) {
+      NODELET_WARN("bridge loop's process memory stays pageable (mlockall refused: %s)", why.c_str());
+    }
     auto connected = [this] { return low_cmd_sub_.getNumPublishers() > 0 && (metrics_ready_ || !wait_for_metrics_); };
     if (!waitFor(connected, startup_timeout_)) {
       NODELET_ERROR("no controller connected within startup_timeout %.1f s (wall)", startup_timeout_);
@@ -326,20 +333,17 @@ class UnitreeBridgeNodelet : public GraphNodelet {
       publishState();
     }
     NODELET_INFO("controller up: %s link running at %.0f Hz of wall clock", link_.c_str(), 1.0 / period_);
-    std::string why;
     if (priority_ > 0 && !setRealtimePriority(priority_, &why)) {
       NODELET_WARN("bridge loop keeps normal scheduling (SCHED_FIFO %d refused: %s)", priority_, why.c_str());
     }
-    // The process' pages locked in RAM (no page fault inside a period), with the same switch as SCHED_FIFO.
-    if (priority_ > 0 && !lockProcessMemory(&why)) {
-      NODELET_WARN("bridge loop's process memory stays pageable (mlockall refused: %s)", why.c_str());
-    }
+
 
     const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(period_));
     Clock::time_point next = Clock::now();
     Clock::time_point last = next;
     Clock::time_point report = next;
     long dropped = 0, damped = 0;
+    was_walk_ = core_->mode() == BridgeMode::Walk;
     for (long k = 0; ros::ok() && !stop_; ++k) {
       queue_.callAvailable(ros::WallDuration(0));
       const Clock::time_point now = Clock::now();
