@@ -28,6 +28,10 @@
        state_estimator_node, adaptive_force_node, leg_controller_node, unitree_bridge_node: to kill or stop one
        and see the rest of the graph react (rostest a1_faults). Default: all in graph_manager's process. -->
   <arg name="processes" default=""/>
+  <!-- Such a process runs all its threads at SCHED_FIFO 70 with fifo:=true (as the callback thread it left; at
+       normal scheduling the start-up left 16-80 ms gaps between commands at load 10, which the command watchdog
+       turned into damping): this needs the right to SCHED_FIFO (chrt), else use fifo:=false. -->
+  <arg name="own_process_prefix" value="$(eval 'chrt -f 70' if arg('fifo') else '')"/>
   <!-- The bridge's first mode: passive on a real robot (step it with
        `rosservice call /unitree_bridge_node/set_mode stand_up`, then `walk`); a simulated A1 is reset standing
        and starts in walk (start_mode:=passive to rehearse the real procedure in the sim). -->
@@ -89,7 +93,10 @@
               ns="analyzers/$(arg diagnostics_robot)"/>
   </node>
 
-  <node pkg="adaptive_locomanip" type="graph_manager_node" name="graph_manager" output="screen" required="true">
+  <!-- With processes:=, graph_manager's own threads too (roscpp's network threads now carry the commands between
+       processes; at normal scheduling they were late by 16-80 ms at load 10). -->
+  <node pkg="adaptive_locomanip" type="graph_manager_node" name="graph_manager" output="screen" required="true"
+        launch-prefix="$(eval arg('own_process_prefix') if arg('processes') != '' else '')">
     <param name="executor" value="$(arg executor)"/>
     <param name="num_worker_threads" value="2"/>  <!-- executor nodelet only -->
     <!-- SCHED_FIFO for the callback thread (the controller chain) where allowed: below the bridge loop's 80. -->
@@ -105,15 +112,20 @@
   <node if="$(arg mpc_process)" pkg="adaptive_locomanip" type="mpc_node" name="mpc_node" output="screen"
         respawn="true"/>
   <node if="$(eval 'gait_scheduler_node' in str(arg('processes')).split(','))" pkg="adaptive_locomanip"
-        type="gait_scheduler_node" name="gait_scheduler_node" output="screen"/>
+        type="gait_scheduler_node" name="gait_scheduler_node" output="screen"
+        launch-prefix="$(arg own_process_prefix)"/>
   <node if="$(eval 'state_estimator_node' in str(arg('processes')).split(','))" pkg="adaptive_locomanip"
-        type="state_estimator_node" name="state_estimator_node" output="screen"/>
+        type="state_estimator_node" name="state_estimator_node" output="screen"
+        launch-prefix="$(arg own_process_prefix)"/>
   <node if="$(eval 'adaptive_force_node' in str(arg('processes')).split(','))" pkg="adaptive_locomanip"
-        type="adaptive_force_node" name="adaptive_force_node" output="screen"/>
+        type="adaptive_force_node" name="adaptive_force_node" output="screen"
+        launch-prefix="$(arg own_process_prefix)"/>
   <node if="$(eval 'leg_controller_node' in str(arg('processes')).split(','))" pkg="adaptive_locomanip"
-        type="leg_controller_node" name="leg_controller_node" output="screen"/>
+        type="leg_controller_node" name="leg_controller_node" output="screen"
+        launch-prefix="$(arg own_process_prefix)"/>
   <node if="$(eval 'unitree_bridge_node' in str(arg('processes')).split(','))" pkg="adaptive_locomanip"
-        type="unitree_bridge_node" name="unitree_bridge_node" output="screen"/>
+        type="unitree_bridge_node" name="unitree_bridge_node" output="screen"
+        launch-prefix="$(arg own_process_prefix)"/>
 
   <rosparam command="load" file="$(find adaptive_locomanip)/config/topics.yaml" ns="unitree_bridge_node"/>
   <rosparam command="load" file="$(find adaptive_locomanip)/config/topics.yaml" ns="gait_scheduler_node"/>

@@ -25,14 +25,16 @@ import graph_common as gc  # first: puts the devel space's messages on the path
 import rospy
 import rostest
 from adaptive_locomanip.msg import ControlLoopStats
+from std_msgs.msg import String
 
 OUT = os.path.join(os.environ.get("TMPDIR", "/tmp"), "adaptive_locomanip_rostest", "a1_faults")
 SCENARIO = os.path.join(os.path.dirname(os.path.abspath(__file__)), "scenarios", "push_5kg_8s.yaml")
 FAULT_AFTER_PERIODS = 2500   # bridge periods (2.5 s of robot time): walking from 1 s, the box met at about 1.5 s
 STARTUP_WALL_S = 300.0
 END_WALL_S = 90.0            # after the fault: the hold (0.5 s) or the scenario's end + input_timeout (4 s), the shutdown
-# The bridge's command watchdog for these runs: under the 20 ms reaction of issue 11 with a period to spare.
-COMMAND_TIMEOUT_S = 0.015
+# The bridge's command watchdog for these runs: the reaction is this plus one or two periods (measured with
+# 15 ms: 17 ms), under issue 11's 20 ms.
+COMMAND_TIMEOUT_S = 0.018
 REACTION_MAX_MS = 20.0
 # Trunk height above the ground while the bridge damps for 0.5 s (nominal 0.30 m; fell is < 0.15 m).
 TRUNK_MIN_M = 0.15
@@ -44,7 +46,8 @@ COMMAND_LOST = {
     "gait_scheduler_node": ("/gait/schedule", "/desired/state"),
 }
 ADAPTIVE_TOPICS = ("/adaptive/force", "/adaptive/state")
-ROBOT_SIDE_TOPICS = ("/ground_truth/odom", "/ground_truth/object", "/ground_truth/object_contact")
+ROBOT_SIDE_TOPICS = ("/a1/imu", "/a1/joint_state", "/a1/foot_forces", "/ground_truth/odom", "/ground_truth/object",
+                     "/ground_truth/object_contact")
 
 
 def pids_of(node):
@@ -57,7 +60,9 @@ class A1Faults(unittest.TestCase):
     def setUpClass(cls):
         rospy.init_node("a1_faults_test", anonymous=True)
         cls.periods = [0]
+        cls.modes = []
         rospy.Subscriber("/bridge/stats", ControlLoopStats, lambda m: cls.periods.__setitem__(0, m.ticks), queue_size=1)
+        rospy.Subscriber("/bridge/mode", String, lambda m: cls.modes.append(m.data), queue_size=10)
 
     def run_fault(self, node, sig, extra_args=()):
         """a1_hardware.launch link:=sim with `node` in its own process, `sig` to it after FAULT_AFTER_PERIODS;
@@ -69,6 +74,7 @@ class A1Faults(unittest.TestCase):
             os.remove(metrics_path)
         os.makedirs(OUT, exist_ok=True)
         self.periods[0] = 0
+        del self.modes[:]
         log_path = out_dir + ".launch.log"
         cmd = ["roslaunch", "adaptive_locomanip", "a1_hardware.launch", "link:=sim", "scenario:=" + SCENARIO,
                "out:=" + out_dir, "processes:=" + node] + list(extra_args)
@@ -80,6 +86,8 @@ class A1Faults(unittest.TestCase):
                 deadline = time.monotonic() + STARTUP_WALL_S
                 while self.periods[0] < FAULT_AFTER_PERIODS and time.monotonic() < deadline and graph.poll() is None:
                     time.sleep(0.005)
+                self.assertFalse([x for x in self.modes if x.startswith("mode: damping")],
+                                 "the bridge damped before the fault (a late command?); see " + log_path)
                 self.assertGreaterEqual(self.periods[0], FAULT_AFTER_PERIODS, "the bridge did not reach the fault; see "
                                         + log_path)
                 pids = pids_of(node)

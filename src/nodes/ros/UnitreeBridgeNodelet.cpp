@@ -208,6 +208,7 @@ class UnitreeBridgeNodelet : public GraphNodelet {
     robot_ = sim_.get();
     terrain_ = sc.terrain;
     nh.setParam("graph/robot_mass_sim_kg", sim_->totalRobotMass());
+    nh.deleteParam(kFaultParam);  // a previous run's, on the same master
   }
 
   // The one place where a command is checked before it reaches the robot: the safety layer.
@@ -416,7 +417,7 @@ class UnitreeBridgeNodelet : public GraphNodelet {
   void reportFault() {
     const FaultSummary& f = fault_->summary();
     ros::NodeHandle& nh = getNodeHandle();
-    const std::string key = "graph/sim_fault";
+    const std::string key = kFaultParam;
     nh.setParam(key + "/t_last_command", f.t_last_command);
     nh.setParam(key + "/t_safe", f.t_safe);
     nh.setParam(key + "/held_s", f.held_s);
@@ -434,6 +435,8 @@ class UnitreeBridgeNodelet : public GraphNodelet {
   }
 
   static constexpr double kPollSlice = 0.001;  // s (wall) of one wait on the callback queue
+  // Where the fault record goes for metrics_node (sim_node's key: metrics_node reads either).
+  static constexpr const char* kFaultParam = "graph/sim_fault";
 
   ControllerConfig controller_;
   Frames frames_;  // the robot's tf prefix applied (loadFrames)
