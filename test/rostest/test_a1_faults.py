@@ -3,7 +3,7 @@
 of its own (processes:=NODE), kill -9 or SIGSTOP 2.5 s in (walking, against the box). The MPC's own faults are
 rostest a1_sim's (its plan ages: the leg loop stands, a respawned MPC walks on).
 - The leg controller, the estimator, the gait scheduler: no LowCmd reaches the bridge, whose command watchdog
-  (sim_command_timeout 15 ms here) damps the robot; the damping is recorded for fault_hold (0.5 s) and the run
+  (sim_command_timeout 18 ms here) damps the robot; the damping is recorded for fault_hold (0.5 s) and the run
   ends: completed false, "controller lost", the cause (the input that stopped first, its node, that node's
   process gone or stopped), the reaction <= 20 ms of robot time, the trunk up, no torque asked over the limit.
 - The adaptive force estimator: the MPC waits for its force, so plans stop and the leg loop stands on the
@@ -12,7 +12,11 @@ rostest a1_sim's (its plan ages: the leg loop stands, a respawned MPC walks on).
   (metrics_node input_timeout): "stalled:", naming the adaptive node's topic and process.
 - The sim link (unitree_bridge_node, the robot side): the controllers get no state; the record says the robot
   side stalled, naming its process, never a lost controller. (A stopped or killed sim cannot be asked about
-  its trunk: nothing is asserted about the robot.)"""
+  its trunk: nothing is asserted about the robot.)
+Measured (commit of this test, 2-core machine at load 9-10, all 10 cases in 109 s, 7-17 s wall each): reaction
+18-19 ms, trunk >= 0.211 m over the 0.5 s of damping, tilt <= 0.157 rad, |tau| asked <= 12.8 N m (limit 33.5);
+adaptive node lost: 5239-5310 stand ticks, no fall. With the nodes at normal scheduling (no chrt) and a 15 ms
+watchdog the start-up alone damped the robot in 3 of 3 tries (16-80 ms gaps between commands)."""
 import os
 import re
 import signal
@@ -36,7 +40,8 @@ END_WALL_S = 90.0            # after the fault: the hold (0.5 s) or the scenario
 # 15 ms: 17 ms), under issue 11's 20 ms.
 COMMAND_TIMEOUT_S = 0.018
 REACTION_MAX_MS = 20.0
-# Trunk height above the ground while the bridge damps for 0.5 s (nominal 0.30 m; fell is < 0.15 m).
+# Trunk height above the ground while the bridge damps for 0.5 s (nominal 0.30 m; fell is < 0.15 m). Damping
+# (kd 3) lets the robot fold slowly: measured 0.211-0.226 m at the end of the 0.5 s.
 TRUNK_MIN_M = 0.15
 
 # node -> the topics the cause may name (any of them: the first that stopped, ties to the earliest stage)
