@@ -13,8 +13,9 @@ rostest a1_sim's (its plan ages: the leg loop stands, a respawned MPC walks on).
 - The sim link (unitree_bridge_node, the robot side): the controllers get no state; the record says the robot
   side stalled, naming its process, never a lost controller. (A stopped or killed sim cannot be asked about
   its trunk: nothing is asserted about the robot.)
-Measured (commit of this test, 2-core machine at load 9-10, all 10 cases in 109 s, 7-17 s wall each): reaction
-18-19 ms, trunk >= 0.211 m over the 0.5 s of damping, tilt <= 0.157 rad, |tau| asked <= 12.8 N m (limit 33.5);
+Measured (commit of this test, 2-core machine at load 6-10, two runs, all 10 cases in 109 s and 103 s, 7-17 s wall
+each): reaction 18-19 ms, trunk >= 0.198 m over the 0.5 s of damping, tilt <= 0.157 rad, |tau| asked <= 13.3 N m
+(limit 33.5);
 adaptive node lost: 5239-5310 stand ticks, no fall. With the nodes at normal scheduling (no chrt) and a 15 ms
 watchdog the start-up alone damped the robot in 3 of 3 tries (16-80 ms gaps between commands)."""
 import os
@@ -41,7 +42,7 @@ END_WALL_S = 90.0            # after the fault: the hold (0.5 s) or the scenario
 COMMAND_TIMEOUT_S = 0.018
 REACTION_MAX_MS = 20.0
 # Trunk height above the ground while the bridge damps for 0.5 s (nominal 0.30 m; fell is < 0.15 m). Damping
-# (kd 3) lets the robot fold slowly: measured 0.211-0.226 m at the end of the 0.5 s.
+# (kd 3) lets the robot fold slowly: measured 0.198-0.226 m at the end of the 0.5 s.
 TRUNK_MIN_M = 0.15
 
 # node -> the topics the cause may name (any of them: the first that stopped, ties to the earliest stage)
