@@ -117,6 +117,12 @@ traction:                   # the adaptive controller's on-line traction estimat
   reference_time: 1.0       # s, the accelerometer reference follows the odometry this slowly: a slide
                             # shows in full at its start and fades over this time
 
+weight:                     # the robot's weight for the MPC's gravity term (estimation/WeightEstimator.h), both controllers
+  enabled: true             # false: the MPC plans with a1.yaml's nominal mass and g (a 20 % lighter A1 stood 5 cm high)
+  time_constant: 1.0        # s, low-pass of the commanded vertical forces (2.5 gait periods of the 0.4 s trot)
+  min_ratio: 0.6            # bounds of the estimate over a1.yaml's m g (12.45 kg): the perturbation space
+  max_ratio: 1.5            # (scripts/perturb_models.py) spans 0.8 (all masses -20 %) to 1.36 (+20 % and 2 kg)
+
 safety:
   # cmd_vel limits (commands outside are refused), measured in closed loop: a step from standing, trot,
   # adaptive controller, sim noise and latency on, the bridge's safety layer in the loop

@@ -21,7 +21,10 @@ constexpr double kRowSlack = 1e-9;
 }  // namespace
 
 MpcStage::MpcStage(const RobotParams& params, const ControllerSettings& settings)
-    : params_(params), settings_(settings), desired_(settings.trajectory) {
+    : params_(params),
+      settings_(settings),
+      weight_(settings.weight, params.srb_mass * params.gravity),
+      desired_(settings.trajectory) {
   SrbModelParams model;
   model.mass = params.srb_mass;
   model.inertia_body = params.srb_inertia.asDiagonal();
@@ -43,6 +46,8 @@ void MpcStage::setWeights(const MpcWeights& weights) {
 
 void MpcStage::reset() {
   anchor_offset_.setZero();
+  weight_.reset();
+  have_weight_time_ = false;
   last_mpc_time_ = last_good_mpc_time_ = kLongAgo;
   have_good_ = false;
   failed_in_row_ = 0;
@@ -62,6 +67,15 @@ const MpcStageOutput& MpcStage::update(const BodyState& body, const TerrainEstim
                                        bool fallen, const TractionEstimate* traction) {
   out_.fresh = false;
   if (fallen) return out_;
+  // The vertical forces applied since the last tick (held from the last solve) feed the weight estimate;
+  // the joint-PD stand applies none of them.
+  if (have_weight_time_ && !out_.safe_stand) {
+    double vertical = 0.0;
+    for (const Vec3& f : out_.force_world) vertical += f.z();
+    weight_.update(vertical, gait.t - last_weight_time_);
+  }
+  last_weight_time_ = gait.t;
+  have_weight_time_ = true;
   if (gait.t - last_mpc_time_ >= settings_.mpc_period - kPeriodSlack || gait.contact != out_.contact) {
     solve(body, terrain, desired, gait, F_b_world, traction ? traction->mu : 0.0);
   } else if (failed_in_row_ > 0 && !out_.safe_stand) {
@@ -76,7 +90,9 @@ void MpcStage::solve(const BodyState& body, const TerrainEstimator& terrain, con
   desired_.restore(desired);
   SrbState& x0 = input_.x0;
   const double yaw = desired.yaw + wrapAngle(body.rpy.z() - desired.yaw);
-  x0 << body.pos, body.rpy.x(), body.rpy.y(), yaw, body.vel, body.omega_world, params_.gravity;
+  // The model's nominal mass times this gravity is the estimated weight.
+  const double gravity = params_.gravity * weight_.ratio();
+  x0 << body.pos, body.rpy.x(), body.rpy.y(), yaw, body.vel, body.omega_world, gravity;
   const double pitch_ground = terrain.bodyPitch(desired.yaw);
   // The MPC's own desired position, as Cheetah-Software's ConvexMPCLocomotion keeps it
   // (world_position_desired): an anchor that moves with the desired velocity and is re-set to at most
@@ -92,7 +108,7 @@ void MpcStage::solve(const BodyState& body, const TerrainEstimator& terrain, con
   }
   const Vec3 shift(anchor_offset_[0], anchor_offset_[1], 0.0);
   for (int k = 0; k < ms.horizon; ++k) {
-    SrbState xd = desired_.reference(k + 1, ms.dt, 0.0, pitch_ground, params_.gravity);
+    SrbState xd = desired_.reference(k + 1, ms.dt, 0.0, pitch_ground, gravity);
     xd.head<3>() += shift;
     xd[2] = terrain.heightAt(xd[0], xd[1]) + settings_.trajectory.body_height;
     input_.x_des[k] = xd;

@@ -9,6 +9,7 @@
 #include "adaptive_locomanip/control/DesiredTrajectory.h"
 #include "adaptive_locomanip/estimation/StateEstimator.h"
 #include "adaptive_locomanip/estimation/TractionEstimator.h"
+#include "adaptive_locomanip/estimation/WeightEstimator.h"
 #include "adaptive_locomanip/gait/GaitScheduler.h"
 #include "adaptive_locomanip/mpc/UnifiedMpc.h"
 #include "adaptive_locomanip/qp/IpoptQpSolver.h"
@@ -71,6 +72,7 @@ struct ControllerSettings {
   bool adaptive_enabled = true;
   AdaptiveSettings adaptive;
   TractionSettings traction;  // the adaptive controller's traction estimate
+  WeightSettings weight;      // the robot's weight estimate for the MPC's gravity (both controllers)
   SafetySettings safety;
 
   // `gait_name` selects one entry of `gaits:`.

@@ -5,6 +5,8 @@
 // solve is counted and the last good solution goes on, shifted to the current time (its horizon row at
 // each tick, stance legs only); control.max_failed_solves failed solves in a row, a shift past its
 // horizon, or no good solution yet: safe_stand (the leg stage's joint-PD stand) until a solve succeeds.
+// Its gravity is the robot's estimated weight (WeightEstimator: the mean of the vertical forces it commanded)
+// over the nominal mass.
 #include <memory>
 
 #include "adaptive_locomanip/common/LogHistogram.h"
@@ -12,6 +14,7 @@
 #include "adaptive_locomanip/control/DesiredTrajectory.h"
 #include "adaptive_locomanip/control/StageTypes.h"
 #include "adaptive_locomanip/estimation/TractionEstimator.h"
+#include "adaptive_locomanip/estimation/WeightEstimator.h"
 #include "adaptive_locomanip/model/RobotParams.h"
 #include "adaptive_locomanip/mpc/UnifiedMpc.h"
 
@@ -49,6 +52,8 @@ class MpcStage {
 
   const MpcStageOutput& output() const { return out_; }
   const MpcStats& stats() const { return stats_; }
+  // The weight estimate the MPC's gravity term uses (ratio() = 1: the nominal weight).
+  const WeightEstimator& weight() const { return weight_; }
   // The MPC of the last solve (its lastInput(), lastProblem(): benchmark recording).
   const UnifiedMpc& mpc() const { return *mpc_; }
 
@@ -61,6 +66,9 @@ class MpcStage {
   RobotParams params_;
   ControllerSettings settings_;
   std::unique_ptr<UnifiedMpc> mpc_;
+  WeightEstimator weight_;
+  double last_weight_time_ = 0.0;
+  bool have_weight_time_ = false;
   DesiredTrajectory desired_;  // restored from the gait stage's sample for the horizon reference
   Eigen::Vector2d anchor_offset_ = Eigen::Vector2d::Zero();  // MPC reference anchor minus the desired position, m
   double last_mpc_time_ = 0.0;
