@@ -250,6 +250,23 @@ const BodyState& StateEstimator::update(const LowState& state, const PerLeg<doub
   }
   predictCovariance(dt, q, &P_xy_);
   predictCovariance(dt, q, &P_z_);
+  // A foot with no trust (in the air) is re-anchored at its kinematic position p + R r with the swing
+  // noise: foot = p + R r + n. Left to the filter, its state followed the swinging foot through the
+  // inflated measurement with a lag of ~22 ms (gain sqrt(q / r) per tick, and the inflation scales q and r
+  // alike), about 2.7 cm at the swing's 1.2 m/s; the lag was then locked in by the stance and shifted p
+  // back at every touchdown: the 120 s trot's estimate read 1.4 % slow although every stance foot's own
+  // odometry read 0.1-0.8 % fast (docs/ARCHITECTURE.md, "The leg odometry's bias").
+  const double swing_var = (1.0 + settings_.swing_noise_scale) * settings_.sensor_noise_foot_pos;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    if (contact_trust[leg] > 0.0) continue;
+    const int f = 2 + leg;
+    x_.row(f) = x_.row(0) + (R * state_.foot_pos_body[leg]).transpose();
+    for (AxisMat* P : {&P_xy_, &P_z_}) {
+      P->row(f) = P->row(0);
+      P->col(f) = P->col(0);
+      (*P)(f, f) += swing_var;
+    }
+  }
 
   // Correct.
   correct<kXyRows, 2>(y_xy, r.head<kXyRows>(), &P_xy_, x_.leftCols<2>());

@@ -148,6 +148,15 @@ class DenseReferenceFilter {
       r_diag(24 + leg) = inflate * settings_.sensor_noise_foot_height;
     }
     P = A * P * A.transpose() + StateMat(q_diag.asDiagonal());
+    // An untrusted foot is re-anchored: p_foot = p + R r + n, n with the swing's position noise.
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      if (contact_trust[leg] > 0.0) continue;
+      const int f = 6 + 3 * leg;
+      x.segment<3>(f) = x.head<3>() + R * b.foot_pos_body[leg];
+      P.middleRows<3>(f) = P.topRows<3>();
+      P.middleCols<3>(f) = P.leftCols<3>();
+      P.block<3, 3>(f, f) += (1.0 + settings_.swing_noise_scale) * settings_.sensor_noise_foot_pos * Mat3::Identity();
+    }
     const MeasMat S = C_ * P * C_.transpose() + MeasMat(r_diag.asDiagonal());
     const Eigen::Matrix<double, 18, 28> K = P * C_.transpose() * S.llt().solve(MeasMat::Identity());
     x += K * (y - C_ * x);
