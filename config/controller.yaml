@@ -81,8 +81,11 @@ estimator:
   sensor_noise_foot_height: 0.001
   swing_noise_scale: 100.0
   contact_force_threshold: 20.0  # N; a scheduled stance foot is trusted in proportion to its force up to this
-  contact_trust_window: 0.2      # fraction of a stance at each end over which trust ramps from 0 to 1: a foot
-                                 # that lands still moving, or starts to lift, slides (Cheetah's trust_window)
+  contact_trust_window: 0.35     # fraction of a stance at each end over which trust ramps from 0 to 1: a foot
+                                 # that lands still moving, or starts to lift, slides (Cheetah's trust_window).
+                                 # 0.2 (Cheetah's) trusted push_5kg's landing feet while they still bounced: their
+                                 # odometry was +0.32 m/s off 20-40 ms after the scheduled touchdown, ~0 after
+                                 # 60 ms (test_odometry_bias); 0.35 = 70 ms of a 0.2 s stance
 
 adaptive:                   # paper Sec. IV: lambda = 2, K_D = 200, Gamma_m = Gamma_f = 10, estimates from 0
   enabled: true             # false = the conventional MPC baseline (F_b = 0, 13 states)

@@ -60,9 +60,11 @@ TEST(Locomotion, AdaptiveControllerAlsoWalksWithoutAnObject) {
 }
 
 TEST(Locomotion, TwoMinuteTrotHasNoVelocityBias) {
-  // With the sim's noisy, biased IMU. The issue's target is 1 % of the command; measured 1.7 % (0.3052),
-  // see docs/ARCHITECTURE.md "Known limits". This bound holds that, and fails at the old 3 %.
+  // With the sim's noisy, biased IMU: issue 10's bound, vx_mean within 1 % of the command. Measured since
+  // the estimator re-anchors its swing feet (docs/ARCHITECTURE.md, "Swing feet re-anchored"): vx_mean
+  // 0.3001, pos_err_rmse 0.004 m (before: 0.3052, 1.7 % fast, and 0.37 m).
   const Metrics m = runScenario(loadScenario("trot_120s"), "baseline");
   expectLocomotes(m, 0.05);
-  EXPECT_NEAR(m.vx_mean, 0.3, 0.02 * 0.3);
+  EXPECT_NEAR(m.vx_mean, 0.3, 0.01 * 0.3);
+  EXPECT_LE(m.pos_err_rmse, 0.05);
 }

@@ -2,7 +2,8 @@
 // command filter sees the LowState the controller saw at every tick; from it this test recomputes each
 // stance foot's leg odometry (the estimator's model: -R (omega x r + J dq) + the rolling foot) and compares
 // its mean with the sim's true trunk velocity (log.csv, 100 Hz). Diagnostic: DISABLED_, run on request with
-// --gtest_also_run_disabled_tests; writes $ODOMETRY_BIAS_OUT (default /tmp/odometry_bias) /odometry.csv.
+// --gtest_also_run_disabled_tests; writes $ODOMETRY_BIAS_OUT (default /tmp/odometry_bias) /odometry.csv and the
+// run's log.csv; $ODOMETRY_BIAS_SCENARIO (default trot_120s) and $ODOMETRY_BIAS_CONTROLLER (baseline) choose the run.
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -39,7 +40,8 @@ TEST(OdometryBias, DISABLED_RecordsStanceOdometryOfATrot) {
   }
   csv << "\n";
   RunOptions options;
-  options.controller = "baseline";
+  const char* controller = std::getenv("ODOMETRY_BIAS_CONTROLLER");
+  options.controller = controller ? controller : "baseline";
   options.quiet = true;
   options.out_dir = out;
   options.command_filter = [&](double t, const LowState& state, const LowCmd& cmd) {
