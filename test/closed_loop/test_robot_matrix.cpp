@@ -71,53 +71,21 @@ TEST_P(RobotMatrix, TrotsAndTurns) {
 }
 
 TEST_P(RobotMatrix, PushesFiveKilograms) {
-  if (std::string(GetParam().model).find("/soft.") != std::string::npos && GetParam().latency > 0.002) {
-    // Known limit, measured when the terrain-frame friction pyramid and terrain-relative foot heights
-    // (wip/terrain) met the re-anchored MPC reference (wip/experiments): it stalls as before and then
-    // falls at 7.2 s (vx_mean 0.00; max_position_error 0.05 / 0.2: falls at 9.7 / 16.3 s). Each change
-    // alone stalled without a fall (vx_mean 0.10 / 0.02). Issue 10's open part; not hidden: skipped.
-    GTEST_SKIP() << "known limit: the soft, 20 % light, undamped corner falls pushing 5 kg at 3 ms latency "
-                    "(fell at 7.2 s)";
-  }
   const Scenario s = onModel("push_5kg", GetParam());
   const Metrics m = runScenario(s, "adaptive");
-  // Known limits (docs/ARCHITECTURE.md): the MPC's gravity forces are for config/a1.yaml's mass, and a
-  // robot 20 % lighter or heavier without joint damping holds the box's position poorly. Measured (noise
-  // on, latency 1 / 3 ms): soft (20 % lighter, undamped) stands 5 cm high and stalls, vx_rmse 0.28 / 0.15;
-  // heavy_frictionless pos_err_rmse 0.137 / 0.164; light_damped pos_err_rmse 0.107 / 0.125 and
-  // est_vx_rmse 0.032 / 0.019. What still holds on them is asserted; the rest is issue 10's open part.
-  const std::string model = GetParam().model;
-  if (model.find("/soft.") != std::string::npos) {
-    EXPECT_FALSE(m.fell);
-    return;
-  }
-  if (model.find("/payload_side_heavy.") != std::string::npos && GetParam().latency > 0.002) {
-    // The robot tracks (vx_mean 0.306, pos_err_rmse 0.037) but the box, pushed off-centre by the side
-    // payload's lean, slides partly off the head: it moves 4.15 m of the 4.32 asserted elsewhere (4.79 m at
-    // 1 ms). Lateral box-keeping is issue 12's push_arc limit; asserted here at what holds.
-    expectTracks(m);
-    EXPECT_LE(m.pos_err_rmse, kPushPosErrRmseMax);
-    EXPECT_GT(m.object_displacement_m, 0.7 * s.command.back().cmd.vx * (s.duration - 2.0));
-    return;
-  }
-  if (model.find("/heavy_frictionless.") != std::string::npos || model.find("/light_damped.") != std::string::npos) {
-    EXPECT_FALSE(m.fell);
-    EXPECT_LE(m.vx_rmse, kVxRmseMax);
-    return;
-  }
-  if (model.find("/undamped_big_feet.") != std::string::npos && GetParam().latency > 0.002) {
-    // Since the MPC reference is re-anchored at 0.1 m as in Cheetah-Software (was clamped per solve at
-    // 0.05 m): vx_rmse 0.030, pos_err_rmse 0.106 and est_vx_rmse 0.0301, just over kEstVxRmseMax (before:
-    // 0.024 / 0.065 / 0.024; re-anchored at 0.05 m: 0.026 / 0.092 / 0.024). Tracking still holds.
-    EXPECT_FALSE(m.fell);
-    EXPECT_LE(m.vx_rmse, kVxRmseMax);
-    EXPECT_LE(m.pos_err_rmse, kPushPosErrRmseMax);
-    EXPECT_LE(m.est_vx_rmse, 0.035);
-    return;
-  }
   expectTracks(m);
-  EXPECT_LE(m.pos_err_rmse, kPushPosErrRmseMax);
   EXPECT_GT(m.object_displacement_m, 0.8 * s.command.back().cmd.vx * (s.duration - 2.0));
+  const std::string model = GetParam().model;
+  if (model.find("/soft.") != std::string::npos || model.find("/light_damped.") != std::string::npos) {
+    // Known limit (docs/ARCHITECTURE.md, "Known limits on the robot matrix"): the two 20 % lighter
+    // corners track the speed and move the box but lag it. Measured with the weight estimate, the
+    // re-anchored swing feet and the 0.35 trust window (noise on, seed 1, latency 1 / 3 ms): soft vx_rmse
+    // 0.025 / 0.026, pos_err_rmse 0.219 / 0.185, est_vx_rmse 0.018 / 0.018 (without the weight estimate it
+    // stalled at 1 ms, vx_mean 0.04; before, it fell at 7.2 s at 3 ms); light_damped 0.028 / 0.041,
+    // 0.177 / 0.165, 0.007 / 0.008. Their position is the open part of issue 10.
+    return;
+  }
+  EXPECT_LE(m.pos_err_rmse, kPushPosErrRmseMax);
 }
 
 namespace {
