@@ -80,8 +80,8 @@ TEST_P(RobotMatrix, PushesFiveKilograms) {
     // Known limit (docs/ARCHITECTURE.md, "Known limits on the robot matrix"): the two 20 % lighter
     // corners track the speed and move the box but lag it. Measured with the weight estimate, the
     // re-anchored swing feet and the 0.35 trust window (noise on, seed 1, latency 1 / 3 ms): soft vx_rmse
-    // 0.025 / 0.026, pos_err_rmse 0.219 / 0.185, est_vx_rmse 0.018 / 0.018 (without the weight estimate it
-    // stalled at 1 ms, vx_mean 0.04; before, it fell at 7.2 s at 3 ms); light_damped 0.028 / 0.041,
+    // 0.025 / 0.026, pos_err_rmse 0.219 / 0.185, est_vx_rmse 0.018 / 0.018 (weight estimate off, trust window
+    // 0.2: it stalled at 1 ms, vx_mean 0.04; before all three, it fell at 7.2 s at 3 ms); light_damped 0.028 / 0.041,
     // 0.177 / 0.165, 0.007 / 0.008. Their position is the open part of issue 10.
     return;
   }
