@@ -81,8 +81,11 @@ estimator:
   sensor_noise_foot_height: 0.001
   swing_noise_scale: 100.0
   contact_force_threshold: 20.0  # N; a scheduled stance foot is trusted in proportion to its force up to this
-  contact_trust_window: 0.2      # fraction of a stance at each end over which trust ramps from 0 to 1: a foot
-                                 # that lands still moving, or starts to lift, slides (Cheetah's trust_window)
+  contact_trust_window: 0.35     # fraction of a stance at each end over which trust ramps from 0 to 1: a foot
+                                 # that lands still moving, or starts to lift, slides (Cheetah's trust_window).
+                                 # 0.2 (Cheetah's) trusted push_5kg's landing feet while they still bounced: their
+                                 # odometry was +0.32 m/s off 20-40 ms after the scheduled touchdown, ~0 after
+                                 # 60 ms (test_odometry_bias); 0.35 = 70 ms of a 0.2 s stance
 
 adaptive:                   # paper Sec. IV: lambda = 2, K_D = 200, Gamma_m = Gamma_f = 10, estimates from 0
   enabled: true             # false = the conventional MPC baseline (F_b = 0, 13 states)
@@ -116,6 +119,12 @@ traction:                   # the adaptive controller's on-line traction estimat
                             # touchdown its odometry was 0.11 m/s off for the whole stance (push_5kg)
   reference_time: 1.0       # s, the accelerometer reference follows the odometry this slowly: a slide
                             # shows in full at its start and fades over this time
+
+weight:                     # the robot's weight for the MPC's gravity term (estimation/WeightEstimator.h), both controllers
+  enabled: true             # false: the MPC plans with a1.yaml's nominal mass and g (a 20 % lighter A1 stood 5 cm high)
+  time_constant: 1.0        # s, low-pass of the commanded vertical forces (2.5 gait periods of the 0.4 s trot)
+  min_ratio: 0.6            # bounds of the estimate over a1.yaml's m g (12.45 kg): the perturbation space
+  max_ratio: 1.5            # (scripts/perturb_models.py) spans 0.8 (all masses -20 %) to 1.36 (+20 % and 2 kg)
 
 safety:
   # cmd_vel limits (commands outside are refused), measured in closed loop: a step from standing, trot,
