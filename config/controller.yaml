@@ -101,6 +101,13 @@ adaptive:                   # paper Sec. IV: lambda = 2, K_D = 200, Gamma_m = Ga
   mass_hat_max: 50.0        # kg, projection bound on m_hat
   theta_hat_max: 15.0       # theta's units, kg with Y_f = g; at most force_max / Y_f = 15.3 (load checks)
   force_max: 150.0          # N, bound on each component of F_b handed to the MPC
+  # Keeping the box on the head (AdaptiveStage, docs/ARCHITECTURE.md "Keeping the box"): while pushing, the
+  # desired position moves sideways at heading_steer_gain x (yaw - yaw_d): the box's moment on the head turns
+  # the robot towards the side it slides to. push_arc (runner, seed 1): gain 0 contact 0.22; 1: 0.60; 2 and 4:
+  # 1.0. Only while Y_f theta_hat_x >= steer_min_push_force: twice the 5 N bound |Y_f theta_hat| stays within
+  # without an object (test_adaptive_long), so a trot without a box is not steered.
+  heading_steer_gain: 2.0   # m/s per rad
+  steer_min_push_force: 10.0  # N
 
 traction:                   # the adaptive controller's on-line traction estimate (estimation/TractionEstimator.h)
   enabled: true             # false: the MPC keeps mpc.mu and F_b only adaptive.force_max (as before)

@@ -63,6 +63,8 @@ AdaptiveSettings AdaptiveSettings::load(const YAML::Node& node, const std::strin
     *values[i] = yaml::getDouble(node, prefix, bounds[i], 0.0, yaml::kInf);
     if (*values[i] <= 0.0) throw ConfigError(yaml::join(prefix, bounds[i]), "must be positive");
   }
+  s.heading_steer_gain = yaml::getDouble(node, prefix, "heading_steer_gain", 0.0, yaml::kInf, 0.0);
+  s.steer_min_push_force = yaml::getDouble(node, prefix, "steer_min_push_force", 0.0, yaml::kInf, 0.0);
   // theta is in F / Y_f units (kg for Y_f = g): a bound beyond force_max / Y_f could never be applied and
   // only lets theta_hat wind up; this also rejects a bound written in newtons.
   const double theta_limit = s.force_max / s.Y_f;

@@ -16,6 +16,7 @@ AdaptiveStage::AdaptiveStage(const ControllerSettings& settings)
 void AdaptiveStage::reset() {
   adaptive_.reset();
   reference_offset_.setZero();
+  steer_offset_.setZero();
   out_.F_b_world.setZero();
   out_.state = adaptive_.state();
 }
@@ -33,15 +34,27 @@ const AdaptiveOutput& AdaptiveStage::update(const BodyState& body, const Desired
   Vec3 limit = Vec3::Constant(force_max);
   if (traction) limit.head<2>().setConstant(std::min(force_max, traction->force_limit));
   const Vec3 x = Rt * body.pos;
-  Vec3 x_d = Rt * desired.position + reference_offset_;
   const AdaptiveState& last = adaptive_.state();
+  // Keeping the box on the head: a box that slides to one side of the head pushes on the head off the
+  // trunk's centre line, and its moment turns the robot towards that side (yaw below yaw_d when the box is
+  // on the right). While pushing, the desired position moves sideways towards that side, so that the
+  // head moves back under the box: measured on push_arc, the box's offset and the heading error have the
+  // same sign from the first centimetre (docs/ARCHITECTURE.md "Keeping the box").
+  const AdaptiveSettings& p = adaptive_.settings();
+  double lateral_rate = 0.0;
+  if (p.heading_steer_gain > 0.0 && p.Y_f * last.theta_hat[0] >= p.steer_min_push_force) {
+    lateral_rate = p.heading_steer_gain * wrapAngle(body.rpy.z() - desired.yaw);
+  }
+  steer_offset_ += Rz * Vec3(0.0, lateral_rate * dt_, 0.0);
+  Vec3 x_d = Rt * (desired.position + steer_offset_) + reference_offset_;
+  const Vec3 x_dot_d = Rt * desired.velocity + Vec3(0.0, lateral_rate, 0.0);
   for (int i = 0; i < 2; ++i) {
     if (limit[i] >= force_max || std::abs(last.F_b_unclamped[i]) <= limit[i]) continue;
     const double clamped = x[i] - std::clamp(x[i] - x_d[i], -max_position_error_, max_position_error_);
     reference_offset_[i] += clamped - x_d[i];
     x_d[i] = clamped;
   }
-  const Vec3 F_heading = adaptive_.update(x, Rt * body.vel, x_d, Rt * desired.velocity, Rt * desired.acceleration,
+  const Vec3 F_heading = adaptive_.update(x, Rt * body.vel, x_d, x_dot_d, Rt * desired.acceleration,
                                           dt_, limit);
   out_.F_b_world = Rz * F_heading;
   out_.state = adaptive_.state();

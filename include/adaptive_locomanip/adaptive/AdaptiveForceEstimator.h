@@ -46,6 +46,12 @@ struct AdaptiveSettings {
   double theta_hat_max = 150.0;     // bound on each theta_hat, in theta's units (N for this default Y_f = 1,
                                     // kg with Y_f = g); load() requires Y_f theta_hat_max <= force_max
   double force_max = 150.0;         // N, bound on |F_b| per axis handed to the MPC
+  // Steering by the heading error while pushing (AdaptiveStage; docs/ARCHITECTURE.md "Keeping the box"):
+  // the law's desired position moves sideways, in the desired heading frame, at
+  // heading_steer_gain x (yaw - yaw_d) while the learnt push force Y_f theta_hat_x is at least
+  // steer_min_push_force. Optional keys; 0 = off (the paper's law).
+  double heading_steer_gain = 0.0;  // m/s per rad
+  double steer_min_push_force = 0.0;  // N
   static AdaptiveSettings load(const YAML::Node& node, const std::string& prefix);
   AdaptiveGains gains() const;
   void setGains(const AdaptiveGains& gains);  // no validation: AdaptiveGains::validate

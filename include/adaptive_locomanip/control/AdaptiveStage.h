@@ -26,6 +26,7 @@ class AdaptiveStage {
   const AdaptiveSettings& settings() const { return adaptive_.settings(); }
 
   const AdaptiveOutput& output() const { return out_; }
+  const Vec3& steerOffset() const { return steer_offset_; }
   bool enabled() const { return enabled_; }
 
  private:
@@ -33,6 +34,7 @@ class AdaptiveStage {
   double dt_;
   double max_position_error_;
   Vec3 reference_offset_ = Vec3::Zero();  // heading frame: the law's desired position minus the command's
+  Vec3 steer_offset_ = Vec3::Zero();      // world: the steering's sideways shift of that position (steer())
   AdaptiveForceEstimator adaptive_;
   AdaptiveOutput out_;
 };
