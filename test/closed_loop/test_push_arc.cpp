@@ -1,24 +1,25 @@
-// Beyond the paper (its future work): 2-D manipulation, a 5 kg box pushed while turning (push_arc:
-// 0.3 m/s, then a yaw rate after a straight start). Variations of the turn's sign and rate and of the
-// box's mass.
+// Beyond the paper (its future work): 2-D manipulation, a box pushed while turning (push_arc: 5 kg at
+// 0.3 m/s, then a yaw rate after a straight start). Variations of the turn's sign, rate and start and of
+// the box's mass.
 //
-// KNOWN LIMIT (issue 12 asks object_contact_fraction >= 0.9; measured 0.11-0.21): the box is lost off the
-// head in every variation, 3-4 s into the turn. Why, from log.csv (box pose relative to the trunk):
-//  1. The robot turns about its trunk, so its head (0.27 m ahead) sweeps sideways across the box face at
-//     yaw_rate x 0.27 m/s, and the box's centre would need yaw_rate x 0.42 m/s of sideways motion to stay
-//     on the head; only the head's contact friction can give it, through a contact whose normal force
-//     pulses with the trot.
-//  2. The box resists the turn: the robot's yaw lags the desired yaw by 0.08 rad at 0.15 rad/s (the MPC
-//     models F_b's force but not its moment), so the robot also moves sideways relative to its own head.
-//  3. Once the box is offset by more than the head's half width (0.09 m), every push point is on one side
-//     of the box's centre and the box rotates off (relative yaw -0.2 rad at 7.6 s, -1.0 at 8.6 s).
-// Tried and measured (push_arc, 0.15 rad/s, 5 kg; 0.128 contact as shipped): turning about the head's
-// face (heading-frame vy = -yaw_rate x 0.27) alone lost the box at ~11 s instead of ~8 s; the desired
-// velocity along the measured heading (Cheetah's v_des_world = R_body v_des) 0.20; both together 0.46;
-// that with the turn about the box's centre (0.42 m ahead, which the controller cannot know) 0.75, the
-// lateral F_b growing to 60 N; adding F_b's moment at the head to the MPC made the yaw lag worse
-// (0.2 rad). None of these is in the controller. What holds, asserted: no fall, the robot tracks its own
-// commanded speed and yaw rate.
+// Why the box used to leave the head (object_contact_fraction 0.11-0.22 in every variation; push_arc
+// through the runner, seed 1, log.csv with the box's pose relative to the trunk):
+//  1. Nothing holds the box's sideways offset b on the head: pushing at 60 N the MPC puts every stance
+//     foot on a corner of its friction pyramid (|fx| = |fy| = mu fz, the rear foot of the diagonal
+//     carrying 80-180 N) to balance the yaw moment of the rear foot's push, so the trunk sways +-0.2 m/s
+//     sideways at the gait frequency and the head slips on the box face. Straight pushing drifts b by
+//     ~0.4 cm/s (-0.06 m in 16 s; the 60 s push loses the box this way), a turn by 1-3 cm/s outwards.
+//  2. Once |b| nears the head's half width (0.09 m) every push point is on one side of the box's centre
+//     and the box rotates off (relative yaw -0.2 rad at 7.5 s, -1.0 at 8.5 s).
+// Not the cause, measured: the yaw lag (an integral on the MPC's yaw reference held yaw within 0.01 rad:
+// contact 0.24), the friction budget (mpc.mu 0.6: 0.21; box friction 0.3: 0.15), the lateral law (off:
+// 0.13). Turning about the box's centre with that yaw integral kept the box aligned but b still drifted
+// 1 cm/s (0.68). With b from the sim's ground truth, moving sideways at 3 b m/s kept it (contact 1.0):
+// the box needs a restoring steer, and b shows in what the robot measures: an offset box pushes on the
+// head off the centre line and its moment turns the robot towards it, so yaw - yaw_d has b's sign.
+// The fix (AdaptiveStage, adaptive.heading_steer_gain): while pushing, the law's desired position moves
+// sideways at 2 m/s per rad of heading error. The robot then leaves the commanded arc towards the outside
+// of the turn (lateral_vel_rmse ~0.11 m/s, pos_err_rmse ~0.55 m on push_arc): it follows the box.
 #include "ClosedLoop.h"
 
 using namespace adaptive_locomanip;
@@ -30,6 +31,7 @@ namespace {
 struct ArcCase {
   const char* name;
   double yaw_rate, mass;
+  double turn_start;  // s; push_arc's own is 5.0
 };
 
 Scenario arc(const ArcCase& c) {
@@ -37,7 +39,10 @@ Scenario arc(const ArcCase& c) {
   s.name = c.name;
   s.object.mass = c.mass;
   for (auto& seg : s.command) {
-    if (seg.cmd.yaw_rate != 0.0) seg.cmd.yaw_rate = c.yaw_rate;
+    if (seg.cmd.yaw_rate != 0.0) {
+      seg.cmd.yaw_rate = c.yaw_rate;
+      seg.t = c.turn_start;
+    }
   }
   return s;
 }
@@ -46,14 +51,15 @@ Scenario arc(const ArcCase& c) {
 
 class PushArc : public ::testing::TestWithParam<ArcCase> {};
 
-TEST_P(PushArc, NoFallAndTracksItsOwnCommand) {
+// Issue 12's targets. Measured (runner, seed 1): contact 0.91-1.0, vx_rmse 0.009-0.048 (the [arc] lines).
+TEST_P(PushArc, KeepsTheBoxAndTracksTheSpeed) {
   const Scenario s = arc(GetParam());
   const Metrics a = runScenario(s, "adaptive");
-  std::printf("[arc] %s: object_contact_fraction %.3f (known limit, see the file's comment)\n", s.name.c_str(),
-              a.object_contact_fraction);
+  std::printf("[arc] %s: object_contact_fraction %.3f theta_hat_y %.2f\n", s.name.c_str(), a.object_contact_fraction,
+              a.theta_hat_final.size() > 1 ? a.theta_hat_final[1] : 0.0);
   EXPECT_TRUE(a.completed) << a.error;
   EXPECT_FALSE(a.fell);
-  // Measured vx_rmse 0.012-0.027, yaw_rate_rmse 0.031-0.055 (0.15 rad/s 5 kg: 0.014, 0.042).
+  EXPECT_GE(a.object_contact_fraction, 0.9);
   EXPECT_LE(a.vx_rmse, 0.06);
   EXPECT_LE(a.yaw_rate_rmse, 0.1);
   EXPECT_EQ(a.mpc_failures, 0);
@@ -62,8 +68,33 @@ TEST_P(PushArc, NoFallAndTracksItsOwnCommand) {
 }
 
 INSTANTIATE_TEST_SUITE_P(YawRateMass, PushArc,
-                         ::testing::Values(ArcCase{"push_arc_left_0_15_5kg", 0.15, 5.0},
-                                           ArcCase{"arc_right_0_15_5kg", -0.15, 5.0},
-                                           ArcCase{"arc_left_0_1_3kg", 0.1, 3.0},
-                                           ArcCase{"arc_right_0_2_6kg", -0.2, 6.0}),
+                         ::testing::Values(ArcCase{"push_arc_left_0_15_5kg", 0.15, 5.0, 5.0},
+                                           ArcCase{"arc_right_0_15_5kg", -0.15, 5.0, 5.0},
+                                           ArcCase{"arc_left_0_1_3kg", 0.1, 3.0, 5.0},
+                                           ArcCase{"arc_right_0_1_3kg", -0.1, 3.0, 5.0},
+                                           ArcCase{"arc_left_0_2_5kg", 0.2, 5.0, 5.0},
+                                           ArcCase{"arc_right_0_2_6kg", -0.2, 6.0, 5.0},
+                                           ArcCase{"arc_left_0_15_5kg_late", 0.15, 5.0, 9.0}),
+                         [](const ::testing::TestParamInfo<ArcCase>& info) { return std::string(info.param.name); });
+
+// KNOWN LIMIT: 7 kg (41 N of box friction) on this box stalls whatever the turn, as before this change:
+// F_b reaches force_max (150 N) already in the straight part and the robot settles at 0.17-0.19 m/s
+// (vx_rmse 0.12-0.14 here; the controller without the steering: vx_rmse 0.175 and contact 0.67 at +0.15
+// rad/s). What holds, asserted: no fall, and the box stays on the head.
+class PushArcHeavy : public ::testing::TestWithParam<ArcCase> {};
+
+TEST_P(PushArcHeavy, KeepsTheBoxWhileStalling) {
+  const Scenario s = arc(GetParam());
+  const Metrics a = runScenario(s, "adaptive");
+  std::printf("[arc] %s: object_contact_fraction %.3f, vx_rmse %.3f (known limit: stalls)\n", s.name.c_str(),
+              a.object_contact_fraction, a.vx_rmse);
+  EXPECT_TRUE(a.completed) << a.error;
+  EXPECT_FALSE(a.fell);
+  EXPECT_GE(a.object_contact_fraction, 0.9);
+  EXPECT_EQ(a.mpc_failures, 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(SevenKilograms, PushArcHeavy,
+                         ::testing::Values(ArcCase{"arc_left_0_2_7kg", 0.2, 7.0, 5.0},
+                                           ArcCase{"arc_right_0_2_7kg", -0.2, 7.0, 5.0}),
                          [](const ::testing::TestParamInfo<ArcCase>& info) { return std::string(info.param.name); });
