@@ -103,10 +103,12 @@ adaptive:                   # paper Sec. IV: lambda = 2, K_D = 200, Gamma_m = Ga
   force_max: 150.0          # N, bound on each component of F_b handed to the MPC
   # Keeping the box on the head (AdaptiveStage, docs/ARCHITECTURE.md "Keeping the box"): while pushing, the
   # desired position moves sideways at heading_steer_gain x (yaw - yaw_d): the box's moment on the head turns
-  # the robot towards the side it slides to. push_arc (runner, seed 1): gain 0 contact 0.22; 1: 0.60; 2 and 4:
-  # 1.0. Only while Y_f theta_hat_x >= steer_min_push_force: twice the 5 N bound |Y_f theta_hat| stays within
-  # without an object (test_adaptive_long), so a trot without a box is not steered.
-  heading_steer_gain: 2.0   # m/s per rad
+  # the robot towards the side it slides to. Runner, seed 1, contact: push_arc gain 0: 0.22, 2: 1.0, 4: 1.0;
+  # push_arc with 3 kg at 0.1 rad/s gain 2: 0.91, 3 and 4: 1.0 (a lighter box turns the robot less per cm of
+  # offset); push_5kg pos_err_rmse 0.010 at 0, 0.017 at 2 and 4. Only while Y_f theta_hat_x >=
+  # steer_min_push_force: twice the 5 N bound |Y_f theta_hat| stays within without an object
+  # (test_adaptive_long), so a trot without a box is not steered.
+  heading_steer_gain: 4.0   # m/s per rad
   steer_min_push_force: 10.0  # N
 
 traction:                   # the adaptive controller's on-line traction estimate (estimation/TractionEstimator.h)

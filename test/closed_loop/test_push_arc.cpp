@@ -18,7 +18,7 @@
 // the box needs a restoring steer, and b shows in what the robot measures: an offset box pushes on the
 // head off the centre line and its moment turns the robot towards it, so yaw - yaw_d has b's sign.
 // The fix (AdaptiveStage, adaptive.heading_steer_gain): while pushing, the law's desired position moves
-// sideways at 2 m/s per rad of heading error. The robot then leaves the commanded arc towards the outside
+// sideways at 4 m/s per rad of heading error. The robot then leaves the commanded arc towards the outside
 // of the turn (lateral_vel_rmse ~0.11 m/s, pos_err_rmse ~0.55 m on push_arc): it follows the box.
 #include "ClosedLoop.h"
 
