@@ -45,6 +45,10 @@ const AdaptiveOutput& AdaptiveStage::update(const BodyState& body, const Desired
   if (p.heading_steer_gain > 0.0 && p.Y_f * last.theta_hat[0] >= p.steer_min_push_force) {
     lateral_rate = p.heading_steer_gain * wrapAngle(body.rpy.z() - desired.yaw);
   }
+  // Never steer the reference further than max_position_error beside the robot (as the MPC's anchor): a
+  // robot that cannot follow (stalled, slipping) is not dragged sideways.
+  const double lateral_error = (Rt * (desired.position + steer_offset_))[1] + reference_offset_[1] - x[1];
+  if (std::abs(lateral_error) >= max_position_error_ && lateral_rate * lateral_error > 0.0) lateral_rate = 0.0;
   steer_offset_ += Rz * Vec3(0.0, lateral_rate * dt_, 0.0);
   Vec3 x_d = Rt * (desired.position + steer_offset_) + reference_offset_;
   const Vec3 x_dot_d = Rt * desired.velocity + Vec3(0.0, lateral_rate, 0.0);
