@@ -157,10 +157,13 @@ TEST(AdaptiveLong, Push5kgSixtySecondsEstimatesStayBounded) {
 }
 
 // The tracking targets for the same run. Disabled: they fail for reasons outside the adaptive
-// layer. The box slides off the head sideways (obj_y -0.2 m) after 24-35 s with the robust laws (after
-// ~54 s with the old ones), and from then on the robot walks on without it; and truth position error is
-// dominated by the state estimator's position drift (est_x - x = -0.22 m at 60 s before this change,
-// -0.42 m after, while the estimated position tracks the desired one to a few mm).
+// law. Before the heading steer (AdaptiveStage) the box slid off the head sideways (obj_y -0.2 m) after
+// 24-35 s and the robot walked on without it. With it the box stays (contact 1.0, its offset on the head
+// within 0.012 m for 60 s), and a false slip now stalls the push: the traction estimate's episode slip
+// creeps from 0.03 to 0.065-0.073 m/s after ~26 s of pushing, mu_hat drops to mu_min (0.2, 30-44 s), F_b is
+// bounded to 24 N and the robot stands at 0.02 m/s for 14 s (vx_rmse 0.16, pos_err_rmse 2.8 m; runner,
+// seed 1). Truth position error was also dominated by the state estimator's position drift (est_x - x =
+// -0.42 m at 60 s, while the estimated position tracks the desired one to a few mm).
 TEST(AdaptiveLong, DISABLED_Push5kgSixtySecondsTracksWithoutDegrading) {
   const Scenario s = loadScenario("push_5kg_60s");
   const LongRun r = runLogged(s);
