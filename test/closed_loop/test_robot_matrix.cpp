@@ -91,15 +91,9 @@ TEST_P(RobotMatrix, PushesFiveKilograms) {
     EXPECT_FALSE(m.fell);
     return;
   }
-  if (model.find("/payload_side_heavy.") != std::string::npos && GetParam().latency > 0.002) {
-    // The robot tracks (vx_mean 0.306, pos_err_rmse 0.037) but the box, pushed off-centre by the side
-    // payload's lean, slides partly off the head: it moves 4.15 m of the 4.32 asserted elsewhere (4.79 m at
-    // 1 ms). Lateral box-keeping is issue 12's push_arc limit; asserted here at what holds.
-    expectTracks(m);
-    EXPECT_LE(m.pos_err_rmse, kPushPosErrRmseMax);
-    EXPECT_GT(m.object_displacement_m, 0.7 * s.command.back().cmd.vx * (s.duration - 2.0));
-    return;
-  }
+  // payload_side_heavy at 3 ms used to be asserted apart: the box, pushed off-centre by the side payload's
+  // lean, slid partly off the head (4.15 m moved). Since the heading steer (docs/ARCHITECTURE.md "Keeping
+  // the box on the head") it moves 5.56 m (runner, seed 1) and the corner is held to the full assertions.
   if (model.find("/heavy_frictionless.") != std::string::npos || model.find("/light_damped.") != std::string::npos) {
     EXPECT_FALSE(m.fell);
     EXPECT_LE(m.vx_rmse, kVxRmseMax);
