@@ -116,9 +116,8 @@ TEST_P(SlopePush, AdaptiveClimbsAndKeepsTheBox) {
   ASSERT_FALSE(a.theta_hat_final.empty());
   EXPECT_GT(a.theta_hat_final[0], 0.5 * c.mass * (0.2 * std::cos(c.angle_deg * kDeg) + std::sin(c.angle_deg * kDeg)));
   EXPECT_LT(a.theta_hat_final[0], 10.0);
-  // The head stays on the box. Issue 12 asks for 0.9; measured 0.877-0.892 here (the trot's bounce opens
-  // short gaps: 0.937 on flat push_5kg). Known limit, asserted at what holds.
-  EXPECT_GE(a.object_contact_fraction, 0.85);
+  // The head stays on the box: issue 12's 0.9. Measured 1.000 in all four (runner, seed 1; once 0.877-0.892).
+  EXPECT_GE(a.object_contact_fraction, 0.9);
   expectPitchFollowsSlope(out, c.start_x, c.angle_deg * kDeg, c.start_x + 0.6);
 }
 
