@@ -112,6 +112,8 @@ TEST(ParamTree, ControllerTreeGivesTheFileSettings) {
   EXPECT_EQ(tree.adaptive.Gamma_f, file.adaptive.Gamma_f);
   EXPECT_EQ(tree.adaptive.boundary_layer, file.adaptive.boundary_layer);
   EXPECT_EQ(tree.adaptive.active_axes, file.adaptive.active_axes);
+  EXPECT_EQ(tree.adaptive.heading_steer_gain, file.adaptive.heading_steer_gain);
+  EXPECT_EQ(tree.adaptive.steer_min_push_force, file.adaptive.steer_min_push_force);
   EXPECT_EQ(tree.adaptive_enabled, file.adaptive_enabled);
   EXPECT_EQ(tree.safety.max_abs_vx, file.safety.max_abs_vx);
   EXPECT_EQ(tree.gait.period, file.gait.period);
