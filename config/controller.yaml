@@ -106,6 +106,9 @@ traction:                   # the adaptive controller's on-line traction estimat
   enabled: true             # false: the MPC keeps mpc.mu and F_b only adaptive.force_max (as before)
   mu_min: 0.2               # floor of the estimate (assumed: a pyramid that still lets the trot walk); the
                             # slippery runs settle above it (ground 0.25: mu_hat mean 0.226, min 0.203)
+  mu_max: 0.7               # ceiling; mu_hat starts at mpc.mu and rises to it while no slip is seen. In the
+                            # commanded forces' units, which carry the joints' losses too (docs/ARCHITECTURE.md
+                            # "Slopes"): assumed, good ground's contact friction plus the losses' share
   slip_speed: 0.06          # m/s, mean odometry-vs-accelerometer disagreement over a stance that counts as a slip:
                             # push_5kg (mu 0.6, no slide: true foot speed 0.001 m/s mid-stance) measures up to
                             # 0.037, push_fast one episode in 151 at 0.060 (a false positive); slides 0.1-0.7

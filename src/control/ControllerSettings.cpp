@@ -56,6 +56,7 @@ ControllerSettings ControllerSettings::load(const YAML::Node& root, const std::s
   s.mpc.manipulation_states = s.adaptive_enabled;
   s.traction = TractionSettings::load(yaml::child(root, "", "traction"), "traction");
   if (s.traction.mu_min > s.mpc.mu) throw ConfigError("traction.mu_min", "must not exceed mpc.mu");
+  if (s.traction.mu_max < s.mpc.mu) throw ConfigError("traction.mu_max", "must not be below mpc.mu");
 
   const YAML::Node safety = yaml::child(root, "", "safety");
   VelocityLimits limits;

@@ -18,6 +18,7 @@ TractionSettings TractionSettings::load(const YAML::Node& node, const std::strin
   TractionSettings s;
   s.enabled = yaml::getBool(node, prefix, "enabled");
   s.mu_min = yaml::getDouble(node, prefix, "mu_min", 0.01, 2.0);
+  s.mu_max = yaml::getDouble(node, prefix, "mu_max", 0.01, 2.0);
   s.slip_speed = yaml::getDouble(node, prefix, "slip_speed", 1e-3, 1.0);
   s.decrease = yaml::getDouble(node, prefix, "decrease", 0.1, 1.0);
   s.rise_rate = yaml::getDouble(node, prefix, "rise_rate", 0.0, 10.0);
@@ -33,6 +34,7 @@ TractionEstimator::TractionEstimator(const TractionSettings& settings, double mu
     throw std::invalid_argument("TractionEstimator: nominal mu and weight must be > 0");
   }
   if (settings_.mu_min > mu_nominal_) throw ConfigError("traction.mu_min", "must not exceed mpc.mu");
+  if (settings_.mu_max < mu_nominal_) throw ConfigError("traction.mu_max", "must not be below mpc.mu");
   reset();
 }
 
@@ -108,7 +110,9 @@ const TractionEstimate& TractionEstimator::update(const Vec3& accel_world, const
     out_.drift = horizontalNorm(d);
     v_ref_ += (dt / settings_.reference_time) * d;
   }
-  if (settings_.enabled && !out_.slipping) out_.mu = std::min(mu_nominal_, out_.mu + settings_.rise_rate * dt);
+  if (settings_.enabled && !out_.slipping) {
+    out_.mu = std::min(settings_.mu_max, out_.mu + settings_.rise_rate * dt);
+  }
   out_.force_limit = forceLimit(out_.mu);
   return out_;
 }

@@ -143,6 +143,26 @@ TEST(TractionEstimatorTest, MuRisesSlowlyWhenNoSlipIsSeen) {
   EXPECT_TRUE(std::isinf(trot.est.estimate().force_limit));
 }
 
+// With a ceiling above the nominal mu (traction.mu_max: the commanded forces carry the joints' losses too),
+// feet that hold let mu rise past the nominal at rise_rate: 20 episodes of 0.2 s = 4 s, 0.5 + 4 x 0.05 =
+// 0.7, and no further; F_b stays unbounded above the nominal. A slide there lowers mu to 0.9 x the
+// commanded ratio as below the nominal (ratio 0.65: 0.585; F_b stays unbounded at or above the nominal).
+TEST(TractionEstimatorTest, MuRisesAboveTheNominalToTheCeiling) {
+  TractionSettings s = handSettings();
+  s.mu_max = 0.7;
+  Trot trot(s);
+  trot.still(10);  // 2 s
+  EXPECT_NEAR(trot.est.estimate().mu, 0.6, 1e-9);
+  EXPECT_TRUE(std::isinf(trot.est.estimate().force_limit));
+  trot.still(15);  // 3 s more
+  EXPECT_DOUBLE_EQ(trot.est.estimate().mu, 0.7);
+  trot.ratio = 0.65;
+  trot.episode(slide(Vec3(0.2, 0.0, 0.0)));
+  EXPECT_TRUE(trot.est.estimate().slipping);
+  EXPECT_NEAR(trot.est.estimate().mu, 0.585, 1e-12);
+  EXPECT_TRUE(std::isinf(trot.est.estimate().force_limit));
+}
+
 // A slide below slip_speed (0.95626 x 0.05 = 0.0478 < 0.06 m/s) is measured and ignored; a lateral slide
 // counts as one along x does (horizontal norm 0.1: 0.0956); a vertical odometry offset does not.
 TEST(TractionEstimatorTest, ThresholdAndDirections) {
@@ -236,4 +256,6 @@ TEST(TractionEstimatorTest, LoadsAndRejects) {
     EXPECT_NE(std::string(e.what()).find("traction.decrease"), std::string::npos) << e.what();
   }
   EXPECT_THROW(TractionEstimator(s, 0.1, kWeight), ConfigError);  // mu_min above the nominal mu
+  EXPECT_GE(s.mu_max, 0.5);
+  EXPECT_THROW(TractionEstimator(s, s.mu_max + 0.1, kWeight), ConfigError);  // mu_max below the nominal mu
 }

@@ -19,10 +19,15 @@
 // forces (the MPC's forces, which also carry the joints' losses, not the contact's own friction). After an
 // episode that slipped, mu_hat is lowered to `decrease` times the largest tangential/normal ratio the MPC
 // had commanded to the stance feet in it (that ratio was more than the ground held); after one that did
-// not, it rises at `rise_rate` towards the MPC's nominal mu, never below mu_min nor above nominal.
+// not, it rises at `rise_rate` towards mu_max, never below mu_min. It starts at the MPC's nominal mu (a
+// contact-friction assumption) and may rise above it: the commanded forces also carry the joints' losses,
+// so feet that hold at a commanded ratio above the contact's friction are no contradiction (up a 15 deg
+// slope with a 5 kg box the feet hold a contact ratio of about 0.5 on friction 0.8 while the MPC commands
+// more than 0.5, the joints' losses on top; docs/ARCHITECTURE.md "Slopes"). What bounds it is the slip
+// seen, not an assumed friction.
 // The manipulation force that traction allows is mu_hat m g (m the robot's nominal mass): in steady
 // pushing the MPC's horizontal ground forces sum to F_b, and they can sum to at most mu_hat times the
-// normal forces, which carry the weight. At the nominal mu (no slip seen) no such bound is set: on good
+// normal forces, which carry the weight. At or above the nominal mu no such bound is set: on good
 // ground pushes run at the pyramid's edge (push_5kg: F_b 60 N mean, 78 N peak, against mu m g = 61 N)
 // without slipping, and F_b keeps its own bound (adaptive.force_max).
 #include <string>
@@ -36,6 +41,7 @@ namespace adaptive_locomanip {
 struct TractionSettings {
   bool enabled = true;         // false: mu_hat stays the nominal mu (the controller as before)
   double mu_min = 0.2;         // floor of mu_hat
+  double mu_max = 0.5;         // ceiling of mu_hat (commanded-force units), at least the MPC's nominal mu
   double slip_speed = 0.06;    // m/s, an episode's slip beyond which it counts as slipping
   double decrease = 0.9;       // mu_hat <- decrease * (largest commanded ratio of a slipping episode)
   double rise_rate = 0.05;     // 1/s, mu_hat's rise while no slip is seen
@@ -57,7 +63,8 @@ struct TractionEstimate {
 
 class TractionEstimator {
  public:
-  // mu_nominal: the MPC's configured mu (start value and ceiling); weight: the robot's nominal m g, N.
+  // mu_nominal: the MPC's configured mu (start value; settings.mu_max is the ceiling); weight: the robot's
+  // nominal m g, N.
   TractionEstimator(const TractionSettings& settings, double mu_nominal, double weight);
   void reset();
   // One tick of dt. accel_world: the trunk's acceleration from the IMU, gravity removed, world frame;
@@ -71,7 +78,7 @@ class TractionEstimator {
 
  private:
   void finishEpisode();
-  // mu m g below the nominal mu; unbounded at it (no slip seen: the manipulation force keeps its own bound).
+  // mu m g below the nominal mu; unbounded at or above it (the manipulation force keeps its own bound).
   double forceLimit(double mu) const;
 
   TractionSettings settings_;
