@@ -106,9 +106,15 @@ traction:                   # the adaptive controller's on-line traction estimat
   enabled: true             # false: the MPC keeps mpc.mu and F_b only adaptive.force_max (as before)
   mu_min: 0.2               # floor of the estimate (assumed: a pyramid that still lets the trot walk); the
                             # slippery runs settle above it (ground 0.25: mu_hat mean 0.226, min 0.203)
-  mu_max: 0.7               # ceiling; mu_hat starts at mpc.mu and rises to it while no slip is seen. In the
-                            # commanded forces' units, which carry the joints' losses too (docs/ARCHITECTURE.md
-                            # "Slopes"): assumed, good ground's contact friction plus the losses' share
+  mu_max: 0.7               # the highest ceiling of mu_hat, in the commanded forces' units, which carry the
+                            # joints' losses too (docs/ARCHITECTURE.md "Slopes"): assumed, good ground's
+                            # contact friction plus the losses' share (29 N of 118 up 15 deg with 5 kg)
+  load_fill: 0.9            # the ceiling is mpc.mu, or the load's ratio (of the summed commanded stance
+                            # forces, last episode) / load_fill where that is more: a pyramid that leaves
+                            # 10 % room above the load (assumed). Flat pushes stay under it (push_5kg at
+                            # 0.2 m/s: load 0.39 of 0.45)
+  load_rise_rate: 0.25      # 1/s, mu_hat's rise above mpc.mu towards that ceiling (0.5 -> 0.7 in 0.8 s; at
+                            # rise_rate a robot held back at the slope's foot wound F_b up to force_max)
   slip_speed: 0.06          # m/s, mean odometry-vs-accelerometer disagreement over a stance that counts as a slip:
                             # push_5kg (mu 0.6, no slide: true foot speed 0.001 m/s mid-stance) measures up to
                             # 0.037, push_fast one episode in 151 at 0.060 (a false positive); slides 0.1-0.7

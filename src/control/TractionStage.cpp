@@ -31,12 +31,25 @@ double TractionStage::commandedRatio(const PerLeg<Vec3>& force_world, const PerL
   return ratio;
 }
 
+double TractionStage::loadRatio(const PerLeg<Vec3>& force_world, const PerLeg<bool>& contact, const Vec3& normal) {
+  Mat3 G;
+  if (!groundFrame(normal, &G)) G.setIdentity();
+  Vec3 sum = Vec3::Zero();
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    if (contact[leg]) sum += G.transpose() * force_world[leg];
+  }
+  if (sum.z() < kMinNormalForce) return 0.0;
+  return std::max(std::abs(sum.x()), std::abs(sum.y())) / sum.z();
+}
+
 const TractionEstimate& TractionStage::update(const EstimationStage& estimation, const MpcStageOutput& applied) {
   if (!enabled_ || estimation.output().fallen) return estimator_.estimate();
   const StateEstimator& est = estimation.estimator();
-  const double ratio = commandedRatio(applied.force_world, applied.contact, estimation.terrain().normal());
+  const Vec3& normal = estimation.terrain().normal();
+  const double ratio = commandedRatio(applied.force_world, applied.contact, normal);
+  const double load = loadRatio(applied.force_world, applied.contact, normal);
   return estimator_.update(est.accelWorld(), est.legVelocities(), estimation.trust(),
-                           estimation.scheduledContact(), ratio, dt_);
+                           estimation.scheduledContact(), ratio, dt_, load);
 }
 
 }  // namespace adaptive_locomanip

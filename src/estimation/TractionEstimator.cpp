@@ -19,6 +19,8 @@ TractionSettings TractionSettings::load(const YAML::Node& node, const std::strin
   s.enabled = yaml::getBool(node, prefix, "enabled");
   s.mu_min = yaml::getDouble(node, prefix, "mu_min", 0.01, 2.0);
   s.mu_max = yaml::getDouble(node, prefix, "mu_max", 0.01, 2.0);
+  s.load_fill = yaml::getDouble(node, prefix, "load_fill", 0.1, 1.0);
+  s.load_rise_rate = yaml::getDouble(node, prefix, "load_rise_rate", 0.0, 10.0);
   s.slip_speed = yaml::getDouble(node, prefix, "slip_speed", 1e-3, 1.0);
   s.decrease = yaml::getDouble(node, prefix, "decrease", 0.1, 1.0);
   s.rise_rate = yaml::getDouble(node, prefix, "rise_rate", 0.0, 10.0);
@@ -49,6 +51,13 @@ void TractionEstimator::reset() {
   d_sum_.setZero();
   d_count_ = 0;
   ratio_max_ = 0.0;
+  load_sum_ = 0.0;
+  load_count_ = 0;
+  load_ = 0.0;
+}
+
+double TractionEstimator::ceiling() const {
+  return std::clamp(load_ / settings_.load_fill, mu_nominal_, settings_.mu_max);
 }
 
 double TractionEstimator::forceLimit(double mu) const {
@@ -65,14 +74,17 @@ void TractionEstimator::finishEpisode() {
       if (settings_.enabled) out_.mu = std::clamp(settings_.decrease * ratio_max_, settings_.mu_min, out_.mu);
     }
   }
+  if (load_count_ > 0) load_ = load_sum_ / load_count_;
   d_sum_.setZero();
   d_count_ = 0;
   ratio_max_ = 0.0;
+  load_sum_ = 0.0;
+  load_count_ = 0;
 }
 
 const TractionEstimate& TractionEstimator::update(const Vec3& accel_world, const PerLeg<Vec3>& leg_velocity,
                                                   const PerLeg<double>& trust, const PerLeg<bool>& stance,
-                                                  double ratio, double dt) {
+                                                  double ratio, double dt, double load_ratio) {
   PerLeg<bool> feet{};
   Vec3 v_sum = Vec3::Zero();
   double w_sum = 0.0;
@@ -95,6 +107,10 @@ const TractionEstimate& TractionEstimator::update(const Vec3& accel_world, const
     feet_ = feet;
   }
   if (std::isfinite(ratio)) ratio_max_ = std::max(ratio_max_, ratio);
+  if (std::isfinite(load_ratio) && load_ratio > 0.0) {
+    load_sum_ += load_ratio;
+    ++load_count_;
+  }
 
   v_ref_ += dt * accel_world;
   out_.drift = 0.0;
@@ -111,7 +127,15 @@ const TractionEstimate& TractionEstimator::update(const Vec3& accel_world, const
     v_ref_ += (dt / settings_.reference_time) * d;
   }
   if (settings_.enabled && !out_.slipping) {
-    out_.mu = std::min(settings_.mu_max, out_.mu + settings_.rise_rate * dt);
+    // Towards the ceiling: up to the nominal at rise_rate (after a slip), above it at load_rise_rate (the
+    // load asks for it: a robot held back meanwhile winds F_b up), down at rise_rate (the load has fallen).
+    const double top = ceiling();
+    if (out_.mu < top) {
+      const double rate = out_.mu < mu_nominal_ ? settings_.rise_rate : settings_.load_rise_rate;
+      out_.mu = std::min({top, out_.mu + rate * dt, out_.mu < mu_nominal_ ? mu_nominal_ : top});
+    } else {
+      out_.mu = std::max(top, out_.mu - settings_.rise_rate * dt);
+    }
   }
   out_.force_limit = forceLimit(out_.mu);
   return out_;

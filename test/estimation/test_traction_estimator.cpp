@@ -51,6 +51,7 @@ struct Trot {
   double v0 = 0.3;
   Vec3 a = Vec3::Zero();
   double ratio = 0.4;
+  double load = 0.0;  // the commanded forces' summed ratio (0: none given)
   bool first_pair = true;
   std::function<double(int)> trust_of = [](int) { return 1.0; };  // a stance foot's trust at tick k
   Vec3 velocity() const { return Vec3(v0, 0.0, 0.0) + a * t; }
@@ -69,7 +70,7 @@ struct Trot {
         trust[leg] = stance[leg] ? trust_of(k) : 0.0;
         legs[leg] = velocity() + (k < kTrustedTicks ? slide(k) : Vec3::Zero());
       }
-      est.update(a, legs, trust, stance, ratio, kDt);
+      est.update(a, legs, trust, stance, ratio, kDt, load);
     }
   }
   void still(int n) {
@@ -143,24 +144,35 @@ TEST(TractionEstimatorTest, MuRisesSlowlyWhenNoSlipIsSeen) {
   EXPECT_TRUE(std::isinf(trot.est.estimate().force_limit));
 }
 
-// With a ceiling above the nominal mu (traction.mu_max: the commanded forces carry the joints' losses too),
-// feet that hold let mu rise past the nominal at rise_rate: 20 episodes of 0.2 s = 4 s, 0.5 + 4 x 0.05 =
-// 0.7, and no further; F_b stays unbounded above the nominal. A slide there lowers mu to 0.9 x the
-// commanded ratio as below the nominal (ratio 0.65: 0.585; F_b stays unbounded at or above the nominal).
-TEST(TractionEstimatorTest, MuRisesAboveTheNominalToTheCeiling) {
+// The ceiling above the nominal mu follows the load (the summed commanded forces' ratio, traction.load_fill
+// 0.9): a load of 0.4 leaves room under 0.5 and nothing changes; 0.54 asks for 0.6, reached at
+// load_rise_rate (0.25/s, 0.4 s); 0.9 asks for 1.0, held at mu_max 0.7. A slide there lowers mu to 0.9 x the
+// commanded ratio as below the nominal (0.65: 0.585; F_b stays unbounded at or above the nominal); once
+// the load falls (0.3) mu returns to the nominal at rise_rate (0.085 / 0.05 = 1.7 s), not below it.
+TEST(TractionEstimatorTest, CeilingAboveTheNominalFollowsTheLoad) {
   TractionSettings s = handSettings();
   s.mu_max = 0.7;
+  s.load_fill = 0.9;
+  s.load_rise_rate = 0.25;
   Trot trot(s);
-  trot.still(10);  // 2 s
-  EXPECT_NEAR(trot.est.estimate().mu, 0.6, 1e-9);
+  trot.load = 0.4;
+  trot.still(10);
+  EXPECT_DOUBLE_EQ(trot.est.estimate().mu, kNominalMu);
+  trot.load = 0.54;
+  trot.still(5);  // 1 s
+  EXPECT_NEAR(trot.est.estimate().mu, 0.6, 1e-12);
   EXPECT_TRUE(std::isinf(trot.est.estimate().force_limit));
-  trot.still(15);  // 3 s more
+  trot.load = 0.9;
+  trot.still(5);
   EXPECT_DOUBLE_EQ(trot.est.estimate().mu, 0.7);
   trot.ratio = 0.65;
   trot.episode(slide(Vec3(0.2, 0.0, 0.0)));
   EXPECT_TRUE(trot.est.estimate().slipping);
   EXPECT_NEAR(trot.est.estimate().mu, 0.585, 1e-12);
   EXPECT_TRUE(std::isinf(trot.est.estimate().force_limit));
+  trot.load = 0.3;
+  trot.still(15);  // 3 s
+  EXPECT_DOUBLE_EQ(trot.est.estimate().mu, kNominalMu);
 }
 
 // A slide below slip_speed (0.95626 x 0.05 = 0.0478 < 0.06 m/s) is measured and ignored; a lateral slide

@@ -23,6 +23,8 @@ class TractionStage {
   // The largest tangential/normal ratio (per terrain-frame axis, as the MPC's pyramid bounds it) among
   // the forces on the stance legs; 0 when none pushes on the ground.
   static double commandedRatio(const PerLeg<Vec3>& force_world, const PerLeg<bool>& contact, const Vec3& normal);
+  // The same ratio of the sum of those forces (the whole robot's load); 0 when they do not push on the ground.
+  static double loadRatio(const PerLeg<Vec3>& force_world, const PerLeg<bool>& contact, const Vec3& normal);
 
  private:
   bool enabled_;

@@ -19,12 +19,17 @@
 // forces (the MPC's forces, which also carry the joints' losses, not the contact's own friction). After an
 // episode that slipped, mu_hat is lowered to `decrease` times the largest tangential/normal ratio the MPC
 // had commanded to the stance feet in it (that ratio was more than the ground held); after one that did
-// not, it rises at `rise_rate` towards mu_max, never below mu_min. It starts at the MPC's nominal mu (a
-// contact-friction assumption) and may rise above it: the commanded forces also carry the joints' losses,
-// so feet that hold at a commanded ratio above the contact's friction are no contradiction (up a 15 deg
-// slope with a 5 kg box the feet hold a contact ratio of about 0.5 on friction 0.8 while the MPC commands
-// more than 0.5, the joints' losses on top; docs/ARCHITECTURE.md "Slopes"). What bounds it is the slip
-// seen, not an assumed friction.
+// not, it moves at `rise_rate` towards its ceiling, never below mu_min. It starts at the MPC's nominal mu
+// (a contact-friction assumption), and the ceiling is the nominal unless the load needs more: the
+// commanded forces also carry the joints' losses, so feet that hold at a commanded ratio above the
+// contact's friction are no contradiction (up 15 deg with a 5 kg box the feet hold a contact ratio of
+// 0.46 on friction 0.8 while the MPC's forces sum to a ratio of 0.61: 29 N of joint losses on top;
+// docs/ARCHITECTURE.md "Slopes"). The load ratio is that of the sum of the commanded stance forces
+// (|sum t_i.f| / sum n.f per terrain axis), which no distribution among the feet can go below; the
+// ceiling is clamp(load / load_fill, nominal, mu_max), the load the mean of the last episode's. So on
+// ground where the pushes leave room under the nominal pyramid nothing changes (on mu 0.6 ground, a
+// ceiling of 0.7 let the feet creep unseen at 0.01 m/s: push_5kg at 0.2 m/s), and up a slope the
+// pyramid widens as far as the load asks and no slip is seen.
 // The manipulation force that traction allows is mu_hat m g (m the robot's nominal mass): in steady
 // pushing the MPC's horizontal ground forces sum to F_b, and they can sum to at most mu_hat times the
 // normal forces, which carry the weight. At or above the nominal mu no such bound is set: on good
@@ -41,7 +46,9 @@ namespace adaptive_locomanip {
 struct TractionSettings {
   bool enabled = true;         // false: mu_hat stays the nominal mu (the controller as before)
   double mu_min = 0.2;         // floor of mu_hat
-  double mu_max = 0.5;         // ceiling of mu_hat (commanded-force units), at least the MPC's nominal mu
+  double mu_max = 0.5;         // the highest ceiling of mu_hat (commanded-force units), >= the nominal mu
+  double load_fill = 0.9;      // the ceiling is the load ratio / load_fill where that is above the nominal
+  double load_rise_rate = 0.05;  // 1/s, mu_hat's rise above the nominal towards that ceiling
   double slip_speed = 0.06;    // m/s, an episode's slip beyond which it counts as slipping
   double decrease = 0.9;       // mu_hat <- decrease * (largest commanded ratio of a slipping episode)
   double rise_rate = 0.05;     // 1/s, mu_hat's rise while no slip is seen
@@ -70,9 +77,13 @@ class TractionEstimator {
   // One tick of dt. accel_world: the trunk's acceleration from the IMU, gravity removed, world frame;
   // leg_velocity: per leg, the trunk velocity its kinematics give if its foot is still (world frame);
   // trust: per leg in [0, 1], the estimator's (0 in swing); stance: the scheduled contact; ratio: the
-  // largest tangential/normal ratio among the forces commanded to the stance feet at this tick.
+  // largest tangential/normal ratio among the forces commanded to the stance feet at this tick; load_ratio:
+  // that of their sum (0: none, the ceiling stays the nominal mu).
   const TractionEstimate& update(const Vec3& accel_world, const PerLeg<Vec3>& leg_velocity,
-                                 const PerLeg<double>& trust, const PerLeg<bool>& stance, double ratio, double dt);
+                                 const PerLeg<double>& trust, const PerLeg<bool>& stance, double ratio, double dt,
+                                 double load_ratio = 0.0);
+  // The ceiling mu_hat moves to while no slip is seen.
+  double ceiling() const;
   const TractionEstimate& estimate() const { return out_; }
   const TractionSettings& settings() const { return settings_; }
 
@@ -92,6 +103,9 @@ class TractionEstimator {
   Vec3 d_sum_ = Vec3::Zero();     // sum of d over the current episode
   int d_count_ = 0;
   double ratio_max_ = 0.0;        // the largest commanded ratio of the current episode
+  double load_sum_ = 0.0;         // sum of the load ratio over the current episode's ticks with a load
+  int load_count_ = 0;
+  double load_ = 0.0;             // the mean load ratio of the last episode that had one
 };
 
 }  // namespace adaptive_locomanip
