@@ -13,6 +13,7 @@
 #include "../common/TestPaths.h"
 #include "adaptive_locomanip/common/ConfigError.h"
 #include "adaptive_locomanip/common/YamlLoad.h"
+#include "adaptive_locomanip/control/TractionStage.h"
 #include "adaptive_locomanip/estimation/TractionEstimator.h"
 
 using namespace adaptive_locomanip;
@@ -270,4 +271,20 @@ TEST(TractionEstimatorTest, LoadsAndRejects) {
   EXPECT_THROW(TractionEstimator(s, 0.1, kWeight), ConfigError);  // mu_min above the nominal mu
   EXPECT_GE(s.mu_max, 0.5);
   EXPECT_THROW(TractionEstimator(s, s.mu_max + 0.1, kWeight), ConfigError);  // mu_max below the nominal mu
+}
+
+// The load ratio is that of the stance forces' sum, per terrain axis: what the robot as a whole asks of the
+// ground, the least the largest foot's ratio can be (opposite tangential forces cancel in it); swing legs
+// do not count; forces along a sloped plane's normal have none.
+TEST(TractionStageTest, LoadRatioIsTheSummedForcesRatio) {
+  const PerLeg<Vec3> f{Vec3(10.0, 0.0, 50.0), Vec3(-4.0, 3.0, 50.0), Vec3(30.0, 0.0, 40.0), Vec3(0.0, 0.0, 60.0)};
+  const PerLeg<bool> stance{true, true, false, false};
+  const Vec3 up(0.0, 0.0, 1.0);
+  EXPECT_NEAR(TractionStage::commandedRatio(f, stance, up), 0.2, 1e-12);
+  EXPECT_NEAR(TractionStage::loadRatio(f, stance, up), 6.0 / 100.0, 1e-12);
+  const double a = 15.0 * M_PI / 180.0;
+  const Vec3 n(-std::sin(a), 0.0, std::cos(a));
+  const PerLeg<Vec3> normal_only{60.0 * n, 60.0 * n, Vec3::Zero(), Vec3::Zero()};
+  EXPECT_NEAR(TractionStage::loadRatio(normal_only, stance, n), 0.0, 1e-12);
+  EXPECT_DOUBLE_EQ(TractionStage::loadRatio(f, PerLeg<bool>{}, up), 0.0);
 }
