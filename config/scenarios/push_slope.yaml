@@ -2,9 +2,11 @@
 # slope (10 deg here). The controller is told neither the angle nor any friction: the body's pitch follows
 # the plane fitted through its feet, the MPC's friction pyramid is about that plane's normal, and theta
 # learns the box's m_b (mu cos alpha + sin alpha) on its own.
-# Friction budget (measured, docs/ARCHITECTURE.md "Slopes"): the MPC's pyramid (mu 0.5 about the estimated
-# normal) bounds the commanded forces, which carry the joints' losses as well; on 10 deg this 5 kg box at
-# friction 0.2 needs t1.f / n.f = 0.47 of the commanded forces.
+# Friction budget (measured, docs/ARCHITECTURE.md "Slopes"): the MPC's pyramid (about the estimated normal)
+# bounds the commanded forces, which carry the joints' losses as well; on 10 deg this 5 kg box at friction
+# 0.2 needs a summed t1.f / n.f of 0.47 of the commanded forces (0.33 at the contacts). The traction
+# estimate widens the pyramid above mpc.mu (0.5) as far as that load asks while the feet hold.
+# Frictions: the paper's grass-like 0.8 for the feet, 0.2 for the box (a plastic crate on a smooth ramp).
 name: push_slope
 duration: 20.0
 command:
