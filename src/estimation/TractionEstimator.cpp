@@ -21,6 +21,8 @@ TractionSettings TractionSettings::load(const YAML::Node& node, const std::strin
   s.mu_max = yaml::getDouble(node, prefix, "mu_max", 0.01, 2.0);
   s.load_fill = yaml::getDouble(node, prefix, "load_fill", 0.1, 1.0);
   s.load_rise_rate = yaml::getDouble(node, prefix, "load_rise_rate", 0.0, 10.0);
+  s.cap_slip_speed = yaml::getDouble(node, prefix, "cap_slip_speed", 1e-3, 1.0);
+  s.cap_relax_rate = yaml::getDouble(node, prefix, "cap_relax_rate", 0.0, 10.0);
   s.slip_speed = yaml::getDouble(node, prefix, "slip_speed", 1e-3, 1.0);
   s.decrease = yaml::getDouble(node, prefix, "decrease", 0.1, 1.0);
   s.rise_rate = yaml::getDouble(node, prefix, "rise_rate", 0.0, 10.0);
@@ -54,10 +56,12 @@ void TractionEstimator::reset() {
   load_sum_ = 0.0;
   load_count_ = 0;
   load_ = 0.0;
+  held_max_ = settings_.mu_max;
 }
 
 double TractionEstimator::ceiling() const {
-  return std::clamp(load_ / settings_.load_fill, mu_nominal_, settings_.mu_max);
+  const double top = std::max(mu_nominal_, std::min(settings_.mu_max, held_max_));
+  return std::clamp(load_ / settings_.load_fill, mu_nominal_, top);
 }
 
 double TractionEstimator::forceLimit(double mu) const {
@@ -71,7 +75,10 @@ void TractionEstimator::finishEpisode() {
     out_.slipping = slip > settings_.slip_speed;
     if (out_.slipping) {
       ++out_.slips;
-      if (settings_.enabled) out_.mu = std::clamp(settings_.decrease * ratio_max_, settings_.mu_min, out_.mu);
+      if (settings_.enabled) {
+        out_.mu = std::clamp(settings_.decrease * ratio_max_, settings_.mu_min, out_.mu);
+        if (slip > settings_.cap_slip_speed) held_max_ = std::min(held_max_, out_.mu);
+      }
     }
   }
   if (load_count_ > 0) load_ = load_sum_ / load_count_;
@@ -129,6 +136,7 @@ const TractionEstimate& TractionEstimator::update(const Vec3& accel_world, const
   if (settings_.enabled && !out_.slipping) {
     // Towards the ceiling: up to the nominal at rise_rate (after a slip), above it at load_rise_rate (the
     // load asks for it: a robot held back meanwhile winds F_b up), down at rise_rate (the load has fallen).
+    held_max_ = std::min(settings_.mu_max, held_max_ + settings_.cap_relax_rate * dt);
     const double top = ceiling();
     if (out_.mu < top) {
       const double rate = out_.mu < mu_nominal_ ? settings_.rise_rate : settings_.load_rise_rate;

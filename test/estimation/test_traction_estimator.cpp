@@ -176,6 +176,30 @@ TEST(TractionEstimatorTest, CeilingAboveTheNominalFollowsTheLoad) {
   EXPECT_DOUBLE_EQ(trot.est.estimate().mu, kNominalMu);
 }
 
+// A clear slip (0.2 m/s: 0.1913 > cap_slip_speed 0.09) caps the widening at the mu it left (0.585) while the
+// load still asks for 0.7; one just past slip_speed (0.07 m/s: 0.0669) lowers mu as well but not the cap,
+// so mu comes back to 0.7 (0.115 at load_rise_rate 0.25/s: 0.46 s).
+TEST(TractionEstimatorTest, OnlyAClearSlipCapsTheWidening) {
+  TractionSettings s = handSettings();
+  s.mu_max = 0.7;
+  s.load_fill = 0.9;
+  s.load_rise_rate = 0.25;
+  s.cap_slip_speed = 0.09;
+  s.cap_relax_rate = 0.0;
+  for (const double v : {0.07, 0.2}) {
+    Trot trot(s);
+    trot.load = 0.9;
+    trot.still(10);
+    ASSERT_DOUBLE_EQ(trot.est.estimate().mu, 0.7);
+    trot.ratio = 0.65;
+    trot.episode(slide(Vec3(v, 0.0, 0.0)));
+    EXPECT_NEAR(trot.est.estimate().slip, firstEpisodeSlip(v), 1e-9);
+    EXPECT_NEAR(trot.est.estimate().mu, 0.585, 1e-12) << v;
+    trot.still(10);  // 2 s
+    EXPECT_NEAR(trot.est.estimate().mu, v < 0.1 ? 0.7 : 0.585, 1e-12) << v;
+  }
+}
+
 // A slide below slip_speed (0.95626 x 0.05 = 0.0478 < 0.06 m/s) is measured and ignored; a lateral slide
 // counts as one along x does (horizontal norm 0.1: 0.0956); a vertical odometry offset does not.
 TEST(TractionEstimatorTest, ThresholdAndDirections) {

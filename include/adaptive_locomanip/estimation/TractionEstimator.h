@@ -29,7 +29,13 @@
 // ceiling is clamp(load / load_fill, nominal, mu_max), the load the mean of the last episode's. So on
 // ground where the pushes leave room under the nominal pyramid nothing changes (on mu 0.6 ground, a
 // ceiling of 0.7 let the feet creep unseen at 0.01 m/s: push_5kg at 0.2 m/s), and up a slope the
-// pyramid widens as far as the load asks and no slip is seen.
+// pyramid widens as far as the load asks and no slip is seen. A clear slip (beyond cap_slip_speed) also
+// caps the widening at the mu it left, recovering at cap_relax_rate: on mu 0.6 ground a 5 kg box of
+// friction 0.7 asked for 0.55, the feet slid at it (slips 0.12-0.30 m/s), and a ceiling that came back
+// slid again every few seconds (push_5kg_v0.3_mu0.7_deep: vx_rmse 0.052; capped 0.015). Slips just past
+// slip_speed do not cap it: up a slope the slip measure reads 0.05-0.064 while the feet hold (a known
+// limit, docs/ARCHITECTURE.md "Slopes"), and a cap from those stalled 15 deg with 3 kg (vx_rmse 0.113).
+// With cap_relax_rate 0 a robot that slipped clearly does not widen the pyramid again (a known limit).
 // The manipulation force that traction allows is mu_hat m g (m the robot's nominal mass): in steady
 // pushing the MPC's horizontal ground forces sum to F_b, and they can sum to at most mu_hat times the
 // normal forces, which carry the weight. At or above the nominal mu no such bound is set: on good
@@ -49,6 +55,8 @@ struct TractionSettings {
   double mu_max = 0.5;         // the highest ceiling of mu_hat (commanded-force units), >= the nominal mu
   double load_fill = 0.9;      // the ceiling is the load ratio / load_fill where that is above the nominal
   double load_rise_rate = 0.05;  // 1/s, mu_hat's rise above the nominal towards that ceiling
+  double cap_slip_speed = 0.06;  // m/s, a slip beyond which also caps the ceiling above the nominal
+  double cap_relax_rate = 0.0;   // 1/s, that cap's rise back towards mu_max while no slip is seen
   double slip_speed = 0.06;    // m/s, an episode's slip beyond which it counts as slipping
   double decrease = 0.9;       // mu_hat <- decrease * (largest commanded ratio of a slipping episode)
   double rise_rate = 0.05;     // 1/s, mu_hat's rise while no slip is seen
@@ -106,6 +114,7 @@ class TractionEstimator {
   double load_sum_ = 0.0;         // sum of the load ratio over the current episode's ticks with a load
   int load_count_ = 0;
   double load_ = 0.0;             // the mean load ratio of the last episode that had one
+  double held_max_ = 0.0;         // the ceiling's cap above the nominal: mu_max, lowered by every slip
 };
 
 }  // namespace adaptive_locomanip
