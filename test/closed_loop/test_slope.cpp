@@ -77,7 +77,7 @@ void expectPitchFollowsSlope(const std::string& out_dir, double start_x, double 
   // -0.193/-0.175, 12 deg -0.239/-0.209; walking 15 deg -0.291/-0.262. The fixed part of the difference
   // is the body's own pitch under the push's moment and the gait, not the slope estimate. After the merge
   // with the re-anchored MPC reference (control.max_position_error 0.1): 12 deg -0.251/-0.209 (0.041 off).
-  // With the traction ceiling following the load (f290f08): 15 deg 3 kg -0.311/-0.262 (0.049 off, the
+  // With the traction ceiling following the load (f290f08, be0d476): 15 deg 3 kg -0.311/-0.262 (0.049 off, the
   // closest to the bound), 15 deg 5 kg -0.302/-0.262, 12 deg 6 kg -0.254/-0.209.
   EXPECT_NEAR(slope - flat, -angle, 0.05);
 }
@@ -124,7 +124,7 @@ TEST_P(SlopePush, AdaptiveClimbsAndKeepsTheBox) {
   expectPitchFollowsSlope(out, c.start_x, c.angle_deg * kDeg, c.start_x + 0.6);
 }
 
-// Measured (vx_rmse / object_contact_fraction, noise on, seed 1, commit f290f08: the traction estimate
+// Measured (vx_rmse / object_contact_fraction, noise on, seed 1, commits f290f08 and be0d476: the traction estimate
 // widens the pyramid above mpc.mu as far as the load asks, docs/ARCHITECTURE.md "Slopes"): 10 deg 5 kg
 // 0.0042 / 1.000, 5 deg 0.0042 / 1.000, 12 deg 0.0136 / 0.923, 12 deg box 0.3 0.0081 / 1.000, 12 deg 6 kg
 // 0.0145 / 0.957, 15 deg 3 kg 0.0456 / 1.000 (one false slip at 18 s: mu_hat 0.45, F_b bounded, the robot
@@ -173,7 +173,7 @@ Scenario slopeWalk(double angle_deg, double up_s, double down_s) {
 }  // namespace
 
 // 15 deg, the steepest of the range, up and then down backwards (over the kink back onto flat
-// ground). Measured: up vx_rmse 0.0125, down vx_rmse 0.0165 (vx_mean -0.312; f290f08).
+// ground). Measured: up vx_rmse 0.0125, down vx_rmse 0.0165 (vx_mean -0.312; f290f08, be0d476).
 TEST(SlopeWalk, UpAndDown15Deg) {
   const double angle = 15.0 * kDeg;
   const Scenario up = slopeWalk(15.0, 9.0, 0.0);
