@@ -109,10 +109,11 @@ traction:                   # the adaptive controller's on-line traction estimat
   mu_max: 0.7               # the highest ceiling of mu_hat, in the commanded forces' units, which carry the
                             # joints' losses too (docs/ARCHITECTURE.md "Slopes"): assumed, good ground's
                             # contact friction plus the losses' share (29 N of 118 up 15 deg with 5 kg)
-  load_fill: 0.9            # the ceiling is mpc.mu, or the load's ratio (of the summed commanded stance
+  load_fill: 0.95           # the ceiling is mpc.mu, or the load's ratio (of the summed commanded stance
                             # forces, last episode) / load_fill where that is more: a pyramid that leaves
-                            # 10 % room above the load (assumed). Flat pushes stay under it (push_5kg at
-                            # 0.2 m/s: load 0.39 of 0.45)
+                            # 5 % room above the load (assumed). Flat pushes stay near mpc.mu (push_5kg at
+                            # 0.2 m/s: load 0.39; 0.9 widened it for the payload_side_heavy model's push and
+                            # the box was lost sooner: 4.22 m pushed, 4.79 on main, 4.43 with 0.95)
   load_rise_rate: 0.25      # 1/s, mu_hat's rise above mpc.mu towards that ceiling (0.5 -> 0.7 in 0.8 s; at
                             # rise_rate a robot held back at the slope's foot wound F_b up to force_max)
   cap_slip_speed: 0.09      # m/s, a slip beyond this caps the widening above mpc.mu at the mu it left: the
