@@ -124,26 +124,26 @@ TEST_P(SlopePush, AdaptiveClimbsAndKeepsTheBox) {
   expectPitchFollowsSlope(out, c.start_x, c.angle_deg * kDeg, c.start_x + 0.6);
 }
 
-// Measured (vx_rmse / object_contact_fraction, noise on, seed 1, commits f290f08 and be0d476: the traction estimate
-// widens the pyramid above mpc.mu as far as the load asks, docs/ARCHITECTURE.md "Slopes"): 10 deg 5 kg
-// 0.0042 / 1.000, 5 deg 0.0042 / 1.000, 12 deg 0.0136 / 0.923, 12 deg box 0.3 0.0081 / 1.000, 12 deg 6 kg
-// 0.0145 / 0.957, 15 deg 3 kg 0.0456 / 1.000 (one false slip at 18 s: mu_hat 0.45, F_b bounded, the robot
-// slows for the last 2 s), 10 deg 3 kg from x 2 m 0.0079 / 1.000, 5 deg 6 kg from x 1 m 0.0029 / 1.000.
+// Measured (vx_rmse / object_contact_fraction, noise on, seed 1, traction.load_fill 0.95: the traction
+// estimate widens the pyramid above mpc.mu as far as the load asks, docs/ARCHITECTURE.md "Slopes"): 10 deg
+// 5 kg 0.0113 / 1.000, 5 deg 0.0042 / 1.000, 12 deg 0.0138 / 0.962, 12 deg box 0.3 0.0108 / 0.918, 12 deg
+// 6 kg 0.0146 / 0.972, 15 deg 3 kg 0.0436 / 1.000 (a false slip near the end: mu_hat below mpc.mu, F_b
+// bounded, the robot slows), 15 deg 5 kg 0.0167 / 0.782.
 // With mpc.mu 0.5 as the pyramid's ceiling 15 deg 5 kg settled at 0.085 m/s (vx_rmse 0.216), 12 deg 6 kg
 // at 0.185, 12 deg box 0.3 at 0.190: the pyramid bounds the commanded forces, which carry the joints'
 // losses (24-30 N along the slope at 0.3 m/s).
-// Known limit, asserted at what holds: 15 deg 5 kg keeps the speed (0.0168) but not the box (0.757): the
+// Known limit, asserted at what holds: 15 deg 5 kg keeps the speed (0.0167) but not the box (0.782): the
 // box slides sideways along the head (box-head friction 0.2) and off it at t ~ 17 s. The push's yaw
 // moment turns the trunk (yaw -0.04 rad at 16 s), a yawed head pushes the box aside, which adds to the
 // moment (flat-face pushing is unstable without lateral box keeping, see test_push_arc.cpp); the larger
-// the push force the faster (12 deg 5 kg: 0.05 m off at 20 s, contact 0.923).
+// the push force the faster.
 INSTANTIATE_TEST_SUITE_P(
     AngleMassStart, SlopePush,
     ::testing::Values(SlopeCase{"push_slope_10deg_5kg", 10.0, 5.0, 1.5, 0.2, 0.9},
                       SlopeCase{"slope_5deg_5kg", 5.0, 5.0, 1.5, 0.2, 0.9},
                       SlopeCase{"slope_12deg_5kg", 12.0, 5.0, 1.5, 0.2, 0.9},
                       SlopeCase{"slope_12deg_5kg_box0_3", 12.0, 5.0, 1.5, 0.3, 0.9},
-                      SlopeCase{"slope_15deg_5kg", 15.0, 5.0, 1.5, 0.2, 0.72},
+                      SlopeCase{"slope_15deg_5kg", 15.0, 5.0, 1.5, 0.2, 0.75},
                       SlopeCase{"slope_12deg_6kg", 12.0, 6.0, 1.5, 0.2, 0.9},
                       SlopeCase{"slope_15deg_3kg", 15.0, 3.0, 1.5, 0.2, 0.9},
                       SlopeCase{"slope_10deg_3kg_start2", 10.0, 3.0, 2.0, 0.2, 0.9},
