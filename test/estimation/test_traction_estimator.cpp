@@ -13,6 +13,7 @@
 #include "../common/TestPaths.h"
 #include "adaptive_locomanip/common/ConfigError.h"
 #include "adaptive_locomanip/common/YamlLoad.h"
+#include "adaptive_locomanip/control/TractionStage.h"
 #include "adaptive_locomanip/estimation/TractionEstimator.h"
 
 using namespace adaptive_locomanip;
@@ -51,6 +52,7 @@ struct Trot {
   double v0 = 0.3;
   Vec3 a = Vec3::Zero();
   double ratio = 0.4;
+  double load = 0.0;  // the commanded forces' summed ratio (0: none given)
   bool first_pair = true;
   std::function<double(int)> trust_of = [](int) { return 1.0; };  // a stance foot's trust at tick k
   Vec3 velocity() const { return Vec3(v0, 0.0, 0.0) + a * t; }
@@ -69,7 +71,7 @@ struct Trot {
         trust[leg] = stance[leg] ? trust_of(k) : 0.0;
         legs[leg] = velocity() + (k < kTrustedTicks ? slide(k) : Vec3::Zero());
       }
-      est.update(a, legs, trust, stance, ratio, kDt);
+      est.update(a, legs, trust, stance, ratio, kDt, load);
     }
   }
   void still(int n) {
@@ -141,6 +143,61 @@ TEST(TractionEstimatorTest, MuRisesSlowlyWhenNoSlipIsSeen) {
   trot.still(15);  // 3 s more
   EXPECT_DOUBLE_EQ(trot.est.estimate().mu, kNominalMu);
   EXPECT_TRUE(std::isinf(trot.est.estimate().force_limit));
+}
+
+// The ceiling above the nominal mu follows the load (the summed commanded forces' ratio, traction.load_fill
+// 0.9): a load of 0.4 leaves room under 0.5 and nothing changes; 0.54 asks for 0.6, reached at
+// load_rise_rate (0.25/s, 0.4 s); 0.9 asks for 1.0, held at mu_max 0.7. A slide there lowers mu to 0.9 x the
+// commanded ratio as below the nominal (0.65: 0.585; F_b stays unbounded at or above the nominal); once
+// the load falls (0.3) mu returns to the nominal at rise_rate (0.085 / 0.05 = 1.7 s), not below it.
+TEST(TractionEstimatorTest, CeilingAboveTheNominalFollowsTheLoad) {
+  TractionSettings s = handSettings();
+  s.mu_max = 0.7;
+  s.load_fill = 0.9;
+  s.load_rise_rate = 0.25;
+  Trot trot(s);
+  trot.load = 0.4;
+  trot.still(10);
+  EXPECT_DOUBLE_EQ(trot.est.estimate().mu, kNominalMu);
+  trot.load = 0.54;
+  trot.still(5);  // 1 s
+  EXPECT_NEAR(trot.est.estimate().mu, 0.6, 1e-12);
+  EXPECT_TRUE(std::isinf(trot.est.estimate().force_limit));
+  trot.load = 0.9;
+  trot.still(5);
+  EXPECT_DOUBLE_EQ(trot.est.estimate().mu, 0.7);
+  trot.ratio = 0.65;
+  trot.episode(slide(Vec3(0.2, 0.0, 0.0)));
+  EXPECT_TRUE(trot.est.estimate().slipping);
+  EXPECT_NEAR(trot.est.estimate().mu, 0.585, 1e-12);
+  EXPECT_TRUE(std::isinf(trot.est.estimate().force_limit));
+  trot.load = 0.3;
+  trot.still(15);  // 3 s
+  EXPECT_DOUBLE_EQ(trot.est.estimate().mu, kNominalMu);
+}
+
+// A clear slip (0.2 m/s: 0.1913 > cap_slip_speed 0.09) caps the widening at the mu it left (0.585) while the
+// load still asks for 0.7; one just past slip_speed (0.07 m/s: 0.0669) lowers mu as well but not the cap,
+// so mu comes back to 0.7 (0.115 at load_rise_rate 0.25/s: 0.46 s).
+TEST(TractionEstimatorTest, OnlyAClearSlipCapsTheWidening) {
+  TractionSettings s = handSettings();
+  s.mu_max = 0.7;
+  s.load_fill = 0.9;
+  s.load_rise_rate = 0.25;
+  s.cap_slip_speed = 0.09;
+  s.cap_relax_rate = 0.0;
+  for (const double v : {0.07, 0.2}) {
+    Trot trot(s);
+    trot.load = 0.9;
+    trot.still(10);
+    ASSERT_DOUBLE_EQ(trot.est.estimate().mu, 0.7);
+    trot.ratio = 0.65;
+    trot.episode(slide(Vec3(v, 0.0, 0.0)));
+    EXPECT_NEAR(trot.est.estimate().slip, firstEpisodeSlip(v), 1e-9);
+    EXPECT_NEAR(trot.est.estimate().mu, 0.585, 1e-12) << v;
+    trot.still(10);  // 2 s
+    EXPECT_NEAR(trot.est.estimate().mu, v < 0.1 ? 0.7 : 0.585, 1e-12) << v;
+  }
 }
 
 // A slide below slip_speed (0.95626 x 0.05 = 0.0478 < 0.06 m/s) is measured and ignored; a lateral slide
@@ -236,4 +293,22 @@ TEST(TractionEstimatorTest, LoadsAndRejects) {
     EXPECT_NE(std::string(e.what()).find("traction.decrease"), std::string::npos) << e.what();
   }
   EXPECT_THROW(TractionEstimator(s, 0.1, kWeight), ConfigError);  // mu_min above the nominal mu
+  EXPECT_GE(s.mu_max, 0.5);
+  EXPECT_THROW(TractionEstimator(s, s.mu_max + 0.1, kWeight), ConfigError);  // mu_max below the nominal mu
+}
+
+// The load ratio is that of the stance forces' sum, per terrain axis: what the robot as a whole asks of the
+// ground, the least the largest foot's ratio can be (opposite tangential forces cancel in it); swing legs
+// do not count; forces along a sloped plane's normal have none.
+TEST(TractionStageTest, LoadRatioIsTheSummedForcesRatio) {
+  const PerLeg<Vec3> f{Vec3(10.0, 0.0, 50.0), Vec3(-4.0, 3.0, 50.0), Vec3(30.0, 0.0, 40.0), Vec3(0.0, 0.0, 60.0)};
+  const PerLeg<bool> stance{true, true, false, false};
+  const Vec3 up(0.0, 0.0, 1.0);
+  EXPECT_NEAR(TractionStage::commandedRatio(f, stance, up), 0.2, 1e-12);
+  EXPECT_NEAR(TractionStage::loadRatio(f, stance, up), 6.0 / 100.0, 1e-12);
+  const double a = 15.0 * M_PI / 180.0;
+  const Vec3 n(-std::sin(a), 0.0, std::cos(a));
+  const PerLeg<Vec3> normal_only{60.0 * n, 60.0 * n, Vec3::Zero(), Vec3::Zero()};
+  EXPECT_NEAR(TractionStage::loadRatio(normal_only, stance, n), 0.0, 1e-12);
+  EXPECT_DOUBLE_EQ(TractionStage::loadRatio(f, PerLeg<bool>{}, up), 0.0);
 }
