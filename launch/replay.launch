@@ -40,7 +40,9 @@
       <param name="controller_overrides" value="$(arg scenario_path)"/>
     </group>
     <rosparam command="load" file="$(find adaptive_locomanip)/config/ros.yaml"/>
-    <param name="state_estimator_node/wait_for_forces" value="false"/>  <!-- the bag's forces are not replayed -->
+    <!-- Tick k+1 waits for tick k's ground_forces from the bag, as in the lockstep graph: the traction stage
+         (whose friction ceiling follows the commanded load) sees the recorded forces in the recorded order. -->
+    <param name="state_estimator_node/wait_for_forces" value="true"/>
     <node pkg="adaptive_locomanip" type="graph_manager_node" name="replay_manager" output="screen" required="true">
       <param name="nodelets" type="yaml" value="$(eval str(['state_estimator_node/StateEstimatorNodelet',
         'adaptive_force_node/AdaptiveForceNodelet'] + (['bag_recorder/BagRecorderNodelet'] if arg('record_to') else [])))"/>

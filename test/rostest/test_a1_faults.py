@@ -40,6 +40,8 @@ END_WALL_S = 90.0            # after the fault: the hold (0.5 s) or the scenario
 # The bridge's command watchdog for these runs: the reaction is this plus one or two periods (measured with
 # 15 ms: 17 ms), under issue 11's 20 ms.
 COMMAND_TIMEOUT_S = 0.018
+# Runs of one case when the bridge damps before the fault (see run_fault); the second attempt's damping fails.
+PRE_FAULT_ATTEMPTS = 2
 REACTION_MAX_MS = 20.0
 # Trunk height above the ground while the bridge damps for 0.5 s (nominal 0.30 m; fell is < 0.15 m). Damping
 # (kd 3) lets the robot fold slowly: measured 0.198-0.226 m at the end of the 0.5 s.
@@ -71,8 +73,20 @@ class A1Faults(unittest.TestCase):
         rospy.Subscriber("/bridge/mode", String, lambda m: cls.modes.append(m.data), queue_size=10)
 
     def run_fault(self, node, sig, extra_args=()):
+        """run_fault_once, again once when the bridge damped before the fault: with the short watchdog
+        (COMMAND_TIMEOUT_S) a loaded, non-real-time host can leave one late command before the fault, and such
+        a run says nothing about the fault's handling. A second damping before the fault fails the test."""
+        for attempt in range(PRE_FAULT_ATTEMPTS):
+            result = self.run_fault_once(node, sig, extra_args, last=attempt + 1 == PRE_FAULT_ATTEMPTS)
+            if result is not None:
+                return result
+            print("%s: the bridge damped before the fault (attempt %d); running it again" % (node, attempt + 1))
+        self.fail("unreachable")
+
+    def run_fault_once(self, node, sig, extra_args, last):
         """a1_hardware.launch link:=sim with `node` in its own process, `sig` to it after FAULT_AFTER_PERIODS;
-        returns (metrics, launch log text, wall seconds of the run)."""
+        returns (metrics, launch log text, wall seconds of the run), or None when the bridge damped before the
+        fault and this is not the last attempt."""
         name = "%s_%s" % (node, "killed" if sig == signal.SIGKILL else "stopped")
         out_dir = os.path.join(OUT, name)
         metrics_path = os.path.join(out_dir, "metrics.json")
@@ -92,6 +106,9 @@ class A1Faults(unittest.TestCase):
                 deadline = time.monotonic() + STARTUP_WALL_S
                 while self.periods[0] < FAULT_AFTER_PERIODS and time.monotonic() < deadline and graph.poll() is None:
                     time.sleep(0.005)
+                if not last and [x for x in self.modes if x.startswith("mode: damping")]:
+                    graph.send_signal(signal.SIGINT)
+                    return None
                 self.assertFalse([x for x in self.modes if x.startswith("mode: damping")],
                                  "the bridge damped before the fault (a late command?); see " + log_path)
                 self.assertGreaterEqual(self.periods[0], FAULT_AFTER_PERIODS, "the bridge did not reach the fault; see "

@@ -6,6 +6,7 @@
 // the newest ones received before it.
 #include <cmath>
 #include <cstdint>
+#include <deque>
 #include <map>
 #include <memory>
 
@@ -72,9 +73,19 @@ class StateEstimatorNodelet : public GraphNodelet {
     const std::int64_t stamp = nsec(m->header.stamp);
     if (stamp < last_stamp_) return;
     forces_[stamp] = m;
-    if (waiting_ && stamp == last_stamp_) {
-      waiting_ = false;
-      estimate(waiting_for_);
+    estimatePending();
+  }
+
+  // The ticks waiting for their previous tick's forces, in order, as far as the forces are in. In the
+  // lockstep graph at most one waits (the sim steps after the tick's command); a bag replayed over TCP can
+  // deliver the next tick's state before the forces, so several may.
+  void estimatePending() {
+    while (!pending_.empty()) {
+      MpcStageOutput applied;
+      if (!appliedForces(&applied)) return;
+      const TickInputs in = pending_.front();
+      pending_.pop_front();
+      estimate(in, applied);
     }
   }
 
@@ -108,23 +119,21 @@ class StateEstimatorNodelet : public GraphNodelet {
   void onTick(const sensor_msgs::ImuConstPtr& imu, const sensor_msgs::JointStateConstPtr& joints,
               const FootForcesConstPtr& feet, const GaitScheduleConstPtr& gait, bool repeat) {
     if (repeat) {
-      if (!waiting_ && body_) publish(false);  // else the pending tick publishes once its forces are in
+      if (pending_.empty() && body_) publish(false);  // else the pending tick publishes once its forces are in
       return;
     }
     diagnostics_->tickInput();
     const TickInputs in{imu, joints, feet, gait};
     MpcStageOutput applied;
-    if (!appliedForces(&applied)) {
-      waiting_ = true;
-      waiting_for_ = in;
+    if (!pending_.empty() || !appliedForces(&applied)) {
+      if (pending_.size() >= kMaxPendingTicks) {
+        ROS_WARN_THROTTLE(1.0, "state_estimator_node: %zu ticks waiting for ground_forces; dropping the oldest (t=%.3f)",
+                          pending_.size(), pending_.front().imu->header.stamp.toSec());
+        pending_.pop_front();
+      }
+      pending_.push_back(in);
       return;
     }
-    estimate(in, applied);
-  }
-
-  void estimate(const TickInputs& in) {  // its forces are in
-    MpcStageOutput applied;
-    appliedForces(&applied);
     estimate(in, applied);
   }
 
@@ -183,8 +192,8 @@ class StateEstimatorNodelet : public GraphNodelet {
   std::unique_ptr<TractionStage> traction_;
   std::map<std::int64_t, GroundReactionForcesConstPtr> forces_;  // ground_forces by stamp (ns), not yet used
   std::int64_t last_stamp_ = -1;  // ns, the last tick estimated
-  bool waiting_ = false;          // lockstep: waiting_for_ waits for the previous tick's forces
-  TickInputs waiting_for_;
+  static constexpr std::size_t kMaxPendingTicks = 1000;  // 1 s of ticks: forces that never come are a fault
+  std::deque<TickInputs> pending_;  // ~wait_for_forces: ticks waiting for the previous tick's forces, in order
   // Published as shared pointers: zero-copy between nodelets.
   BodyEstimateConstPtr body_;
   nav_msgs::OdometryConstPtr odom_;
