@@ -1,6 +1,7 @@
 """Helpers of the graph rostests: run a scenario through the graph or the in-process runner, read metrics."""
 import json
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -35,6 +36,28 @@ def run_graph(scenario, controller, out_dir, nodelets=True, executor="single_thr
     with open(out_dir.rstrip("/") + ".launch.log", "w") as log:
         subprocess.run(cmd, stdout=log, stderr=subprocess.STDOUT, timeout=GRAPH_TIMEOUT_S, check=False)
     return read_metrics(out_dir)
+
+
+# roslaunch's report of a required node that ended (roslaunch/pmon.py): "REQUIRED process [NAME-N] has died!"
+# then "process has finished cleanly" (exit status 0) or "process has died [pid P, exit code C, ...".
+_REQUIRED_EXIT = re.compile(r"REQUIRED process \[([^\]]+)-\d+\] has died!\s*"
+                            r"(?:\x1b\[[0-9;]*m)?(process has finished cleanly|process has died \[pid \d+, exit code (-?\d+))")
+
+
+def required_exit_status(launch_output, node="graph_manager"):
+    """The exit status of required node `node` (its name without roslaunch's -N) as roslaunch reported it in
+    launch_output (a launch's stdout and stderr); None when roslaunch reported no end of it (e.g. it was
+    killed at shutdown because another node ended the launch)."""
+    for m in _REQUIRED_EXIT.finditer(launch_output):
+        if m.group(1) == node:
+            return 0 if m.group(3) is None else int(m.group(3))
+    return None
+
+
+def launch_output(out_dir):
+    """What run_graph's roslaunch printed (its log next to out_dir)."""
+    with open(out_dir.rstrip("/") + ".launch.log") as f:
+        return f.read()
 
 
 def runner_binary():

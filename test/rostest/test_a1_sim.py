@@ -1,8 +1,8 @@
 #!/usr/bin/python3
 """a1_hardware.launch: link:=sim pushes a 5 kg box for 8 s in real time (no fall, tracking, completed, the
-real-time keys in metrics.json; timing itself is reported, never asserted: the machine may be loaded); with
-the MPC's process stopped for 0.25 s mid-push the leg loop stands on its own and walks on once plans come
-again; link:=sdk refuses to start without robot_ip:= and, in a build without the SDK, with it."""
+real-time keys in metrics.json, graph_manager's exit status 0 after it; timing itself is reported, never
+asserted: the machine may be loaded); with the MPC's process stopped for 0.25 s mid-push the leg loop stands
+on its own and walks on once plans come again; link:=sdk refuses to start without robot_ip:= and, in a build without the SDK, with it."""
 import os
 import signal
 import subprocess
@@ -73,6 +73,10 @@ class A1Sim(unittest.TestCase):
         with open(os.path.join(OUT, "push.launch.log"), "w") as f:
             f.write(result.stdout)
         self.assertTrue(os.path.exists(metrics), "no metrics.json; launch output in %s/push.launch.log" % OUT)
+        # After the completed run graph_manager unloads its nodelets and exits 0: it aborted here (exit -6,
+        # boost::lock_error) while metrics_node's input watch timer outlived that node's own callback queue.
+        self.assertEqual(gc.required_exit_status(result.stdout), 0,
+                         "graph_manager's exit status; launch output in %s/push.launch.log" % OUT)
         m = gc.read_metrics(out_dir)
         print("real time: vx_rmse %.4f pos_err_rmse %.4f control_period_p99_ms %.3f (max %.3f) plan_age_ms_p99 %.2f "
               "stale_plan_ticks %d mpc_solves %d mpc_solve_ms_p99 %.3f"

@@ -12,6 +12,7 @@
 #include <boost/function.hpp>
 #include <boost/make_shared.hpp>
 #include <nodelet/nodelet.h>
+#include <ros/callback_queue.h>
 #include <ros/ros.h>
 
 #include "adaptive_locomanip/common/InputWatch.h"
@@ -50,8 +51,13 @@ class GraphNodelet : public nodelet::Nodelet {
   // On the watch's timer (the callback queue of watchHandle()). Default: logs `diagnosis` as an error.
   virtual void onInputsStalled(const std::string& diagnosis);
   // The node handle whose callback queue runs the watch's timer (a node whose callbacks run on a queue
-  // of its own returns that one's).
+  // of its own returns that one's: it must be ownQueue()).
   virtual ros::NodeHandle& watchHandle() { return getNodeHandle(); }
+  // The queue of a node whose callbacks run on a thread of their own (which the node stops in its destructor).
+  // It lives here, not in the node, to outlive the watch's timer (a member of this base, destroyed after the
+  // node's members): a timer whose queue is gone aborts the process as it goes (boost::lock_error in
+  // CallbackQueue::removeByID), which metrics_node's own queue did at every real-time shutdown.
+  ros::CallbackQueue& ownQueue() { return own_queue_; }
   // One line: the input where the flow broke (InputWatch::culprit), the node publishing it, its process'
   // state; "" when the node watches no input.
   std::string diagnoseInputs();
@@ -62,6 +68,7 @@ class GraphNodelet : public nodelet::Nodelet {
   void fedInput(int index, double stamp);
   void checkInputs();
 
+  ros::CallbackQueue own_queue_;  // before watch_timer_ (and the node's members): destroyed after them
   std::mutex watch_mutex_;
   InputWatch watch_;  // guarded by watch_mutex_
   double input_timeout_ = kInputTimeout;

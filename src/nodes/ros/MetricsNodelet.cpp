@@ -96,7 +96,7 @@ class MetricsNodelet : public GraphNodelet {
     ticks_ = std::lround(sc.duration / config_.settings.dt);
     fs::create_directories(out_dir_);
     sub_nh_ = nh;
-    if (realtime_) sub_nh_.setCallbackQueue(&queue_);
+    if (realtime_) sub_nh_.setCallbackQueue(&ownQueue());
     // Only the rate of what it records (ground_truth, one per tick; the first robot's with several).
     diagnostics_ = std::make_unique<NodeDiagnostics>(nh, pnh, getName(), topic(pnh, "ground_truth"),
                                                      1.0 / config_.settings.dt);
@@ -128,7 +128,7 @@ class MetricsNodelet : public GraphNodelet {
       announceWhenConnected();
     });
     if (realtime_) {
-      spinner_ = std::make_unique<ros::AsyncSpinner>(1, &queue_);
+      spinner_ = std::make_unique<ros::AsyncSpinner>(1, &ownQueue());
       spinner_->start();
     }
   }
@@ -393,8 +393,7 @@ class MetricsNodelet : public GraphNodelet {
 
   GraphConfig config_;
   bool realtime_ = false;
-  ros::NodeHandle sub_nh_;
-  ros::CallbackQueue queue_;
+  ros::NodeHandle sub_nh_;  // real time: on ownQueue()
   std::unique_ptr<NodeDiagnostics> diagnostics_;
   std::unique_ptr<ros::AsyncSpinner> spinner_;
   std::string out_dir_;

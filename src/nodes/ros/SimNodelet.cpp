@@ -389,10 +389,11 @@ class SimNodelet : public GraphNodelet {
   double spin_wait_ = 0.0, fault_hold_ = 0.0;
   double last_command_t_ = 0.0;  // s, sim time of the last step driven by the controller's command
   std::unique_ptr<MujocoSim> sim_;
-  std::vector<std::unique_ptr<Link>> links_;  // robot r's at r (pointers: its callbacks hold it)
   ros::Publisher status_pub_, clock_pub_;
   ros::NodeHandle cb_nh_;
   ros::CallbackQueue queue_;
+  // After queue_ (destroyed before it): its subscribers are on queue_ (cb_nh_).
+  std::vector<std::unique_ptr<Link>> links_;  // robot r's at r (pointers: its callbacks hold it)
   ros::Subscriber metrics_ready_sub_;
   bool wait_for_metrics_ = true;
   bool metrics_ready_ = false;
