@@ -31,7 +31,10 @@ struct FrictionCase {
 // vx_mean 0.054, no fall. Speed targets are not tested: on mu 0.3 the feet cannot push a mu 0.6 box at
 // 0.3 m/s.
 constexpr double kContactMin = 0.9;       // object_contact_fraction
-constexpr double kEstVxRmseMax = 0.08;    // m/s: no large unseen slide (measured 0.057-0.065)
+// m/s: no large unseen slide (measured 0.057-0.065; box 0.5 0.089 on main 9190be2 with
+// adaptive.steer_min_push_force 20 N, where its 10-20 N push no longer steers; the fall on main before the
+// traction estimate came with 0.112)
+constexpr double kEstVxRmseMax = 0.10;
 constexpr double kBoxMovedMin = 0.2;      // m: the box is pushed, if slowly (measured 0.40-2.10 in 15 s)
 
 }  // namespace
