@@ -42,6 +42,7 @@
 #include "adaptive_locomanip/hardware/UnitreeSdkLink.h"
 #include "adaptive_locomanip/ros/Conversions.h"
 #include "adaptive_locomanip/ros/GraphNodelet.h"
+#include "adaptive_locomanip/ros/HandOffPublisher.h"
 #include "adaptive_locomanip/ros/NodeDiagnostics.h"
 #include "adaptive_locomanip/scenario/FaultHold.h"
 #include "adaptive_locomanip/sim/MujocoSim.h"
@@ -59,6 +60,9 @@ constexpr double kHistogramResolution = 0.01;  // 1 %: 0.01 ms at the 1 ms perio
 constexpr double kHistogramMaxMs = 1e4;  // the exact maximum is kept beyond it
 constexpr double kReportEvery = 5.0;  // s (wall) between the loop's log lines
 constexpr long kStatsEvery = 100;     // periods between bridge_stats messages
+// Messages the loop hands to its publisher thread before it publishes them itself: the sim's three ground-truth
+// messages per period make this ~0.34 s of backlog at 1 kHz.
+constexpr std::size_t kHandOffCapacity = 1024;
 
 double seconds(Clock::time_point t) { return std::chrono::duration<double>(t.time_since_epoch()).count(); }
 }  // namespace
@@ -183,6 +187,10 @@ class UnitreeBridgeNodelet : public GraphNodelet {
           return true;
         });
     publishMode();
+    // What only metrics, rviz and scripts read (ground truth, the loop's statistics) is published from a thread
+    // of normal scheduling; the controller's inputs (imu, joint_state, foot_forces: in-process subscribers) and
+    // the rare mode changes stay on the loop.
+    handoff_ = std::make_unique<HandOffPublisher>(kHandOffCapacity, period_);
     worker_ = std::thread([this] { run(); });
   }
 
@@ -283,9 +291,10 @@ class UnitreeBridgeNodelet : public GraphNodelet {
     imu->header.stamp = joints->header.stamp = feet->header.stamp = stamp;
     if (sim_) {
       const TruthMsgs truth = toTruthMsgs(sim_->groundTruth(), stamp, frames_);
-      truth_pub_.publish(truth.odom);
-      object_pub_.publish(truth.object);
-      contact_pub_.publish(truth.contact);
+      handoff_->push(truth_pub_, truth.odom);
+      handoff_->push(object_pub_, truth.object);
+      handoff_->push(contact_pub_, truth.contact);
+      trace_.mark("hand off truth");
     }
     feet_pub_.publish(feet);
     joint_pub_.publish(joints);
@@ -302,7 +311,7 @@ class UnitreeBridgeNodelet : public GraphNodelet {
     s->period_max_ms = period_ms_.max();
     s->stale_plan_ticks = damped;
     s->late_ticks = late_periods_;
-    stats_pub_.publish(s);
+    handoff_->push(stats_pub_, s);
     std::lock_guard<std::mutex> lock(report_mutex_);
     report_.periods = periods;
     report_.damped = damped;
@@ -407,7 +416,8 @@ class UnitreeBridgeNodelet : public GraphNodelet {
                  period_ms_.percentile(0.99), period_ms_.max(), static_cast<long>(period_ms_.count()),
                  work_ms_.percentile(0.99), work_ms_.max(), wake_late_ms_.percentile(0.99), wake_late_ms_.max(), dropped,
                  damped);
-    NODELET_INFO("bridge loop's worst %s", trace_.describeWorst().c_str());
+    NODELET_INFO("bridge loop's worst %s; %ld messages published on the loop for a full hand-off ring",
+                 trace_.describeWorst().c_str(), handoff_->publishedInline());
     if (fault_) {
       reportFault();
       return;
@@ -506,6 +516,7 @@ class UnitreeBridgeNodelet : public GraphNodelet {
   std::mutex report_mutex_;
   Report report_;  // guarded by report_mutex_
   std::unique_ptr<NodeDiagnostics> diagnostics_;
+  std::unique_ptr<HandOffPublisher> handoff_;  // after the publishers it uses: destroyed before them
   std::thread worker_;
 };
 
