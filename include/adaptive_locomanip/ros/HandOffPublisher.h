@@ -7,6 +7,7 @@
 // README "Real-time mode"). Single producer (the one loop thread), single consumer; order is kept.
 #include <atomic>
 #include <cstddef>
+#include <deque>
 #include <functional>
 #include <thread>
 #include <vector>
@@ -18,33 +19,42 @@ namespace ros_nodes {
 
 class HandOffPublisher {
  public:
-  // `capacity` messages in flight at most; the publisher thread looks every `poll_period` s (wall).
-  HandOffPublisher(std::size_t capacity, double poll_period);
-  ~HandOffPublisher();  // publishes what is left, then joins
+  // `capacity` messages in the ring; the publisher thread looks every `poll_period` s (wall), at SCHED_FIFO
+  // `priority` (0: normal scheduling; refused: normal scheduling and `priorityRefused()`).
+  HandOffPublisher(std::size_t capacity, double poll_period, int priority);
+  ~HandOffPublisher();  // publishes what is in the ring, then joins
   HandOffPublisher(const HandOffPublisher&) = delete;
   HandOffPublisher& operator=(const HandOffPublisher&) = delete;
 
-  // From the loop thread only. With the ring full (the publisher thread has fallen `capacity` messages
-  // behind) the message is published right here instead, and counted: nothing is lost, order is not kept.
+  // From the loop thread only. With the ring full (the publisher thread has not run for `capacity` messages)
+  // the message waits in a spill queue of the loop's own, moved into the ring in order as it frees: nothing is
+  // lost or reordered (metrics_node drops a ground truth older than one it already has, and then waits for
+  // that tick's forever), and the loop never waits; counted in spilled().
   template <class M>
   void push(const ros::Publisher& pub, const M& msg) {
     const ros::Publisher* p = &pub;
-    if (!tryPush([p, msg] { p->publish(msg); })) {
-      ++published_inline_;
-      pub.publish(msg);
+    std::function<void()> publish = [p, msg] { p->publish(msg); };
+    while (!spill_.empty() && tryPush(spill_.front())) spill_.pop_front();
+    if (!spill_.empty() || !tryPush(publish)) {
+      spill_.push_back(std::move(publish));
+      ++spilled_;
     }
   }
-  long publishedInline() const { return published_inline_; }  // the loop thread's own count
+  long spilled() const { return spilled_; }  // the loop thread's own count
+  bool priorityRefused() const { return priority_refused_; }
 
  private:
-  bool tryPush(std::function<void()> publish);
+  bool tryPush(std::function<void()>& publish);  // moves from `publish` only when it returns true
   void run();
   std::vector<std::function<void()>> ring_;
   std::atomic<std::size_t> head_{0};  // written by the loop thread
   std::atomic<std::size_t> tail_{0};  // written by the publisher thread
   std::atomic<bool> stop_{false};
   double poll_period_;
-  long published_inline_ = 0;
+  int priority_;
+  std::atomic<bool> priority_refused_{false};
+  std::deque<std::function<void()>> spill_;  // the loop thread's own
+  long spilled_ = 0;
   std::thread thread_;
 };
 

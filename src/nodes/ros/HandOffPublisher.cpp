@@ -2,18 +2,20 @@
 
 #include <chrono>
 
+#include "adaptive_locomanip/common/ThreadPriority.h"
+
 namespace adaptive_locomanip {
 namespace ros_nodes {
 
-HandOffPublisher::HandOffPublisher(std::size_t capacity, double poll_period)
-    : ring_(capacity), poll_period_(poll_period), thread_([this] { run(); }) {}
+HandOffPublisher::HandOffPublisher(std::size_t capacity, double poll_period, int priority)
+    : ring_(capacity), poll_period_(poll_period), priority_(priority), thread_([this] { run(); }) {}
 
 HandOffPublisher::~HandOffPublisher() {
   stop_ = true;
   if (thread_.joinable()) thread_.join();
 }
 
-bool HandOffPublisher::tryPush(std::function<void()> publish) {
+bool HandOffPublisher::tryPush(std::function<void()>& publish) {
   const std::size_t head = head_.load(std::memory_order_relaxed);
   if (head - tail_.load(std::memory_order_acquire) >= ring_.size()) return false;
   ring_[head % ring_.size()] = std::move(publish);
@@ -22,6 +24,7 @@ bool HandOffPublisher::tryPush(std::function<void()> publish) {
 }
 
 void HandOffPublisher::run() {
+  if (priority_ > 0 && !setRealtimePriority(priority_, nullptr)) priority_refused_ = true;
   const auto poll = std::chrono::duration<double>(poll_period_);
   for (;;) {
     const bool last = stop_.load();

@@ -60,9 +60,12 @@ constexpr double kHistogramResolution = 0.01;  // 1 %: 0.01 ms at the 1 ms perio
 constexpr double kHistogramMaxMs = 1e4;  // the exact maximum is kept beyond it
 constexpr double kReportEvery = 5.0;  // s (wall) between the loop's log lines
 constexpr long kStatsEvery = 100;     // periods between bridge_stats messages
-// Messages the loop hands to its publisher thread before it publishes them itself: the sim's three ground-truth
-// messages per period make this ~0.34 s of backlog at 1 kHz.
-constexpr std::size_t kHandOffCapacity = 1024;
+// Messages in the hand-off ring before the loop spills into its own queue: the sim's three ground-truth messages
+// per period make this ~1.4 s of backlog at 1 kHz.
+constexpr std::size_t kHandOffCapacity = 4096;
+// The hand-off thread's SCHED_FIFO priority when the loop has one: the lowest, above every normal thread (at
+// normal scheduling it fell 1024 messages behind at load 7, /tmp/soak_rtstall_5) and below every loop.
+constexpr int kHandOffPriority = 1;
 
 double seconds(Clock::time_point t) { return std::chrono::duration<double>(t.time_since_epoch()).count(); }
 }  // namespace
@@ -190,7 +193,7 @@ class UnitreeBridgeNodelet : public GraphNodelet {
     // What only metrics, rviz and scripts read (ground truth, the loop's statistics) is published from a thread
     // of normal scheduling; the controller's inputs (imu, joint_state, foot_forces: in-process subscribers) and
     // the rare mode changes stay on the loop.
-    handoff_ = std::make_unique<HandOffPublisher>(kHandOffCapacity, period_);
+    handoff_ = std::make_unique<HandOffPublisher>(kHandOffCapacity, period_, priority_ > 0 ? kHandOffPriority : 0);
     worker_ = std::thread([this] { run(); });
   }
 
@@ -416,8 +419,9 @@ class UnitreeBridgeNodelet : public GraphNodelet {
                  period_ms_.percentile(0.99), period_ms_.max(), static_cast<long>(period_ms_.count()),
                  work_ms_.percentile(0.99), work_ms_.max(), wake_late_ms_.percentile(0.99), wake_late_ms_.max(), dropped,
                  damped);
-    NODELET_INFO("bridge loop's worst %s; %ld messages published on the loop for a full hand-off ring",
-                 trace_.describeWorst().c_str(), handoff_->publishedInline());
+    NODELET_INFO("bridge loop's worst %s; %ld messages spilled past a full hand-off ring%s",
+                 trace_.describeWorst().c_str(), handoff_->spilled(),
+                 handoff_->priorityRefused() ? " (its thread's SCHED_FIFO refused)" : "");
     if (fault_) {
       reportFault();
       return;
