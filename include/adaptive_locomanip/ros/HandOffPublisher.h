@@ -3,7 +3,7 @@
 // allocation for the closure) and a thread of normal scheduling publishes it within a poll period. What the
 // loop does not publish itself never puts roscpp's locks in its path: a topic with a TCP subscriber (e.g. a
 // Python script on ground_truth/odom) shares its outbox's mutex with roscpp's poll thread, which at normal
-// scheduling can be preempted while holding it; the bridge loop then blocked in publish for 7 ms (measured,
+// scheduling can be preempted while holding it; the bridge loop then blocked in publish for 12 ms (measured,
 // README "Real-time mode"). Single producer (the one loop thread), single consumer; order is kept.
 #include <atomic>
 #include <cstddef>
