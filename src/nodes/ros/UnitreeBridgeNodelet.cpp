@@ -190,8 +190,8 @@ class UnitreeBridgeNodelet : public GraphNodelet {
           return true;
         });
     publishMode();
-    // What only metrics, rviz and scripts read (ground truth, the loop's statistics) is published from a thread
-    // of normal scheduling; the controller's inputs (imu, joint_state, foot_forces: in-process subscribers) and
+    // What only metrics, rviz and scripts read (ground truth, the loop's statistics) is published by the hand-off's
+    // thread (SCHED_FIFO 1, below the loop; roscpp's locks block it, not the loop); the controller's inputs (imu, joint_state, foot_forces: in-process subscribers) and
     // the rare mode changes stay on the loop.
     handoff_ = std::make_unique<HandOffPublisher>(kHandOffCapacity, period_, priority_ > 0 ? kHandOffPriority : 0);
     worker_ = std::thread([this] { run(); });
