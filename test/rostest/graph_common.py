@@ -115,3 +115,9 @@ def resume_and_wait(graph, stopped_pids, timeout_s):
     except subprocess.TimeoutExpired:
         graph.kill()
         graph.wait()
+
+
+def pids_of(node):
+    """The pids of the processes running the package's executable `node` (pgrep on its path)."""
+    out = subprocess.run(["pgrep", "-f", "lib/adaptive_locomanip/" + node], capture_output=True, text=True).stdout
+    return [int(p) for p in out.split()]

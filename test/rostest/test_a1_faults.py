@@ -58,11 +58,6 @@ ROBOT_SIDE_TOPICS = ("/a1/imu", "/a1/joint_state", "/a1/foot_forces", "/ground_t
                      "/ground_truth/object_contact")
 
 
-def pids_of(node):
-    out = subprocess.run(["pgrep", "-f", "lib/adaptive_locomanip/" + node], capture_output=True, text=True).stdout
-    return [int(p) for p in out.split()]
-
-
 class A1Faults(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
@@ -120,7 +115,7 @@ class A1Faults(unittest.TestCase):
                                  "the bridge damped before the fault (a late command?); see " + log_path)
                 self.assertGreaterEqual(self.periods[0], FAULT_AFTER_PERIODS, "the bridge did not reach the fault; see "
                                         + log_path)
-                pids = pids_of(node)
+                pids = gc.pids_of(node)
                 self.assertTrue(pids, "no %s process" % node)
                 for pid in pids:
                     os.kill(pid, sig)

@@ -42,11 +42,6 @@ KILLED = {
 }
 
 
-def pids_of(node):
-    out = subprocess.run(["pgrep", "-f", "lib/adaptive_locomanip/" + node], capture_output=True, text=True).stdout
-    return [int(p) for p in out.split()]
-
-
 class ControllerKilled(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
@@ -74,7 +69,7 @@ class ControllerKilled(unittest.TestCase):
                 while self.sim_time[0] < FAULT_AT_SIM_S and time.time() < deadline and graph.poll() is None:
                     time.sleep(0.01)
                 self.assertGreaterEqual(self.sim_time[0], FAULT_AT_SIM_S, "the graph did not reach the fault time")
-                pids = pids_of(node)
+                pids = gc.pids_of(node)
                 self.assertTrue(pids, "no %s process" % node)
                 for pid in pids:
                     os.kill(pid, sig)

@@ -31,6 +31,7 @@
 #include "adaptive_locomanip/ControlLoopStats.h"
 #include "adaptive_locomanip/control/MpcStage.h"
 #include "adaptive_locomanip/ros/Conversions.h"
+#include "adaptive_locomanip/ros/FaultRecord.h"
 #include "adaptive_locomanip/ros/GraphNodelet.h"
 #include "adaptive_locomanip/ros/NodeDiagnostics.h"
 #include "adaptive_locomanip/ros/TickSync.h"
@@ -370,7 +371,7 @@ class MetricsNodelet : public GraphNodelet {
   // sim_node's record of its safe stand after a lost controller (SimNodelet::holdSafely), if there was one.
   void addFaultRecord(const std::string& prefix, Metrics* m) {
     XmlRpc::XmlRpcValue f;
-    if (!getNodeHandle().getParam(prefix + "graph/sim_fault", f) || f.getType() != XmlRpc::XmlRpcValue::TypeStruct) return;
+    if (!getNodeHandle().getParam(prefix + kFaultRecordParam, f) || f.getType() != XmlRpc::XmlRpcValue::TypeStruct) return;
     auto num = [&f](const char* key) {
       if (!f.hasMember(key)) return std::nan("");
       XmlRpc::XmlRpcValue& v = f[key];

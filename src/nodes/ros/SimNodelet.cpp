@@ -22,6 +22,7 @@
 #include "adaptive_locomanip/common/ConfigError.h"
 #include "adaptive_locomanip/control/GaitStage.h"
 #include "adaptive_locomanip/ros/Conversions.h"
+#include "adaptive_locomanip/ros/FaultRecord.h"
 #include "adaptive_locomanip/ros/GraphNodelet.h"
 #include "adaptive_locomanip/ros/NodeDiagnostics.h"
 #include "adaptive_locomanip/scenario/FaultHold.h"
@@ -102,7 +103,7 @@ class SimNodelet : public GraphNodelet {
       sim_ = std::make_unique<MujocoSim>(sc.robot_model, sc.terrain, sc.object, config_.params, sim_settings);
     }
     sim_->reset();
-    nh.deleteParam(kFaultParam);  // a previous run's, on the same master
+    nh.deleteParam(kFaultRecordParam);  // a previous run's, on the same master
 
     status_pub_ = nh.advertise<std_msgs::String>(topic(pnh, "sim_status"), 1, true);
     clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", kQueueSize);
@@ -117,7 +118,7 @@ class SimNodelet : public GraphNodelet {
       // At the root (one robot): the names of topics.yaml and the frames of loadFrames; else the robot's.
       l.prefix = robot_graphs ? sc.robots[r].placement.name + "/" : "";
       l.frames = robot_graphs ? Frames::withPrefix(sc.robots[r].placement.name) : frames_;
-      nh.deleteParam(l.prefix + kFaultParam);
+      nh.deleteParam(l.prefix + kFaultRecordParam);
       nh.setParam(l.prefix + "graph/robot_mass_sim_kg", sim_->totalRobotMass(r));
       l.imu_pub = nh.advertise<sensor_msgs::Imu>(l.prefix + topic(pnh, "imu"), kQueueSize);
       l.joint_pub = nh.advertise<sensor_msgs::JointState>(l.prefix + topic(pnh, "joint_state"), kQueueSize);
@@ -325,7 +326,7 @@ class SimNodelet : public GraphNodelet {
 
   // The robot held by FaultHold (the joint-PD stand, damping once fallen) from tick k at sim time t for
   // fault_hold, states published as before (metrics and rviz see the hold); then the record goes to the
-  // params under kFaultParam and the run ends with an error naming the missing LowCmd.
+  // params under kFaultRecordParam and the run ends with an error naming the missing LowCmd.
   void holdSafely(double t, long k, const ros::WallTime& wall_start) {
     const double dt = config_.settings.dt;
     // Every robot is held (one whose controller still answers too: the lockstep run is over for all).
@@ -355,15 +356,7 @@ class SimNodelet : public GraphNodelet {
     ros::NodeHandle& nh = getNodeHandle();
     for (std::size_t r = 0; r < links_.size(); ++r) {
       const FaultSummary& f = holds[r].summary();
-      const std::string key = links_[r]->prefix + kFaultParam;
-      nh.setParam(key + "/t_last_command", f.t_last_command);
-      nh.setParam(key + "/t_safe", f.t_safe);
-      nh.setParam(key + "/held_s", f.held_s);
-      nh.setParam(key + "/trunk_height_min_m", f.trunk_height_min);
-      nh.setParam(key + "/tilt_max_rad", f.tilt_max);
-      nh.setParam(key + "/tau_command_max_nm", f.tau_command_max);
-      nh.setParam(key + "/tau_limit_nm", config_.params.torque_limit);
-      nh.setParam(key + "/fell", f.fell);
+      writeFaultRecord(nh, links_[r]->prefix + kFaultRecordParam, f, config_.params.torque_limit);
       NODELET_ERROR("%ssafe stand from t=%.3f (last controller command t=%.3f) for %.3f s: trunk height min %.3f m, "
                     "tilt max %.3f rad, |tau| asked max %.1f N m (limit %.1f)%s", links_[r]->prefix.c_str(), f.t_safe,
                     f.t_last_command, f.held_s, f.trunk_height_min, f.tilt_max, f.tau_command_max,
@@ -381,7 +374,6 @@ class SimNodelet : public GraphNodelet {
   // s (wall): one wait of kPollSlice that took longer than this means the process did not run meanwhile.
   static constexpr double kNotRunning = 0.25;
   // Where the safe stand's record goes for metrics_node (as graph/robot_mass_sim_kg: set before the status).
-  static constexpr const char* kFaultParam = "graph/sim_fault";
 
   GraphConfig config_;
   Frames frames_;  // the robot's tf prefix applied (loadFrames)

@@ -40,6 +40,7 @@
 #include "adaptive_locomanip/hardware/HardwareSettings.h"
 #include "adaptive_locomanip/hardware/UnitreeSdkLink.h"
 #include "adaptive_locomanip/ros/Conversions.h"
+#include "adaptive_locomanip/ros/FaultRecord.h"
 #include "adaptive_locomanip/ros/GraphNodelet.h"
 #include "adaptive_locomanip/ros/NodeDiagnostics.h"
 #include "adaptive_locomanip/scenario/FaultHold.h"
@@ -208,7 +209,7 @@ class UnitreeBridgeNodelet : public GraphNodelet {
     robot_ = sim_.get();
     terrain_ = sc.terrain;
     nh.setParam("graph/robot_mass_sim_kg", sim_->totalRobotMass());
-    nh.deleteParam(kFaultParam);  // a previous run's, on the same master
+    nh.deleteParam(kFaultRecordParam);  // a previous run's, on the same master
   }
 
   // The one place where a command is checked before it reaches the robot: the safety layer.
@@ -417,15 +418,7 @@ class UnitreeBridgeNodelet : public GraphNodelet {
   void reportFault() {
     const FaultSummary& f = fault_->summary();
     ros::NodeHandle& nh = getNodeHandle();
-    const std::string key = kFaultParam;
-    nh.setParam(key + "/t_last_command", f.t_last_command);
-    nh.setParam(key + "/t_safe", f.t_safe);
-    nh.setParam(key + "/held_s", f.held_s);
-    nh.setParam(key + "/trunk_height_min_m", f.trunk_height_min);
-    nh.setParam(key + "/tilt_max_rad", f.tilt_max);
-    nh.setParam(key + "/tau_command_max_nm", f.tau_command_max);
-    nh.setParam(key + "/tau_limit_nm", controller_.params.torque_limit);
-    nh.setParam(key + "/fell", f.fell);
+    writeFaultRecord(nh, kFaultRecordParam, f, controller_.params.torque_limit);
     char status[400];
     std::snprintf(status, sizeof(status),
                   "error: controller lost: no LowCmd since t=%.3f; the bridge damped from t=%.3f (%s) for %.2f s",
@@ -436,7 +429,6 @@ class UnitreeBridgeNodelet : public GraphNodelet {
 
   static constexpr double kPollSlice = 0.001;  // s (wall) of one wait on the callback queue
   // Where the fault record goes for metrics_node (sim_node's key: metrics_node reads either).
-  static constexpr const char* kFaultParam = "graph/sim_fault";
 
   ControllerConfig controller_;
   Frames frames_;  // the robot's tf prefix applied (loadFrames)
