@@ -34,11 +34,13 @@
     <param name="tf_prefix" value="$(arg ns)" if="$(eval arg('ns') != '')"/>
     <group ns="graph">
       <param name="controller" value="$(arg controller)"/>
-      <param name="controller_config" value="$(arg controller_config)"/>
-      <param name="robot_params" value="$(arg robot_params)"/>
       <param name="gait" value="$(arg gait)"/>
       <param name="controller_overrides" value="$(arg scenario_path)"/>
     </group>
+    <!-- The trees the two nodes read (GraphConfig.h), as sim.launch loads them: a replay on a fresh master
+         (not the one that recorded) finds them too. -->
+    <rosparam command="load" file="$(arg controller_config)" ns="controller"/>
+    <rosparam command="load" file="$(arg robot_params)"/>
     <rosparam command="load" file="$(find adaptive_locomanip)/config/ros.yaml"/>
     <!-- Tick k+1 waits for tick k's ground_forces from the bag, as in the lockstep graph: the traction stage
          (whose friction ceiling follows the commanded load) sees the recorded forces in the recorded order. -->

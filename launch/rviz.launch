@@ -31,6 +31,7 @@
   <node pkg="adaptive_locomanip" type="visualization_node" name="visualization_node" output="screen" required="false">
     <rosparam command="load" file="$(find adaptive_locomanip)/config/topics.yaml"/>
     <param name="scenario" value="$(arg scenario)" if="$(eval arg('scenario') != '')"/>
+    <!-- Only without a running graph (no `a1` tree in this namespace, e.g. a bag alone): the graph's tree wins. -->
     <param name="robot_params" value="$(find adaptive_locomanip)/config/a1.yaml"/>
     <param name="fixed_frame" value="$(arg frame_prefix)odom"/>
     <param name="base_frame" value="$(arg frame_prefix)base"/>  <!-- the URDF root (odom -> base tf) -->

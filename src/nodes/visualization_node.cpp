@@ -7,6 +7,7 @@
 
 #include "adaptive_locomanip/common/ConfigError.h"
 #include "adaptive_locomanip/model/RobotParams.h"
+#include "adaptive_locomanip/ros/GraphConfig.h"
 #include "adaptive_locomanip/ros/VisualizationNode.h"
 #include "adaptive_locomanip/scenario/Scenario.h"
 #include "adaptive_locomanip/scenario/ScenarioRunner.h"
@@ -113,12 +114,19 @@ VisualizationSettings VisualizationSettings::load(const ros::NodeHandle& pnh) {
     throw ConfigError("~path_max_points", "must be in [2, " + std::to_string(kMaxPathPoints) + "]");
   }
 
-  const std::string robot_params = requireNonEmpty(pnh, "robot_params");
-  try {
-    const RobotParams robot = RobotParams::load(robot_params);
+  // The running graph's robot (its `a1` tree, what the controllers read); ~robot_params, a file, only
+  // where there is none, e.g. rviz on a bag with no graph.
+  if (ros_nodes::hasRobotParams(pnh)) {
+    const RobotParams robot = ros_nodes::loadRobotParams(pnh);
     s.head_offset_x = robot.head_offset_x + robot.head_half_size.x();
-  } catch (const ConfigError& e) {
-    throw ConfigError("~robot_params", e.what());
+  } else {
+    const std::string robot_params = requireNonEmpty(pnh, "robot_params");
+    try {
+      const RobotParams robot = RobotParams::load(robot_params);
+      s.head_offset_x = robot.head_offset_x + robot.head_half_size.x();
+    } catch (const ConfigError& e) {
+      throw ConfigError("~robot_params", e.what());
+    }
   }
 
   // The box size: ~object_size when given, else the scenario file's object (none: no box).

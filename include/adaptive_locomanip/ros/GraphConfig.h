@@ -52,6 +52,9 @@ struct ControllerConfig {
   std::string controller;
 };
 ControllerConfig loadControllerConfig(const ros::NodeHandle& nh);
+// The `a1` tree of the node's namespace (private_nh's parent), validated by RobotParams::load.
+RobotParams loadRobotParams(const ros::NodeHandle& private_nh);
+bool hasRobotParams(const ros::NodeHandle& private_nh);
 
 // Reads /graph/scenario and /graph/controller and loads the scenario file; the settings are those
 // loadControllerConfig gives when the scenario is the overrides file and its gait the gait.

@@ -101,7 +101,13 @@ ControllerSettings settingsFromServer(const ros::NodeHandle& nh, const YAML::Nod
   }
 }
 
-RobotParams robotFromServer(const ros::NodeHandle& nh) {
+}  // namespace
+
+bool hasRobotParams(const ros::NodeHandle& private_nh) {
+  return private_nh.hasParam(graphName(private_nh, kRobotParam));
+}
+
+RobotParams loadRobotParams(const ros::NodeHandle& nh) {
   const std::string name = graphName(nh, kRobotParam);
   YAML::Node root;
   root["a1"] = requireTree(nh, name);
@@ -111,8 +117,6 @@ RobotParams robotFromServer(const ros::NodeHandle& nh) {
     throw ParamError("param " + name + ": " + e.what());
   }
 }
-
-}  // namespace
 
 ControllerConfig loadControllerConfig(const ros::NodeHandle& nh) {
   const std::string controller = requireString(nh, graphParam(nh, "controller"));
@@ -134,7 +138,7 @@ ControllerConfig loadControllerConfig(const ros::NodeHandle& nh) {
   }
   ControllerConfig c;
   c.settings = settingsFromServer(nh, overrides, gait_name, controller, overrides_path);
-  c.params = robotFromServer(nh);
+  c.params = loadRobotParams(nh);
   c.controller = controller;
   return c;
 }
@@ -154,7 +158,7 @@ GraphConfig loadGraphConfig(const ros::NodeHandle& nh) {
     throw ParamError(scenario_path + ": duration: must be at least one control tick (control.dt = " +
                      std::to_string(c.settings.dt) + " s), got " + std::to_string(c.scenario.duration));
   }
-  c.params = robotFromServer(nh);
+  c.params = loadRobotParams(nh);
   return c;
 }
 
