@@ -16,6 +16,20 @@
 namespace adaptive_locomanip {
 namespace ros_nodes {
 
+// diagnostic_updater's Updater publishes a "Node starting up" status the moment a task is added, stamped
+// ros::Time::now(): under use_sim_time before the first /clock that is 0, which diagnostic_aggregator
+// warns about ("No timestamp set for diagnostic message"). This one publishes it only on a running clock;
+// before, the first periodic update (its timer waits for the clock) is the first message.
+class ClockedUpdater : public diagnostic_updater::Updater {
+ public:
+  using diagnostic_updater::Updater::Updater;
+
+ private:
+  void addedTaskCallback(DiagnosticTaskInternal&) override {
+    if (!ros::Time::now().isZero()) broadcast(diagnostic_msgs::DiagnosticStatus::OK, "Node starting up");
+  }
+};
+
 class NodeDiagnostics {
  public:
   // `node_name`: the node's resolved name (a nodelet's getName()); `input`: the topic whose messages
@@ -35,7 +49,7 @@ class NodeDiagnostics {
 
  private:
   ros::Publisher queue_keeper_;  // advertised before updater_: the publication gets kDiagnosticsQueue
-  diagnostic_updater::Updater updater_;
+  ClockedUpdater updater_;
   double min_rate_, max_rate_;  // both the expected rate: FrequencyStatus reads them through pointers
   diagnostic_updater::FrequencyStatus input_rate_;
   ros::Timer timer_;
