@@ -44,7 +44,10 @@ COMMAND_TIMEOUT_S = 0.018
 PRE_FAULT_ATTEMPTS = 2
 REACTION_MAX_MS = 20.0
 # Trunk height above the ground while the bridge damps for 0.5 s (nominal 0.30 m; fell is < 0.15 m). Damping
-# (kd 3) lets the robot fold slowly: measured 0.198-0.226 m at the end of the 0.5 s.
+# (kd 3) lets the robot fold slowly: measured 0.198-0.226 m at the end of the 0.5 s. Known limit: how far it
+# folds depends on the gait phase at the fault; on wip/rtstall (2026-12-22, load ~7 with other graphs running)
+# one run killed the estimator late (fault at t=3.565 instead of ~2.6) and the trunk reached 0.142 m (fell);
+# the same branch's next run: 10/10, 0.196-0.227 m.
 TRUNK_MIN_M = 0.15
 
 # node -> the topics the cause may name (any of them: the first that stopped, ties to the earliest stage)

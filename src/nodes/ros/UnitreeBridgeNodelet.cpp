@@ -35,6 +35,7 @@
 #include "adaptive_locomanip/SetMode.h"
 #include "adaptive_locomanip/common/ConfigError.h"
 #include "adaptive_locomanip/common/LogHistogram.h"
+#include "adaptive_locomanip/common/PeriodTrace.h"
 #include "adaptive_locomanip/common/ThreadPriority.h"
 #include "adaptive_locomanip/hardware/BridgeCore.h"
 #include "adaptive_locomanip/hardware/HardwareSettings.h"
@@ -42,6 +43,7 @@
 #include "adaptive_locomanip/ros/Conversions.h"
 #include "adaptive_locomanip/ros/FaultRecord.h"
 #include "adaptive_locomanip/ros/GraphNodelet.h"
+#include "adaptive_locomanip/ros/HandOffPublisher.h"
 #include "adaptive_locomanip/ros/NodeDiagnostics.h"
 #include "adaptive_locomanip/scenario/FaultHold.h"
 #include "adaptive_locomanip/sim/MujocoSim.h"
@@ -59,6 +61,12 @@ constexpr double kHistogramResolution = 0.01;  // 1 %: 0.01 ms at the 1 ms perio
 constexpr double kHistogramMaxMs = 1e4;  // the exact maximum is kept beyond it
 constexpr double kReportEvery = 5.0;  // s (wall) between the loop's log lines
 constexpr long kStatsEvery = 100;     // periods between bridge_stats messages
+// Messages in the hand-off ring before the loop spills into its own queue: the sim's three ground-truth messages
+// per period make this ~1.4 s of backlog at 1 kHz.
+constexpr std::size_t kHandOffCapacity = 4096;
+// The hand-off thread's SCHED_FIFO priority when the loop has one: the lowest, above every normal thread (at
+// normal scheduling it fell 1024 messages behind at load 7, /tmp/soak_rtstall_5) and below every loop.
+constexpr int kHandOffPriority = 1;
 
 double seconds(Clock::time_point t) { return std::chrono::duration<double>(t.time_since_epoch()).count(); }
 }  // namespace
@@ -154,7 +162,7 @@ class UnitreeBridgeNodelet : public GraphNodelet {
     low_cmd_sub_ = subscribe<LowCmdStamped>(cb_nh_, topic(pnh, "low_cmd"), [this](const LowCmdStampedConstPtr& m) {
       diagnostics_->tickInput();
       received_ = fromMsg(*m);
-      received_at_ = seconds(Clock::now());
+      received_at_ = safetyNow();
       received_stamp_ = m->header.stamp.toSec();
       have_cmd_ = true;
     });
@@ -162,7 +170,7 @@ class UnitreeBridgeNodelet : public GraphNodelet {
                                                     [this](const std_msgs::EmptyConstPtr&) { metrics_ready_ = true; });
     // The mode service and the e-stop run on the loop's own queue (BridgeCore is used by one thread).
     estop_sub_ = subscribe<std_msgs::Empty>(cb_nh_, topic(pnh, "estop"), [this](const std_msgs::EmptyConstPtr&) {
-      if (robot_ != nullptr) robot_->write(core_->estop(seconds(Clock::now())));
+      if (robot_ != nullptr) robot_->write(core_->estop(safetyNow()));
       publishMode();
     });
     ros::NodeHandle service_nh(pnh);
@@ -174,7 +182,7 @@ class UnitreeBridgeNodelet : public GraphNodelet {
             res.accepted = false;
             res.reason = "unknown mode '" + req.mode + "' (passive, stand_up, walk, damping)";
           } else {
-            const Transition t = core_->request(target, seconds(Clock::now()));
+            const Transition t = core_->request(target, safetyNow());
             res.accepted = t.accepted;
             res.reason = t.reason;
           }
@@ -183,6 +191,10 @@ class UnitreeBridgeNodelet : public GraphNodelet {
           return true;
         });
     publishMode();
+    // What only metrics, rviz and scripts read (ground truth, the loop's statistics) is published by the hand-off's
+    // thread (SCHED_FIFO 1, below the loop; roscpp's locks block it, not the loop); the controller's inputs (imu, joint_state, foot_forces: in-process subscribers) and
+    // the rare mode changes stay on the loop.
+    handoff_ = std::make_unique<HandOffPublisher>(kHandOffCapacity, period_, priority_ > 0 ? kHandOffPriority : 0);
     worker_ = std::thread([this] { run(); });
   }
 
@@ -211,6 +223,15 @@ class UnitreeBridgeNodelet : public GraphNodelet {
     nh.setParam("graph/robot_mass_sim_kg", sim_->totalRobotMass());
     nh.deleteParam(kFaultRecordParam);  // a previous run's, on the same master
   }
+
+  // The clock of the safety layer (its watchdogs, the stand-up's timing). A real robot moves on the wall clock.
+  // The simulated one moves only when this loop steps it: when the host does not run the loop's thread (this
+  // 2-core VM has left any thread, even a lone SCHED_FIFO 90 one, unscheduled for ~100 ms: README, "Real-time
+  // mode"), the simulated robot stands still as well, so a command is as old as the robot time stepped since
+  // it came. On the wall clock such a stall of the bridge's own thread made the command it had just taken look
+  // 50 ms old and damped a robot that had not moved. A stall of the controller's threads still ages the
+  // command: the sim goes on stepping.
+  double safetyNow() const { return sim_ ? robot_->time() : seconds(Clock::now()); }
 
   // The one place where a command is checked before it reaches the robot: the safety layer.
   LowCmd gate(const LowCmd& cmd, const LowState& state, double now) {
@@ -274,9 +295,10 @@ class UnitreeBridgeNodelet : public GraphNodelet {
     imu->header.stamp = joints->header.stamp = feet->header.stamp = stamp;
     if (sim_) {
       const TruthMsgs truth = toTruthMsgs(sim_->groundTruth(), stamp, frames_);
-      truth_pub_.publish(truth.odom);
-      object_pub_.publish(truth.object);
-      contact_pub_.publish(truth.contact);
+      handoff_->push(truth_pub_, truth.odom);
+      handoff_->push(object_pub_, truth.object);
+      handoff_->push(contact_pub_, truth.contact);
+      trace_.mark("hand off truth");
     }
     feet_pub_.publish(feet);
     joint_pub_.publish(joints);
@@ -293,7 +315,7 @@ class UnitreeBridgeNodelet : public GraphNodelet {
     s->period_max_ms = period_ms_.max();
     s->stale_plan_ticks = damped;
     s->late_ticks = late_periods_;
-    stats_pub_.publish(s);
+    handoff_->push(stats_pub_, s);
     std::lock_guard<std::mutex> lock(report_mutex_);
     report_.periods = periods;
     report_.damped = damped;
@@ -347,7 +369,9 @@ class UnitreeBridgeNodelet : public GraphNodelet {
     long dropped = 0, damped = 0;
     was_walk_ = core_->mode() == BridgeMode::Walk;
     for (long k = 0; ros::ok() && !stop_; ++k) {
+      trace_.begin();
       queue_.callAvailable(ros::WallDuration(0));
+      trace_.mark("callbacks");
       const Clock::time_point now = Clock::now();
       if (k > 0) {
         const double period_ms = std::chrono::duration<double, std::milli>(now - last).count();
@@ -356,10 +380,10 @@ class UnitreeBridgeNodelet : public GraphNodelet {
         wake_late_ms_.add(std::chrono::duration<double, std::milli>(now - next).count());
       }
       last = now;
-      const double now_s = seconds(now);
-      const LowCmd cmd = gate(received_, state_, now_s);
+      const LowCmd cmd = gate(received_, state_, safetyNow());
       if (core_->mode() != BridgeMode::Walk) ++damped;
       if (recordFault(cmd)) break;
+      trace_.mark("gate");
       robot_->write(cmd);
       try {
         robot_->advance();
@@ -368,14 +392,19 @@ class UnitreeBridgeNodelet : public GraphNodelet {
         finish(std::string("error: ") + e.what());
         return;
       }
+      trace_.mark("advance");
       publishState();
+      trace_.mark("publish state");
       if ((k + 1) % kStatsEvery == 0) publishStats(k + 1, damped);
+      trace_.mark("stats");
       if (ticks_ > 0 && k + 1 >= ticks_) break;
       if (now - report > std::chrono::seconds(static_cast<int>(kReportEvery))) {
         NODELET_INFO("bridge loop: %ld periods, p99 %.3f ms, max %.3f ms, %ld deadlines dropped, %ld ticks not in "
-                     "walk", k, period_ms_.percentile(0.99), period_ms_.max(), dropped, damped);
+                     "walk; worst %s", k, period_ms_.percentile(0.99), period_ms_.max(), dropped, damped,
+                     trace_.describeWorst().c_str());
         report = now;
       }
+      trace_.mark("report");
       next += period;
       const Clock::time_point after = Clock::now();
       work_ms_.add(std::chrono::duration<double, std::milli>(after - now).count());
@@ -384,12 +413,16 @@ class UnitreeBridgeNodelet : public GraphNodelet {
         next = after;
       }
       sleepUntil(next);  // absolute deadline (clock_nanosleep TIMER_ABSTIME)
+      trace_.woke(next);
     }
     NODELET_INFO("bridge loop done: period p99 %.3f ms, max %.3f ms over %ld periods (work p99 %.3f ms, max %.3f; "
                  "woken late p99 %.3f ms, max %.3f); %ld deadlines dropped, %ld ticks damped",
                  period_ms_.percentile(0.99), period_ms_.max(), static_cast<long>(period_ms_.count()),
                  work_ms_.percentile(0.99), work_ms_.max(), wake_late_ms_.percentile(0.99), wake_late_ms_.max(), dropped,
                  damped);
+    NODELET_INFO("bridge loop's worst %s; %ld messages spilled past a full hand-off ring%s",
+                 trace_.describeWorst().c_str(), handoff_->spilled(),
+                 handoff_->priorityRefused() ? " (its thread's SCHED_FIFO refused)" : "");
     if (fault_) {
       reportFault();
       return;
@@ -467,6 +500,7 @@ class UnitreeBridgeNodelet : public GraphNodelet {
   LogHistogram period_ms_{kHistogramMinMs, kHistogramMaxMs, kHistogramResolution};
   LogHistogram work_ms_{kHistogramMinMs, kHistogramMaxMs, kHistogramResolution};       // one period's work, before the sleep
   LogHistogram wake_late_ms_{kHistogramMinMs, kHistogramMaxMs, kHistogramResolution};  // wake-up after the deadline
+  PeriodTrace trace_;  // where the worst period went
   std::atomic<bool> stop_{false};
   // Handed from the loop thread to the diagnostics (the nodelet's own queue).
   struct Report {
@@ -478,6 +512,7 @@ class UnitreeBridgeNodelet : public GraphNodelet {
   std::mutex report_mutex_;
   Report report_;  // guarded by report_mutex_
   std::unique_ptr<NodeDiagnostics> diagnostics_;
+  std::unique_ptr<HandOffPublisher> handoff_;  // after the publishers it uses: destroyed before them
   std::thread worker_;
 };
 
