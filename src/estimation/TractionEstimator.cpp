@@ -57,6 +57,7 @@ void TractionEstimator::reset() {
   load_count_ = 0;
   load_ = 0.0;
   held_max_ = settings_.mu_max;
+  episode_void_ = false;
 }
 
 double TractionEstimator::ceiling() const {
@@ -69,6 +70,11 @@ double TractionEstimator::forceLimit(double mu) const {
 }
 
 void TractionEstimator::finishEpisode() {
+  if (episode_void_) {
+    d_count_ = 0;
+    load_count_ = 0;
+  }
+  episode_void_ = false;
   if (d_count_ > 0) {
     const double slip = horizontalNorm(d_sum_ / d_count_);
     out_.slip = slip;
@@ -91,7 +97,8 @@ void TractionEstimator::finishEpisode() {
 
 const TractionEstimate& TractionEstimator::update(const Vec3& accel_world, const PerLeg<Vec3>& leg_velocity,
                                                   const PerLeg<double>& trust, const PerLeg<bool>& stance,
-                                                  double ratio, double dt, double load_ratio) {
+                                                  double ratio, double dt, double load_ratio,
+                                                  bool forces_applied) {
   PerLeg<bool> feet{};
   Vec3 v_sum = Vec3::Zero();
   double w_sum = 0.0;
@@ -113,6 +120,7 @@ const TractionEstimate& TractionEstimator::update(const Vec3& accel_world, const
     finishEpisode();
     feet_ = feet;
   }
+  if (!forces_applied) episode_void_ = true;
   if (std::isfinite(ratio)) ratio_max_ = std::max(ratio_max_, ratio);
   if (std::isfinite(load_ratio) && load_ratio > 0.0) {
     load_sum_ += load_ratio;

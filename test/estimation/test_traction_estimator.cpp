@@ -53,6 +53,7 @@ struct Trot {
   Vec3 a = Vec3::Zero();
   double ratio = 0.4;
   double load = 0.0;  // the commanded forces' summed ratio (0: none given)
+  std::function<bool(int)> applied_at = [](int) { return true; };  // the MPC's forces applied at tick k
   bool first_pair = true;
   std::function<double(int)> trust_of = [](int) { return 1.0; };  // a stance foot's trust at tick k
   Vec3 velocity() const { return Vec3(v0, 0.0, 0.0) + a * t; }
@@ -71,7 +72,7 @@ struct Trot {
         trust[leg] = stance[leg] ? trust_of(k) : 0.0;
         legs[leg] = velocity() + (k < kTrustedTicks ? slide(k) : Vec3::Zero());
       }
-      est.update(a, legs, trust, stance, ratio, kDt, load);
+      est.update(a, legs, trust, stance, ratio, kDt, load, applied_at(k));
     }
   }
   void still(int n) {
@@ -277,6 +278,31 @@ TEST(TractionEstimatorTest, ALongSteadySlideFades) {
   EXPECT_NEAR(trot.est.estimate().slip, 0.2 * std::pow(kQ, 49 * kCountedTicks) * firstEpisodeSlip(1.0), 1e-9);
   EXPECT_NEAR(trot.est.estimate().slip, 0.00221, 1e-5);
   EXPECT_FALSE(trot.est.estimate().slipping);
+}
+
+// The legs standing on joint PD (a stale plan): the same 0.2 m/s slide that lowers mu to 0.36 above is not
+// judged, whether the stand covers the whole episode or only its last counted tick (the stand came
+// mid-episode), nor is the episode in which the forces came back (the stand through its first 11 counted
+// ticks, 29..39). mu stays nominal, no slip counted.
+// The next episode with the forces applied throughout is judged as before (0.9 x 0.4 = 0.36).
+TEST(TractionEstimatorTest, NoSlipIsJudgedWhileTheLegsStand) {
+  const std::function<bool(int)> stand_from[3] = {[](int) { return false; },
+                                                  [](int k) { return k < kTrustedTicks - 1; },
+                                                  [](int k) { return k >= 40; }};
+  for (int i = 0; i < 3; ++i) {
+    Trot trot;
+    trot.still(3);
+    trot.applied_at = stand_from[i];
+    trot.episode(slide(Vec3(0.2, 0.0, 0.0)));
+    EXPECT_EQ(trot.est.estimate().slips, 0) << i;
+    EXPECT_DOUBLE_EQ(trot.est.estimate().mu, kNominalMu) << i;
+    trot.applied_at = [](int) { return true; };
+    trot.still(1);
+    EXPECT_EQ(trot.est.estimate().slips, 0) << i;
+    trot.episode(slide(Vec3(0.2, 0.0, 0.0)));
+    EXPECT_EQ(trot.est.estimate().slips, 1) << i;
+    EXPECT_NEAR(trot.est.estimate().mu, 0.36, 1e-12) << i;
+  }
 }
 
 TEST(TractionEstimatorTest, LoadsAndRejects) {

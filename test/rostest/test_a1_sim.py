@@ -18,7 +18,7 @@ from nav_msgs.msg import Odometry
 from adaptive_locomanip.srv import SetMode
 from std_msgs.msg import Empty, String
 
-OUT = "/tmp/adaptive_locomanip_rostest/a1_sim"
+OUT = os.path.join(os.environ.get("TMPDIR", "/tmp"), "adaptive_locomanip_rostest", "a1_sim")
 LAUNCH_TIMEOUT_S = 300
 REFUSE_TIMEOUT_S = 120
 # Thresholds of the lockstep push (test_pushing, push_graph: vx_rmse <= 0.05-0.06, pos_err_rmse <= 0.10) over

@@ -14,7 +14,8 @@ class TractionStage {
  public:
   TractionStage(const RobotParams& params, const ControllerSettings& settings);
   void reset();
-  // `applied`: the MPC stage's output the legs apply at this tick (from the previous tick's solve or hold).
+  // `applied`: the MPC stage's output the legs apply at this tick (from the previous tick's solve or hold);
+  // with safe_stand (the legs stood on joint PD, no force applied) the tick judges no slip (TractionEstimator).
   // Holds the last estimate once the robot has fallen.
   const TractionEstimate& update(const EstimationStage& estimation, const MpcStageOutput& applied);
 

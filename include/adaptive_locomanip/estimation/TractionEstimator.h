@@ -86,10 +86,15 @@ class TractionEstimator {
   // leg_velocity: per leg, the trunk velocity its kinematics give if its foot is still (world frame);
   // trust: per leg in [0, 1], the estimator's (0 in swing); stance: the scheduled contact; ratio: the
   // largest tangential/normal ratio among the forces commanded to the stance feet at this tick; load_ratio:
-  // that of their sum (0: none, the ceiling stays the nominal mu).
+  // that of their sum (0: none, the ceiling stays the nominal mu). forces_applied false: the legs did not
+  // apply the MPC's forces at this tick (the joint-PD stand of a stale plan or of failed solves): what the
+  // feet do then says nothing about the ground at a commanded ratio, so the episode under way is dropped
+  // unjudged (its slip, ratio and load), as is every episode with such a tick; the reference filter and
+  // mu's move towards its ceiling go on. Without this, a 0.25 s MPC stall mid-push read the stand's own
+  // foot motion as a slip at a commanded ratio of 0 and cut mu to mu_min (rostest a1_sim, mpc_stall).
   const TractionEstimate& update(const Vec3& accel_world, const PerLeg<Vec3>& leg_velocity,
                                  const PerLeg<double>& trust, const PerLeg<bool>& stance, double ratio, double dt,
-                                 double load_ratio = 0.0);
+                                 double load_ratio = 0.0, bool forces_applied = true);
   // The ceiling mu_hat moves to while no slip is seen.
   double ceiling() const;
   const TractionEstimate& estimate() const { return out_; }
@@ -115,6 +120,7 @@ class TractionEstimator {
   int load_count_ = 0;
   double load_ = 0.0;             // the mean load ratio of the last episode that had one
   double held_max_ = 0.0;         // the ceiling's cap above the nominal: mu_max, lowered by every slip
+  bool episode_void_ = false;     // the current episode had a tick without the MPC's forces: not judged
 };
 
 }  // namespace adaptive_locomanip

@@ -187,6 +187,7 @@ class LegControllerNodelet : public GraphNodelet {
     }
     forces->status = static_cast<std::uint8_t>(active.status);
     forces->fresh = new_plan;
+    forces->safe_stand = plan.status != PlanStatus::Fresh;  // the joint-PD stand: no force applied
     forces->solve_ms = active.solve_ms;
     forces->iterations = active.iterations;
     forces_pub_.publish(forces);
