@@ -12,8 +12,6 @@
 #include <thread>
 #include <vector>
 
-#include <ros/publisher.h>
-
 namespace adaptive_locomanip {
 namespace ros_nodes {
 
@@ -29,22 +27,30 @@ class HandOffPublisher {
   // From the loop thread only. With the ring full (the publisher thread has not run for `capacity` messages)
   // the message waits in a spill queue of the loop's own, moved into the ring in order as it frees: nothing is
   // lost or reordered (metrics_node drops a ground truth older than one it already has, and then waits for
-  // that tick's forever), and the loop never waits; counted in spilled().
-  template <class M>
-  void push(const ros::Publisher& pub, const M& msg) {
-    const ros::Publisher* p = &pub;
+  // that tick's forever), and the loop never waits; counted in spilled(). `pub`: a ros::Publisher (any type
+  // with a const publish(const M&)), which must outlive this object.
+  template <class Publisher, class M>
+  void push(const Publisher& pub, const M& msg) {
+    const Publisher* p = &pub;
     std::function<void()> publish = [p, msg] { p->publish(msg); };
-    while (!spill_.empty() && tryPush(spill_.front())) spill_.pop_front();
+    moveSpill();
     if (!spill_.empty() || !tryPush(publish)) {
       spill_.push_back(std::move(publish));
       ++spilled_;
     }
+    ++pushed_;
   }
+  // From the loop thread, once its loop is over: waits (polling every poll period) until everything pushed,
+  // the spill queue included, has been published. So a message the loop publishes itself after this one (the
+  // run's end on sim_status) comes after every ground truth of the run; without it the last ring-full and
+  // the whole spill queue were still unpublished then (the spill queue was never published).
+  void flush();
   long spilled() const { return spilled_; }  // the loop thread's own count
   bool priorityRefused() const { return priority_refused_; }
 
  private:
   bool tryPush(std::function<void()>& publish);  // moves from `publish` only when it returns true
+  void moveSpill();  // as much of the spill queue into the ring as fits, in order
   void run();
   std::vector<std::function<void()>> ring_;
   std::atomic<std::size_t> head_{0};  // written by the loop thread
@@ -55,6 +61,8 @@ class HandOffPublisher {
   std::atomic<bool> priority_refused_{false};
   std::deque<std::function<void()>> spill_;  // the loop thread's own
   long spilled_ = 0;
+  std::size_t pushed_ = 0;                     // the loop thread's own
+  std::atomic<std::size_t> published_{0};      // written by the publisher thread, after each publish
   std::thread thread_;
 };
 

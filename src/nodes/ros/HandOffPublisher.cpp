@@ -23,6 +23,19 @@ bool HandOffPublisher::tryPush(std::function<void()>& publish) {
   return true;
 }
 
+void HandOffPublisher::moveSpill() {
+  while (!spill_.empty() && tryPush(spill_.front())) spill_.pop_front();
+}
+
+void HandOffPublisher::flush() {
+  const auto poll = std::chrono::duration<double>(poll_period_);
+  for (;;) {
+    moveSpill();
+    if (published_.load(std::memory_order_acquire) == pushed_) return;
+    std::this_thread::sleep_for(poll);
+  }
+}
+
 void HandOffPublisher::run() {
   if (priority_ > 0 && !setRealtimePriority(priority_, nullptr)) priority_refused_ = true;
   const auto poll = std::chrono::duration<double>(poll_period_);
@@ -34,6 +47,7 @@ void HandOffPublisher::run() {
       ring_[tail % ring_.size()] = nullptr;
       tail_.store(++tail, std::memory_order_release);
       publish();
+      published_.fetch_add(1, std::memory_order_release);
     }
     if (last) return;
     std::this_thread::sleep_for(poll);

@@ -423,6 +423,7 @@ class UnitreeBridgeNodelet : public GraphNodelet {
     NODELET_INFO("bridge loop's worst %s; %ld messages spilled past a full hand-off ring%s",
                  trace_.describeWorst().c_str(), handoff_->spilled(),
                  handoff_->priorityRefused() ? " (its thread's SCHED_FIFO refused)" : "");
+    handoff_->flush();  // every ground truth out before the status that ends the run
     if (fault_) {
       reportFault();
       return;
