@@ -71,15 +71,15 @@ class A1Faults(unittest.TestCase):
         rospy.Subscriber("/bridge/mode", String, lambda m: cls.modes.append(m.data), queue_size=10)
 
     def run_fault(self, node, sig, extra_args=()):
-        """run_fault_once, again once when the run did not reach the fault intact: the bridge damped before it
-        (with the short watchdog, COMMAND_TIMEOUT_S, a loaded non-real-time host can leave one late command) or
-        the graph never got to it (see run_fault_once). Such a run says nothing about the fault's handling; a
-        second one fails the test."""
+        """run_fault_once, again once when the bridge damped before the fault: with the short watchdog
+        (COMMAND_TIMEOUT_S) a loaded, non-real-time host can leave one late command before the fault, and such
+        a run says nothing about the fault's handling. A second damping before the fault fails the test. A graph
+        that never reaches the fault fails at once (see run_fault_once)."""
         for attempt in range(PRE_FAULT_ATTEMPTS):
             result = self.run_fault_once(node, sig, extra_args, last=attempt + 1 == PRE_FAULT_ATTEMPTS)
             if result is not None:
                 return result
-            print("%s: the run did not reach the fault intact (attempt %d); running it again" % (node, attempt + 1))
+            print("%s: the bridge damped before the fault (attempt %d); running it again" % (node, attempt + 1))
         self.fail("unreachable")
 
     def run_fault_once(self, node, sig, extra_args, last):
@@ -105,13 +105,13 @@ class A1Faults(unittest.TestCase):
                 deadline = time.monotonic() + STARTUP_WALL_S
                 while self.periods[0] < FAULT_AFTER_PERIODS and time.monotonic() < deadline and graph.poll() is None:
                     time.sleep(0.005)
-                # Also a graph that never reached the fault: with the leg controller in its own process the
-                # real-time graph has, rarely, not started at all ("no LowCmd for the first state within
-                # startup_timeout", /mpc/ground_forces never came; seen 3 times in about 40 runs on 2026-12-22,
-                # cause not found): an open start-up defect, reported here, not a fault-handling result.
-                if not last and ([x for x in self.modes if x.startswith("mode: damping")]
-                                 or self.periods[0] < FAULT_AFTER_PERIODS):
-                    print("%s: not at the fault (bridge periods %d, modes %s)" % (node, self.periods[0], self.modes[-1:]))
+                # A graph that never reached the fault is not run again: with the leg controller in its own
+                # process it had, rarely, not started at all ("no LowCmd for the first state within
+                # startup_timeout", /mpc/ground_forces never came; 3 times in about 40 runs on 2026-12-22). The
+                # cause: the MPC's one plan for the re-sent first state was published before that process'
+                # mpc_plan subscription had connected, and lost; the plan is latched since (mpc_node).
+                if not last and [x for x in self.modes if x.startswith("mode: damping")]:
+                    print("%s: the bridge damped before the fault (modes %s)" % (node, self.modes[-1:]))
                     graph.send_signal(signal.SIGINT)
                     return None
                 self.assertFalse([x for x in self.modes if x.startswith("mode: damping")],

@@ -18,7 +18,7 @@ import yaml
 
 import graph_common as gc
 
-OUT = "/tmp/adaptive_locomanip_rostest/bag_replay"
+OUT = os.path.join(os.environ.get("TMPDIR", "/tmp"), "adaptive_locomanip_rostest", "bag_replay")
 SCENARIO = os.path.join(os.path.dirname(os.path.abspath(__file__)), "scenarios", "push_5kg_8s.yaml")
 TICK_S = 0.001            # controller.yaml dt: one state per ms of sim time
 # The run ends when metrics_node has the last state and stops the manager: the recorder's callbacks for the last

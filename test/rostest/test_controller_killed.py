@@ -19,7 +19,7 @@ import rospy
 import rostest
 from rosgraph_msgs.msg import Clock
 
-OUT = "/tmp/adaptive_locomanip_rostest/controller_killed"
+OUT = os.path.join(os.environ.get("TMPDIR", "/tmp"), "adaptive_locomanip_rostest", "controller_killed")
 FAULT_AT_SIM_S = 1.5       # trot: walking at 0.3 m/s from t = 1 s
 STARTUP_WALL_S = 300.0     # the process graph comes up and runs 1.5 s of sim time well within this
 END_WALL_S = 60.0          # after the fault: command_timeout (1 s) or input_timeout (3 s), the record, the shutdown

@@ -9,7 +9,7 @@ import rostest
 
 import graph_common as gc
 
-OUT = "/tmp/adaptive_locomanip_rostest/push_5kg"
+OUT = os.path.join(os.environ.get("TMPDIR", "/tmp"), "adaptive_locomanip_rostest", "push_5kg")
 VX_RMSE_MAX = 0.05
 POS_ERR_RMSE_MAX = 0.10
 RUNNER_VX_RMSE_TOL = 0.01

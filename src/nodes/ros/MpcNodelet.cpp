@@ -67,7 +67,13 @@ class MpcNodelet : public GraphNodelet {
     frames_ = loadFrames(pnh);
     realtime_ = requireBool(pnh, "realtime");
     if (realtime_) {
-      plan_pub_ = nh.advertise<MpcPlanStamped>(topic(pnh, "mpc_plan"), kQueueSize);
+      // Latched: a subscriber that connects late still gets the newest plan. At start-up the robot side
+      // re-sends its first state (the same stamp: every node re-publishes, this one does not solve again), so
+      // the first plan is the only one until the first command; published before a leg controller in another
+      // process had connected, it was lost and the graph never started ("no LowCmd for the first state",
+      // /mpc/ground_forces never came: a1_faults, rarely; every time with that subscription made 2 s late).
+      // The leg controller judges a latched plan's age as any other (stale: it stands).
+      plan_pub_ = nh.advertise<MpcPlanStamped>(topic(pnh, "mpc_plan"), kQueueSize, true);
       MpcThread::Scheduling scheduling;
       scheduling.fifo_priority = requireInt(pnh, "mpc_thread_priority", 0, 99);
       scheduling.nice_increment = requireInt(pnh, "mpc_thread_nice", 0, 19);
