@@ -126,8 +126,9 @@ class A1Sim(unittest.TestCase):
         self.assertTrue(m["completed"], m.get("error"))
         self.assertGreater(m["stale_plan_ticks"], 0, "the leg loop never saw a stale plan")
         self.assertFalse(m["fell"])
-        # Measured in 3 runs: 189-249 stand ticks, vx_rmse 0.067-0.082 over [4, 8] s (the recovery included),
-        # box moved 1.92-1.95 m.
+        # Measured in 10 runs (2026-12-22, wip/rtstall2): 181-254 stand ticks, vx_rmse 0.033-0.066 over [4, 8] s
+        # (the recovery included), box moved 1.83-1.91 m. What this caught: the traction estimate read the
+        # stand's foot motion as a slip and held F_b at 24 N for seconds after the stall (box 1.0-1.15 m).
         self.assertGreaterEqual(m["object_displacement_m"], OBJECT_MOVED_MIN_M)
 
     def test_mpc_killed_respawns_and_walks_on(self):
