@@ -53,7 +53,7 @@ double EstimationStage::contactTrust(int leg, const LowState& state, const GaitO
 }
 
 const EstimationOutput& EstimationStage::update(const LowState& state, const GaitOutput& gait,
-                                                const BodyState* external) {
+                                                const BodyState* external, const PerLeg<double>* foot_trust) {
   for (int leg = 0; leg < kNumLegs; ++leg) {
     if (contact_[leg] && !gait.contact[leg]) out_.liftoff[leg] = out_.body.foot_pos_world[leg];
     contact_[leg] = gait.contact[leg];
@@ -75,7 +75,11 @@ const EstimationOutput& EstimationStage::update(const LowState& state, const Gai
     const Vec3& foot = estimator_.state().foot_pos_world[leg];
     ground[leg] = terrain_.heightAt(foot.x(), foot.y());
   }
-  estimator_.update(state, trust, ground, settings_.dt);
+  PerLeg<double> odometry_trust = trust;
+  if (foot_trust) {
+    for (int leg = 0; leg < kNumLegs; ++leg) odometry_trust[leg] *= std::clamp((*foot_trust)[leg], 0.0, 1.0);
+  }
+  estimator_.update(state, odometry_trust, ground, settings_.dt);
   out_.body = external ? *external : estimator_.state();
   terrain_.update(out_.body.foot_pos_world, gait.firm);
   for (int leg = 0; leg < kNumLegs; ++leg) {

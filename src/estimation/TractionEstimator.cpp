@@ -29,6 +29,7 @@ TractionSettings TractionSettings::load(const YAML::Node& node, const std::strin
   s.trust_min = yaml::getDouble(node, prefix, "trust_min", 1e-3, 1.0);
   s.settle_time = yaml::getDouble(node, prefix, "settle_time", 0.0, 0.2);
   s.reference_time = yaml::getDouble(node, prefix, "reference_time", 0.01, 100.0);
+  s.foot_slide_time = yaml::getDouble(node, prefix, "foot_slide_time", 0.0, 1.0, 0.0);
   return s;
 }
 
@@ -145,8 +146,25 @@ const TractionEstimate& TractionEstimator::update(const Vec3& accel_world, const
       out_.mu = std::max(top, out_.mu - settings_.rise_rate * dt);
     }
   }
+  updateFootSlide(leg_velocity, trust, stance, dt);
   out_.force_limit = forceLimit(out_.mu);
   return out_;
+}
+
+void TractionEstimator::updateFootSlide(const PerLeg<Vec3>& leg_velocity, const PerLeg<double>& trust,
+                                        const PerLeg<bool>& stance, double dt) {
+  const double tau = settings_.foot_slide_time;
+  const double slip = settings_.slip_speed;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    double& drift = out_.foot_drift[leg];
+    if (!(tau > 0.0) || !have_ref_ || !stance[leg] || !(trust[leg] > 0.0)) {
+      drift = 0.0;
+      out_.foot_trust[leg] = 1.0;
+      continue;
+    }
+    drift += std::min(1.0, dt / tau) * (horizontalNorm(leg_velocity[leg] - v_ref_) - drift);
+    out_.foot_trust[leg] = std::clamp(2.0 - drift / slip, 0.0, 1.0);
+  }
 }
 
 }  // namespace adaptive_locomanip

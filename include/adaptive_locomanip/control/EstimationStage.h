@@ -16,13 +16,16 @@ class EstimationStage {
   // First reading of the robot standing on the ground: all feet in stance.
   const EstimationOutput& reset(const LowState& state);
   // `external`, when given, replaces the estimator's output (see LocomotionController::update).
+  // `foot_trust`, when given (the traction estimate of the previous tick, TractionEstimate::foot_trust),
+  // scales each foot's contact trust for the leg odometry: a foot seen sliding does not carry its sliding
+  // velocity into the estimate.
   const EstimationOutput& update(const LowState& state, const GaitOutput& gait,
-                                 const BodyState* external = nullptr);
+                                 const BodyState* external = nullptr, const PerLeg<double>* foot_trust = nullptr);
 
   const EstimationOutput& output() const { return out_; }
   const TerrainEstimator& terrain() const { return terrain_; }
   const StateEstimator& estimator() const { return estimator_; }
-  // The estimator's trust in each foot at the last update (0 in swing).
+  // The contact trust in each foot at the last update (0 in swing); the odometry used it times foot_trust.
   const PerLeg<double>& trust() const { return trust_; }
   // The scheduled contact of the last update.
   const PerLeg<bool>& scheduledContact() const { return contact_; }
