@@ -26,7 +26,7 @@ LowCmd LocomotionController::update(const LowState& state, const BodyState* exte
   const DesiredSample desired = gait_.desired().sample();
   // The traction estimate of the previous tick says which stance feet slide (their odometry is not used).
   const EstimationOutput& estimation = estimation_.update(
-      state, gait, external_state, traction_.enabled() ? &traction_.output().foot_trust : nullptr);
+      state, gait, external_state, traction_.enabled() ? &traction_.footTrust() : nullptr);
   // The MPC stage's output before this tick's solve: the forces the legs applied at the previous tick.
   const TractionEstimate* traction = traction_.enabled() ? &traction_.update(estimation_, mpc_.output()) : nullptr;
   const AdaptiveOutput& adaptive = adaptive_.update(estimation.body, desired, estimation.fallen, traction);

@@ -13,9 +13,13 @@ constexpr double kMinNormalForce = 1.0;  // N
 TractionStage::TractionStage(const RobotParams& params, const ControllerSettings& settings)
     : enabled_(settings.adaptive_enabled && settings.traction.enabled),
       dt_(settings.dt),
-      estimator_(settings.traction, settings.mpc.mu, params.srb_mass * params.gravity) {}
+      estimator_(settings.traction, settings.mpc.mu, params.srb_mass * params.gravity),
+      slide_(FootSlideSettings{settings.traction.slip_speed, settings.traction.foot_slide_time}) {}
 
-void TractionStage::reset() { estimator_.reset(); }
+void TractionStage::reset() {
+  estimator_.reset();
+  slide_.reset();
+}
 
 double TractionStage::commandedRatio(const PerLeg<Vec3>& force_world, const PerLeg<bool>& contact,
                                      const Vec3& normal) {
@@ -48,6 +52,8 @@ const TractionEstimate& TractionStage::update(const EstimationStage& estimation,
   const Vec3& normal = estimation.terrain().normal();
   const double ratio = commandedRatio(applied.force_world, applied.contact, normal);
   const double load = loadRatio(applied.force_world, applied.contact, normal);
+  slide_.update(est.legVelocities(), estimation.scheduledContact(), estimation.trust(), applied.force_world, normal,
+                dt_);
   return estimator_.update(est.accelWorld(), est.legVelocities(), estimation.trust(),
                            estimation.scheduledContact(), ratio, dt_, load);
 }

@@ -146,25 +146,8 @@ const TractionEstimate& TractionEstimator::update(const Vec3& accel_world, const
       out_.mu = std::max(top, out_.mu - settings_.rise_rate * dt);
     }
   }
-  updateFootSlide(leg_velocity, trust, stance, dt);
   out_.force_limit = forceLimit(out_.mu);
   return out_;
-}
-
-void TractionEstimator::updateFootSlide(const PerLeg<Vec3>& leg_velocity, const PerLeg<double>& trust,
-                                        const PerLeg<bool>& stance, double dt) {
-  const double tau = settings_.foot_slide_time;
-  const double slip = settings_.slip_speed;
-  for (int leg = 0; leg < kNumLegs; ++leg) {
-    double& drift = out_.foot_drift[leg];
-    if (!(tau > 0.0) || !have_ref_ || !stance[leg] || !(trust[leg] > 0.0)) {
-      drift = 0.0;
-      out_.foot_trust[leg] = 1.0;
-      continue;
-    }
-    drift += std::min(1.0, dt / tau) * (horizontalNorm(leg_velocity[leg] - v_ref_) - drift);
-    out_.foot_trust[leg] = std::clamp(2.0 - drift / slip, 0.0, 1.0);
-  }
 }
 
 }  // namespace adaptive_locomanip

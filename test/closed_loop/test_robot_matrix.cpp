@@ -76,20 +76,15 @@ TEST_P(RobotMatrix, PushesFiveKilograms) {
   expectTracks(m);
   EXPECT_GT(m.object_displacement_m, 0.8 * s.command.back().cmd.vx * (s.duration - 2.0));
   const std::string model = GetParam().model;
-  if (model.find("/soft.") != std::string::npos || model.find("/light_damped.") != std::string::npos) {
-    // Known limit (docs/ARCHITECTURE.md, "Known limits on the robot matrix"): the two 20 % lighter
-    // corners track the speed and move the box but lag it. Measured with the weight estimate, the
-    // re-anchored swing feet and the 0.35 trust window (noise on, seed 1, latency 1 / 3 ms): soft vx_rmse
-    // 0.025 / 0.026, pos_err_rmse 0.219 / 0.185, est_vx_rmse 0.018 / 0.018 (weight estimate off, trust window
-    // 0.2: it stalled at 1 ms, vx_mean 0.04; before all three, it fell at 7.2 s at 3 ms); light_damped 0.028 / 0.041,
-    // 0.177 / 0.165, 0.007 / 0.008. Their position is the open part of issue 10.
-    return;
-  }
-  if (model.find("/heavy_frictionless.") != std::string::npos) {
-    // At the bound's edge (wip/robust measured 0.109 / 0.112 at 1 / 3 ms and called the margin fragile):
-    // after the merge with the heading steer and the load-driven pyramid, 0.1225 at 1 ms and within 0.12 at
-    // 3 ms (runner, seed 1). Held at 0.15 here; the 0.12 of issue 10 is its open part on this corner.
-    EXPECT_LE(m.pos_err_rmse, 0.15);
+  if (model.find("/soft.") != std::string::npos) {
+    // Known limit (docs/ARCHITECTURE.md, "Known limits on the robot matrix"). Measured with the sliding-feet
+    // detector (runner, seed 1, latency 1 / 3 ms): pos_err_rmse 0.143 / 0.149, of which the estimator's drift
+    // from the truth is 0.149 / 0.158 rms (est vx bias +0.010 m/s: the front feet of this undamped, 20 %
+    // lighter corner slide under load for the whole stance, lateral and back, at up to 0.1 m/s; given
+    // 1.5 N m s/rad of joint damping they hold: 0.107 before the detector); the controller's own error
+    // (estimate vs desired) is 0.010. Before the detector: 0.287 / 1.064 (drift 0.242 / 0.166; at 3 ms a slip
+    // at the box's contact held F_b at mu_hat m g for 4 s and the reference forgave 0.9 m). Held at 0.2.
+    EXPECT_LE(m.pos_err_rmse, 0.2);
     return;
   }
   EXPECT_LE(m.pos_err_rmse, kPushPosErrRmseMax);

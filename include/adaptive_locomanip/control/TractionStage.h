@@ -5,6 +5,7 @@
 #include "adaptive_locomanip/control/ControllerSettings.h"
 #include "adaptive_locomanip/control/EstimationStage.h"
 #include "adaptive_locomanip/control/StageTypes.h"
+#include "adaptive_locomanip/estimation/FootSlideDetector.h"
 #include "adaptive_locomanip/estimation/TractionEstimator.h"
 #include "adaptive_locomanip/model/RobotParams.h"
 
@@ -20,6 +21,9 @@ class TractionStage {
 
   const TractionEstimate& output() const { return estimator_.estimate(); }
   bool enabled() const { return enabled_; }
+  // Per leg, the leg odometry's trust in the stance foot (FootSlideDetector) from this tick's update: the
+  // estimation stage uses it at the next tick.
+  const PerLeg<double>& footTrust() const { return slide_.trust(); }
   // The largest tangential/normal ratio (per terrain-frame axis, as the MPC's pyramid bounds it) among
   // the forces on the stance legs; 0 when none pushes on the ground.
   static double commandedRatio(const PerLeg<Vec3>& force_world, const PerLeg<bool>& contact, const Vec3& normal);
@@ -30,6 +34,7 @@ class TractionStage {
   bool enabled_;
   double dt_;
   TractionEstimator estimator_;
+  FootSlideDetector slide_;
 };
 
 }  // namespace adaptive_locomanip

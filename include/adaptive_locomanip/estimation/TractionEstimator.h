@@ -63,8 +63,8 @@ struct TractionSettings {
   double trust_min = 0.9;      // a stance foot trusted at least this much may count for the odometry
   double settle_time = 0.03;   // s a foot must have been trusted before it counts
   double reference_time = 1.0; // s, T: how fast the reference velocity follows the odometry
-  // Sliding feet (TractionEstimate::foot_trust): each stance foot's odometry is compared with the reference
-  // velocity, low-passed over this time; 0 = every foot keeps trust 1 (the estimator as before).
+  // Sliding feet (estimation/FootSlideDetector.h, with slip_speed as its slide speed): its low-pass time;
+  // 0 = off (every stance foot keeps its contact trust in the leg odometry, the estimator as before).
   double foot_slide_time = 0.0;  // s
   static TractionSettings load(const YAML::Node& node, const std::string& prefix);
 };
@@ -77,12 +77,6 @@ struct TractionEstimate {
   double drift = 0.0;        // m/s, |d| now (horizontal; 0 while no foot counts)
   bool slipping = false;     // the last finished episode slipped
   long slips = 0;            // episodes that slipped since reset
-  // Per stance foot: |its odometry - the reference velocity| (horizontal, m/s), low-passed over
-  // foot_slide_time from its touchdown; 0 off the ground. And the leg odometry's trust in that foot: 1 up to
-  // slip_speed, falling linearly to 0 at twice it (a foot that slides carries its sliding velocity into the
-  // odometry; EstimationStage multiplies its contact trust by this at the next tick).
-  PerLeg<double> foot_drift{};
-  PerLeg<double> foot_trust{1.0, 1.0, 1.0, 1.0};
 };
 
 class TractionEstimator {
@@ -106,8 +100,6 @@ class TractionEstimator {
 
  private:
   void finishEpisode();
-  void updateFootSlide(const PerLeg<Vec3>& leg_velocity, const PerLeg<double>& trust, const PerLeg<bool>& stance,
-                       double dt);
   // mu m g below the nominal mu; unbounded at or above it (the manipulation force keeps its own bound).
   double forceLimit(double mu) const;
 

@@ -153,7 +153,7 @@ class StateEstimatorNodelet : public GraphNodelet {
     }
     // The previous tick's traction estimate says which stance feet slide, as in LocomotionController.
     const EstimationOutput& est = stage_->update(low, fromMsg(*in.gait), nullptr,
-                                                 traction_->enabled() ? &traction_->output().foot_trust : nullptr);
+                                                 traction_->enabled() ? &traction_->footTrust() : nullptr);
     const TractionEstimate& traction =
         traction_->enabled() ? traction_->update(*stage_, applied) : traction_->output();
     auto body = boost::make_shared<BodyEstimate>(toMsg(est, frames_));
