@@ -145,9 +145,11 @@ traction:                   # the adaptive controller's on-line traction estimat
                             # touchdown its odometry was 0.11 m/s off for the whole stance (push_5kg)
   reference_time: 1.0       # s, the accelerometer reference follows the odometry this slowly: a slide
                             # shows in full at its start and fades over this time
-  foot_slide_time: 0.03     # s; each stance foot's odometry is compared with that reference, low-passed over
-                            # this time (settle_time's 30 ms): beyond slip_speed its trust for the leg odometry
-                            # falls, to 0 at twice it (docs/ARCHITECTURE.md "Sliding feet"; 0 = off)
+  foot_slide_time: 0.03     # s; a stance foot whose odometry reads the trunk faster than another stance foot's
+                            # along its own commanded tangential force slides against its friction: that excess,
+                            # low-passed over this time (settle_time's 30 ms), beyond slip_speed lowers its trust
+                            # for the estimator's leg odometry, to 0 at twice it (estimation/FootSlideDetector.h,
+                            # docs/ARCHITECTURE.md "Sliding feet"; 0 = off)
 
 weight:                     # the robot's weight for the MPC's gravity term (estimation/WeightEstimator.h), both controllers
   enabled: true             # false: the MPC plans with a1.yaml's nominal mass and g (a 20 % lighter A1 stood 5 cm high)

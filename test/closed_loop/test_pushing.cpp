@@ -73,26 +73,13 @@ TEST_P(PushingVariations, AdaptiveTracks) {
     // with the traction estimate 0.230 m/s, vx_rmse 0.071, pos_err_rmse 0.91, est_vx_rmse 0.0067;
     // with mu 0.6 it slips: est_vx_rmse 0.049). Still no fall, and about twice the baseline's speed
     // (0.240 vs 0.122 m/s with the MPC reference re-anchored at 0.1 m as Cheetah-Software does; against the
-    // earlier 0.05 m per-solve clamp it was three times, which this test asserted as 2x).
+    // earlier 0.05 m per-solve clamp it was three times, which this test asserted as 2x). With the
+    // sliding-feet detector (docs/ARCHITECTURE.md "Sliding feet"; seed 1): vx_rmse 0.046, pos_err_rmse 0.259,
+    // est_vx_rmse 0.0034.
     const Metrics a = runScenario(s, "adaptive");
     const Metrics b = runScenario(s, "baseline");
     EXPECT_FALSE(a.fell);
     EXPECT_GE(a.vx_mean, 1.6 * b.vx_mean);
-    return;
-  }
-  if (std::string(GetParam().name) == "push_5kg_v0.3_mu0.7_deep") {
-    // Known limit of the merged weight estimate (MpcStage, wip/robust) with the load-driven pyramid widening
-    // (TractionStage, wip/slope): each alone passes this case, together the box's speed holds but its
-    // position lags (runner, seed 1: pos_err_rmse 0.209 with steer_min_push_force 20 N, 0.236 at 10 N;
-    // weight estimate off or traction.mu_max 0.5: within 0.10; traction.load_fill 0.9: 0.133). Not tuned
-    // away at the merge; asserted at what holds, the position bound is issue 10/12's open part.
-    const Metrics a = runScenario(s, "adaptive");
-    EXPECT_TRUE(a.completed) << a.error;
-    EXPECT_FALSE(a.fell);
-    EXPECT_LE(a.vx_rmse, 0.05);
-    EXPECT_LE(a.pos_err_rmse, 0.25);
-    EXPECT_EQ(a.mpc_failures, 0);
-    EXPECT_GT(a.object_displacement_m, 0.8 * s.command.back().cmd.vx * (s.duration - 2.0));
     return;
   }
   expectAdaptiveTracks(s);
@@ -108,6 +95,9 @@ INSTANTIATE_TEST_SUITE_P(
                       Variation{"push_5kg_v0.3_mu0.4", 5.0, 0.3, 0.4, false},
                       // At friction 0.7 a 0.3 m deep box pushed at head height (~0.3 m) tips over before
                       // it slides (tipping needs F h > m g d/2, sliding F = mu m g): use a 0.5 m deep box.
+                      // Held at 0.25 as a known limit until the sliding-feet detector (pos_err_rmse 0.209: the
+                      // feet slid at 0.1 m/s for 2 s at the box's contact and the odometry took it for trunk
+                      // speed, 0.215 m of drift); with it 0.044 (seed 1), under the usual 0.10.
                       Variation{"push_5kg_v0.3_mu0.7_deep", 5.0, 0.3, 0.7, false, 0.5},
                       Variation{"push_4kg_v0.3_mu0.5_split", 4.0, 0.3, 0.5, true}),
     [](const ::testing::TestParamInfo<Variation>& info) {
