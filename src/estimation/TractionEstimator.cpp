@@ -29,6 +29,7 @@ TractionSettings TractionSettings::load(const YAML::Node& node, const std::strin
   s.trust_min = yaml::getDouble(node, prefix, "trust_min", 1e-3, 1.0);
   s.settle_time = yaml::getDouble(node, prefix, "settle_time", 0.0, 0.2);
   s.reference_time = yaml::getDouble(node, prefix, "reference_time", 0.01, 100.0);
+  s.foot_slide_time = yaml::getDouble(node, prefix, "foot_slide_time", 0.0, 1.0, 0.0);
   return s;
 }
 

@@ -63,6 +63,9 @@ struct TractionSettings {
   double trust_min = 0.9;      // a stance foot trusted at least this much may count for the odometry
   double settle_time = 0.03;   // s a foot must have been trusted before it counts
   double reference_time = 1.0; // s, T: how fast the reference velocity follows the odometry
+  // Sliding feet (estimation/FootSlideDetector.h, with slip_speed as its slide speed): its low-pass time;
+  // 0 = off (every stance foot keeps its contact trust in the leg odometry, the estimator as before).
+  double foot_slide_time = 0.0;  // s
   static TractionSettings load(const YAML::Node& node, const std::string& prefix);
 };
 
