@@ -145,6 +145,9 @@ traction:                   # the adaptive controller's on-line traction estimat
                             # touchdown its odometry was 0.11 m/s off for the whole stance (push_5kg)
   reference_time: 1.0       # s, the accelerometer reference follows the odometry this slowly: a slide
                             # shows in full at its start and fades over this time
+  bias_time: 4.0            # s, the reference learns the accelerometer's bias (4 x reference_time: critically
+                            # damped): a body-fixed accelerometer error tilts into the horizontal on a slope and
+                            # read as a false slip of 0.053 m/s up 15 deg with the feet holding (noise off)
 
 weight:                     # the robot's weight for the MPC's gravity term (estimation/WeightEstimator.h), both controllers
   enabled: true             # false: the MPC plans with a1.yaml's nominal mass and g (a 20 % lighter A1 stood 5 cm high)

@@ -49,7 +49,7 @@ const TractionEstimate& TractionStage::update(const EstimationStage& estimation,
   const double ratio = commandedRatio(applied.force_world, applied.contact, normal);
   const double load = loadRatio(applied.force_world, applied.contact, normal);
   return estimator_.update(est.accelWorld(), est.legVelocities(), estimation.trust(),
-                           estimation.scheduledContact(), ratio, dt_, load);
+                           estimation.scheduledContact(), ratio, dt_, load, est.state().R);
 }
 
 }  // namespace adaptive_locomanip

@@ -29,6 +29,7 @@ TractionSettings TractionSettings::load(const YAML::Node& node, const std::strin
   s.trust_min = yaml::getDouble(node, prefix, "trust_min", 1e-3, 1.0);
   s.settle_time = yaml::getDouble(node, prefix, "settle_time", 0.0, 0.2);
   s.reference_time = yaml::getDouble(node, prefix, "reference_time", 0.01, 100.0);
+  s.bias_time = yaml::getDouble(node, prefix, "bias_time", 0.0, 1000.0, 0.0);
   return s;
 }
 
@@ -50,6 +51,7 @@ void TractionEstimator::reset() {
   feet_.fill(false);
   have_ref_ = false;
   v_ref_.setZero();
+  accel_bias_.setZero();
   d_sum_.setZero();
   d_count_ = 0;
   ratio_max_ = 0.0;
@@ -91,7 +93,8 @@ void TractionEstimator::finishEpisode() {
 
 const TractionEstimate& TractionEstimator::update(const Vec3& accel_world, const PerLeg<Vec3>& leg_velocity,
                                                   const PerLeg<double>& trust, const PerLeg<bool>& stance,
-                                                  double ratio, double dt, double load_ratio) {
+                                                  double ratio, double dt, double load_ratio,
+                                                  const Mat3& body_to_world) {
   PerLeg<bool> feet{};
   Vec3 v_sum = Vec3::Zero();
   double w_sum = 0.0;
@@ -119,7 +122,7 @@ const TractionEstimate& TractionEstimator::update(const Vec3& accel_world, const
     ++load_count_;
   }
 
-  v_ref_ += dt * accel_world;
+  v_ref_ += dt * (accel_world - body_to_world * accel_bias_);
   out_.drift = 0.0;
   if (w_sum > 0.0) {
     const Vec3 v_odo = v_sum / w_sum;
@@ -132,7 +135,13 @@ const TractionEstimate& TractionEstimator::update(const Vec3& accel_world, const
     ++d_count_;
     out_.drift = horizontalNorm(d);
     v_ref_ += (dt / settings_.reference_time) * d;
+    if (settings_.bias_time > 0.0) {
+      const double c = settings_.slip_speed;
+      const Vec3 clamped = d.cwiseMax(-c).cwiseMin(c);
+      accel_bias_ -= (dt / (settings_.reference_time * settings_.bias_time)) * (body_to_world.transpose() * clamped);
+    }
   }
+  out_.accel_bias = accel_bias_;
   if (settings_.enabled && !out_.slipping) {
     // Towards the ceiling: up to the nominal at rise_rate (after a slip), above it at load_rise_rate (the
     // load asks for it: a robot held back meanwhile winds F_b up), down at rise_rate (the load has fallen).

@@ -8,7 +8,7 @@ void writeRunLogHeader(std::ostream& os) {
   os << "t,x,y,z,roll,pitch,yaw,vx,vy,vz,v_fwd_mean,est_x,est_y,est_z,est_roll,est_pitch,est_yaw,est_vx,est_vy,est_vz,"
         "des_x,des_y,des_yaw,des_vx,des_vy,cmd_vx,cmd_vy,cmd_yaw_rate,m_hat,theta_x,theta_y,theta_z,"
         "F_b_x,F_b_y,F_b_z,s_x,s_y,s_z,grf_x,grf_y,grf_z,obj_x,obj_y,obj_z,obj_contact,contact_FR,contact_FL,contact_RR,"
-        "contact_RL,foot_force_FR,foot_force_FL,foot_force_RR,foot_force_RL,mode,traction_mu,slip,slip_drift,true_slip_FR,true_slip_FL,true_slip_RR,true_slip_RL,obj_yaw\n";
+        "contact_RL,foot_force_FR,foot_force_FL,foot_force_RR,foot_force_RL,mode,traction_mu,slip,slip_drift,true_slip_FR,true_slip_FL,true_slip_RR,true_slip_RL,obj_yaw,terrain_pitch,weight_ratio\n";
 }
 
 void writeRunLogRow(std::ostream& os, const RunLogRow& r) {
@@ -35,7 +35,8 @@ void writeRunLogRow(std::ostream& os, const RunLogRow& r) {
   for (int leg = 0; leg < kNumLegs; ++leg) os << ',' << r.foot_force[leg];
   os << ',' << (r.fallen ? "safe_damping" : "walking") << ',' << r.traction_mu << ',' << r.slip << ',' << r.slip_drift;
   for (int leg = 0; leg < kNumLegs; ++leg) os << ',' << g.foot_slip_speed[leg];
-  os << ',' << rpyFromRotation(g.object_quat.toRotationMatrix())[2] << '\n';
+  os << ',' << rpyFromRotation(g.object_quat.toRotationMatrix())[2] << ',' << r.terrain_pitch << ',' << r.weight_ratio
+     << '\n';
 }
 
 }  // namespace adaptive_locomanip

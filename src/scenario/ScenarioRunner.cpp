@@ -222,6 +222,8 @@ Metrics ScenarioRunner::run(const Scenario& scenario, const RunOptions& options)
           row.traction_mu = controller.traction().mu;
           row.slip = controller.traction().slip;
           row.slip_drift = controller.traction().drift;
+          row.terrain_pitch = controller.terrain().bodyPitch(sample.estimate.rpy.z());
+          row.weight_ratio = controller.weight().ratio();
           writeRunLogRow(rr.log, row);
         }
       }

@@ -55,6 +55,8 @@ struct Trot {
   double load = 0.0;  // the commanded forces' summed ratio (0: none given)
   bool first_pair = true;
   std::function<double(int)> trust_of = [](int) { return 1.0; };  // a stance foot's trust at tick k
+  Vec3 accel_bias_body = Vec3::Zero();  // the accelerometer's constant error, trunk frame
+  Mat3 R = Mat3::Identity();            // the trunk's rotation
   Vec3 velocity() const { return Vec3(v0, 0.0, 0.0) + a * t; }
   // One episode of the next diagonal pair; slide(k): the feet's sliding velocity at trusted tick k
   // (the odometry then reads the trunk velocity plus it). Then the gap.
@@ -71,7 +73,7 @@ struct Trot {
         trust[leg] = stance[leg] ? trust_of(k) : 0.0;
         legs[leg] = velocity() + (k < kTrustedTicks ? slide(k) : Vec3::Zero());
       }
-      est.update(a, legs, trust, stance, ratio, kDt, load);
+      est.update(a + R * accel_bias_body, legs, trust, stance, ratio, kDt, load, R);
     }
   }
   void still(int n) {
@@ -279,11 +281,42 @@ TEST(TractionEstimatorTest, ALongSteadySlideFades) {
   EXPECT_FALSE(trot.est.estimate().slipping);
 }
 
+// A constant accelerometer error b: v_ref is pulled towards the odometry only while a foot counts (91 ticks
+// of each 200, f = 0.455), so without the bias learnt d settles near b T / f = 0.066 m/s for b = 0.03 m/s^2,
+// past slip_speed with every foot holding (the false slips up a slope, docs/ARCHITECTURE.md "Slopes"). With
+// bias_time the reference learns b in the trunk's frame: the slip fades, and holds when the trunk then
+// pitches 15 deg (the body-fixed error turns with it); a slide is still seen in full.
+TEST(TractionEstimatorTest, AccelerometerBiasIsLearntNotSlip) {
+  const Vec3 bias(0.03, 0.0, 0.0);
+  Trot unlearnt;
+  unlearnt.accel_bias_body = bias;
+  unlearnt.still(60);
+  EXPECT_GT(unlearnt.est.estimate().slip, 0.06);
+  EXPECT_GT(unlearnt.est.estimate().slips, 0);
+
+  TractionSettings s = handSettings();
+  s.bias_time = 4.0;
+  Trot trot(s);
+  trot.accel_bias_body = bias;
+  trot.still(60);  // 12 s
+  EXPECT_EQ(trot.est.estimate().slips, 0);
+  EXPECT_LT(trot.est.estimate().slip, 0.01);
+  EXPECT_NEAR(trot.est.estimate().accel_bias.x(), bias.x(), 0.003);
+  trot.R = Eigen::AngleAxisd(-15.0 * M_PI / 180.0, Vec3::UnitY()).toRotationMatrix();
+  trot.still(10);
+  EXPECT_EQ(trot.est.estimate().slips, 0);
+  EXPECT_LT(trot.est.estimate().slip, 0.01);
+  trot.episode(slide(Vec3(0.2, 0.0, 0.0)));
+  EXPECT_TRUE(trot.est.estimate().slipping);
+  EXPECT_NEAR(trot.est.estimate().slip, firstEpisodeSlip(0.2), 0.01);
+}
+
 TEST(TractionEstimatorTest, LoadsAndRejects) {
   const YAML::Node root = yaml::loadFile(test::sourcePath("config/controller.yaml"));
   const TractionSettings s = TractionSettings::load(yaml::child(root, "", "traction"), "traction");
   EXPECT_TRUE(s.enabled);
   EXPECT_GT(s.mu_min, 0.0);
+  EXPECT_GT(s.bias_time, 0.0);  // the shipped config learns the accelerometer's bias
   YAML::Node bad = YAML::Clone(yaml::child(root, "", "traction"));
   bad["decrease"] = 1.5;
   try {

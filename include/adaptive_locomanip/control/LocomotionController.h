@@ -50,6 +50,7 @@ class LocomotionController {
   const PerLeg<bool>& contact() const { return gait_.output().contact; }
   const TerrainEstimator& terrain() const { return estimation_.terrain(); }
   const TractionEstimate& traction() const { return traction_.output(); }
+  const WeightEstimator& weight() const { return mpc_.weight(); }
   const ControllerSettings& settings() const { return settings_; }
   // The QP of the last MPC solve (for recording benchmark problems).
   const UnifiedMpc& mpc() const { return mpc_.mpc(); }

@@ -14,6 +14,16 @@
 // with one set of counted feet; its slip is |mean of d over it| (horizontal).
 // What it cannot see: a slide that goes on at one constant velocity for much longer than T (odometry
 // and accelerometer then agree on a wrong velocity).
+// Accelerometer bias. A constant error b in accel_world puts d at about b T / f in steady state (f: the
+// share of time some foot counts; v_ref is pulled only then). A body-fixed error tilts into the horizontal
+// on a slope: the sim's accelerometer read 0.080 m/s^2 off along the trunk's z axis while walking (noise off;
+// vertical on flat ground, 0.028 m/s^2 along x up 15 deg), d read 0.053 m/s with the feet holding, and the
+// sensor noise's random-walking bias took it past slip_speed: false slips that lowered mu_hat below what the
+// slope needs (docs/ARCHITECTURE.md "Slopes"). So the reference also learns the bias (integral action),
+// in the trunk's frame R (an accelerometer's bias is the sensor's: learnt on flat ground it holds on a slope):
+//   b_hat' = -R^T clamp(d, +-slip_speed) / (T T_b),  v_ref' = a_imu - R b_hat + d / T,
+// T_b = bias_time; T_b = 4 T damps the reference critically. A slide shows in d at once and is learnt
+// only at the clamped rate (a 0.3 m/s slide for 1 s leaves b_hat 0.015 m/s^2 off with T_b 4 s).
 //
 // Traction. The friction coefficient mu_hat handed to the MPC's pyramid is in the units of the commanded
 // forces (the MPC's forces, which also carry the joints' losses, not the contact's own friction). After an
@@ -63,6 +73,7 @@ struct TractionSettings {
   double trust_min = 0.9;      // a stance foot trusted at least this much may count for the odometry
   double settle_time = 0.03;   // s a foot must have been trusted before it counts
   double reference_time = 1.0; // s, T: how fast the reference velocity follows the odometry
+  double bias_time = 0.0;      // s, T_b: how fast the reference learns the accelerometer's bias (0: not learnt)
   static TractionSettings load(const YAML::Node& node, const std::string& prefix);
 };
 
@@ -72,6 +83,7 @@ struct TractionEstimate {
                              // (infinite while mu is the nominal one)
   double slip = 0.0;         // m/s, the slip of the last finished episode
   double drift = 0.0;        // m/s, |d| now (horizontal; 0 while no foot counts)
+  Vec3 accel_bias = Vec3::Zero();  // m/s^2, the accelerometer bias the reference has learnt (trunk frame)
   bool slipping = false;     // the last finished episode slipped
   long slips = 0;            // episodes that slipped since reset
 };
@@ -86,10 +98,11 @@ class TractionEstimator {
   // leg_velocity: per leg, the trunk velocity its kinematics give if its foot is still (world frame);
   // trust: per leg in [0, 1], the estimator's (0 in swing); stance: the scheduled contact; ratio: the
   // largest tangential/normal ratio among the forces commanded to the stance feet at this tick; load_ratio:
-  // that of their sum (0: none, the ceiling stays the nominal mu).
+  // that of their sum (0: none, the ceiling stays the nominal mu); body_to_world: the trunk's rotation (the
+  // frame the accelerometer bias is learnt in).
   const TractionEstimate& update(const Vec3& accel_world, const PerLeg<Vec3>& leg_velocity,
                                  const PerLeg<double>& trust, const PerLeg<bool>& stance, double ratio, double dt,
-                                 double load_ratio = 0.0);
+                                 double load_ratio = 0.0, const Mat3& body_to_world = Mat3::Identity());
   // The ceiling mu_hat moves to while no slip is seen.
   double ceiling() const;
   const TractionEstimate& estimate() const { return out_; }
@@ -108,6 +121,7 @@ class TractionEstimator {
   PerLeg<bool> feet_{};           // the feet counted in the current episode
   bool have_ref_ = false;         // v_ref_ has been set from the odometry
   Vec3 v_ref_ = Vec3::Zero();
+  Vec3 accel_bias_ = Vec3::Zero();  // b_hat, m/s^2, trunk frame
   Vec3 d_sum_ = Vec3::Zero();     // sum of d over the current episode
   int d_count_ = 0;
   double ratio_max_ = 0.0;        // the largest commanded ratio of the current episode

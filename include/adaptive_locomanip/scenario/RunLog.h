@@ -25,6 +25,8 @@ struct RunLogRow {
   double traction_mu = kNotKnown;  // the traction estimate's mu (NaN where the writer has none)
   double slip = kNotKnown;         // m/s, its last stance episode's slip
   double slip_drift = kNotKnown;   // m/s, its running episode's odometry-accelerometer disagreement
+  double terrain_pitch = kNotKnown;  // rad, the terrain estimate's pitch along the heading (nose-down positive)
+  double weight_ratio = kNotKnown;   // the MPC's weight estimate over the nominal weight
   static constexpr double kNotKnown = std::numeric_limits<double>::quiet_NaN();
 };
 
