@@ -130,9 +130,10 @@ traction:                   # the adaptive controller's on-line traction estimat
                             # the box was lost sooner: 4.22 m pushed, 4.79 on main, 4.43 with 0.95)
   load_rise_rate: 0.25      # 1/s, mu_hat's rise above mpc.mu towards that ceiling (0.5 -> 0.7 in 0.8 s; at
                             # rise_rate a robot held back at the slope's foot wound F_b up to force_max)
-  cap_slip_speed: 0.09      # m/s, a slip beyond this caps the widening above mpc.mu at the mu it left: the
-                            # real slides measured 0.12-0.30 (push_5kg_v0.3_mu0.7_deep), the slope's false
-                            # ones 0.060-0.064 (15 deg, feet holding)
+  cap_slip_speed: 0.06      # m/s, a slip beyond this caps the widening above mpc.mu at the mu it left: the
+                            # real slides measured 0.09-0.30 (push_5kg_v0.3_mu0.7_deep, whose first reads
+                            # 0.089-0.092); it was 0.09 to pass the slope's false slips (0.060-0.064 up 15 deg
+                            # with the feet holding), gone since bias_time (at most 0.033), so any slip caps it
   cap_relax_rate: 0.0       # 1/s, that cap's recovery towards mu_max (0.01: the deep push slid again,
                             # vx_rmse 0.026, and false slips on 15 deg stalled it, 0.119; assumed none)
   slip_speed: 0.06          # m/s, mean odometry-vs-accelerometer disagreement over a stance that counts as a slip:

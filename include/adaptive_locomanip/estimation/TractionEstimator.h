@@ -42,9 +42,10 @@
 // pyramid widens as far as the load asks and no slip is seen. A clear slip (beyond cap_slip_speed) also
 // caps the widening at the mu it left, recovering at cap_relax_rate: on mu 0.6 ground a 5 kg box of
 // friction 0.7 asked for 0.55, the feet slid at it (slips 0.12-0.30 m/s), and a ceiling that came back
-// slid again every few seconds (push_5kg_v0.3_mu0.7_deep: vx_rmse 0.052; capped 0.015). Slips just past
-// slip_speed do not cap it: up a slope the slip measure reads 0.05-0.064 while the feet hold (a known
-// limit, docs/ARCHITECTURE.md "Slopes"), and a cap from those stalled 15 deg with 3 kg (vx_rmse 0.113).
+// slid again every few seconds (push_5kg_v0.3_mu0.7_deep: vx_rmse 0.052; capped 0.015). cap_slip_speed was
+// above slip_speed while up a slope the slip measure read 0.05-0.064 with the feet holding (a cap from those
+// stalled 15 deg with 3 kg); with the accelerometer's bias learnt (below) it reads at most 0.033 there, and
+// the shipped config caps at any slip (the deep push's first slide reads 0.089-0.092).
 // With cap_relax_rate 0 a robot that slipped clearly does not widen the pyramid again (a known limit).
 // The manipulation force that traction allows is mu_hat m g (m the robot's nominal mass): in steady
 // pushing the MPC's horizontal ground forces sum to F_b, and they can sum to at most mu_hat times the
