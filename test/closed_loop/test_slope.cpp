@@ -116,7 +116,7 @@ TEST_P(SlopePush, AdaptiveClimbsAndKeepsTheBox) {
   const Metrics a = runLogged(s, "adaptive", out);
   EXPECT_TRUE(a.completed) << a.error;
   EXPECT_FALSE(a.fell);
-  // Along the slope (CONTRACT.md). Measured: see the instantiation below; pos_err_rmse 0.009-0.078.
+  // Along the slope (CONTRACT.md). Measured: see the instantiation below.
   EXPECT_LE(a.vx_rmse, 0.06);
   EXPECT_LE(a.pos_err_rmse, 0.10);
   EXPECT_EQ(a.mpc_failures, 0);
@@ -130,11 +130,11 @@ TEST_P(SlopePush, AdaptiveClimbsAndKeepsTheBox) {
   expectPitchFollowsSlope(out, c.start_x, c.angle_deg * kDeg, c.start_x + 0.6);
 }
 
-// Measured (vx_rmse / object_contact_fraction, noise on, seed 1; runner and this test alike, d60e5a9 with
-// the traction reference learning the accelerometer's bias, docs/ARCHITECTURE.md "Slopes"): 10 deg 5 kg
-// 0.0045 / 1.000, 5 deg 5 kg 0.0048 / 1.000, 10 deg 3 kg from 2 m 0.0043 / 1.000, 5 deg 6 kg from 1 m
-// 0.0048 / 1.000, 12 deg 5 kg 0.0063 / 1.000, 12 deg box 0.3 TBD, 12 deg 6 kg 0.0047 / 1.000, 15 deg 5 kg
-// 0.0081 / 1.000, 15 deg 3 kg 0.0079 / 1.000.
+// Measured (vx_rmse / object_contact_fraction, noise on, seed 1; this test, traction.bias_time 4 s and
+// cap_slip_speed 0.06, docs/ARCHITECTURE.md "Slopes"): 10 deg 5 kg 0.0033 / 1.000, 5 deg 5 kg 0.0016 / 1.000,
+// 10 deg 3 kg from 2 m 0.0053 / 1.000, 5 deg 6 kg from 1 m 0.0012 / 1.000, 12 deg 5 kg 0.0063 / 1.000, 12 deg
+// box 0.3 0.0047 / 1.000, 12 deg 6 kg 0.0047 / 1.000, 15 deg 5 kg 0.0081 / 1.000, 15 deg 3 kg 0.0079 / 1.000;
+// pos_err_rmse 0.034-0.055.
 // History: after wip/slope met wip/robust, wip/arc and wip/patches the 12 and 15 deg cases regressed (main
 // a46ad0e: 12 deg 5 kg 0.107, 15 deg 5 kg 0.496, the robot pushed back down the slope). The cause: false
 // slips. The traction estimate's slip reference integrates the accelerometer, whose error (0.080 m/s^2 along
@@ -182,7 +182,9 @@ Scenario slopeWalk(double angle_deg, double up_s, double down_s) {
 }  // namespace
 
 // 15 deg, the steepest of the range, up and then down backwards (over the kink back onto flat
-// ground). Measured: up vx_rmse 0.0125, down vx_rmse 0.0165 (vx_mean -0.312; f290f08, be0d476).
+// ground). Measured: up vx_rmse 0.0125, down vx_rmse 0.0165 (vx_mean -0.312; f290f08, be0d476). After the
+// merges, with the traction reference learning the accelerometer's bias: up 0.0107, down 0.0319 (vx_mean
+// -0.300; with traction.bias_time 0 and cap_slip_speed 0.09 down reads 0.0376: the merge's, not the bias's).
 TEST(SlopeWalk, UpAndDown15Deg) {
   const double angle = 15.0 * kDeg;
   const Scenario up = slopeWalk(15.0, 9.0, 0.0);
