@@ -109,8 +109,8 @@ adaptive:                   # paper Sec. IV: lambda = 2, K_D = 200, Gamma_m = Ga
   # the robot towards the side it slides to. Runner, seed 1, contact: push_arc gain 0: 0.22, 2: 1.0, 4: 1.0;
   # push_arc with 3 kg at 0.1 rad/s gain 2: 0.91, 3 and 4: 1.0 (a lighter box turns the robot less per cm of
   # offset); push_5kg pos_err_rmse 0.010 at 0, 0.017 at 2 and 4. Only while Y_f theta_hat_x >=
-  # steer_min_push_force: four times the 5 N bound |Y_f theta_hat| stays within without an object
-  # (test_adaptive_long), so a trot without a box is not steered: at 10 N the fast corner of the cmd_vel limits
+  # steer_min_push_force: about four times what |Y_f theta_hat| reaches without an object (at most 5.2 N,
+  # test_adaptive_long), so a trot without a box is not steered: at 10 N the fast corner of the cmd_vel limits
   # (vx 0.5, vy -0.3, yaw 0.8, test_command_limits) was steered and ran 5.7 % fast; 20 N keeps every
   # test_push_arc case (3-7 kg) at contact 1.0.
   heading_steer_gain: 4.0   # m/s per rad
