@@ -168,6 +168,9 @@ TEST(AdaptiveLong, Push5kgSixtySecondsEstimatesStayBounded) {
 // bounded to 24 N and the robot stands at 0.02 m/s for 14 s (vx_rmse 0.16, pos_err_rmse 2.8 m; runner,
 // seed 1). Truth position error was also dominated by the state estimator's position drift (est_x - x =
 // -0.42 m at 60 s, while the estimated position tracks the desired one to a few mm).
+// With the traction reference learning the accelerometer's bias (traction.bias_time) that false slip is
+// gone: vx_rmse 0.0084, pos_err_rmse 0.052 (within 0.08), object 17.7 m; what still fails is the growth,
+// 10-30 s 0.036 against 40-60 s 0.066 (test run with --gtest_also_run_disabled_tests, seed 1).
 TEST(AdaptiveLong, DISABLED_Push5kgSixtySecondsTracksWithoutDegrading) {
   const Scenario s = loadScenario("push_5kg_60s");
   const LongRun r = runLogged(s);
