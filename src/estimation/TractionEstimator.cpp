@@ -52,6 +52,7 @@ void TractionEstimator::reset() {
   have_ref_ = false;
   v_ref_.setZero();
   accel_bias_.setZero();
+  bias_step_.setZero();
   d_sum_.setZero();
   d_count_ = 0;
   ratio_max_ = 0.0;
@@ -75,6 +76,10 @@ void TractionEstimator::finishEpisode() {
     const double slip = horizontalNorm(d_sum_ / d_count_);
     out_.slip = slip;
     out_.slipping = slip > settings_.slip_speed;
+    // The bias is learnt from episodes whose feet held, on ground the estimate trusts (mu_hat not lowered
+    // by an earlier slip): feet that slide for seconds (mixed_friction) would otherwise be learnt as a bias,
+    // at the clamped rate but without end.
+    if (!out_.slipping && out_.mu >= mu_nominal_) accel_bias_ += bias_step_;
     if (out_.slipping) {
       ++out_.slips;
       if (settings_.enabled) {
@@ -86,6 +91,7 @@ void TractionEstimator::finishEpisode() {
   if (load_count_ > 0) load_ = load_sum_ / load_count_;
   d_sum_.setZero();
   d_count_ = 0;
+  bias_step_.setZero();
   ratio_max_ = 0.0;
   load_sum_ = 0.0;
   load_count_ = 0;
@@ -138,7 +144,7 @@ const TractionEstimate& TractionEstimator::update(const Vec3& accel_world, const
     if (settings_.bias_time > 0.0) {
       const double c = settings_.slip_speed;
       const Vec3 clamped = d.cwiseMax(-c).cwiseMin(c);
-      accel_bias_ -= (dt / (settings_.reference_time * settings_.bias_time)) * (body_to_world.transpose() * clamped);
+      bias_step_ -= (dt / (settings_.reference_time * settings_.bias_time)) * (body_to_world.transpose() * clamped);
     }
   }
   out_.accel_bias = accel_bias_;

@@ -311,6 +311,20 @@ TEST(TractionEstimatorTest, AccelerometerBiasIsLearntNotSlip) {
   EXPECT_NEAR(trot.est.estimate().slip, firstEpisodeSlip(0.2), 0.01);
 }
 
+// Feet that slide for seconds are not learnt as a bias: an episode's change is dropped when it slipped or
+// while mu_hat is below the nominal after a slip.
+TEST(TractionEstimatorTest, SlidesAreNotLearntAsBias) {
+  TractionSettings s = handSettings();
+  s.bias_time = 4.0;
+  Trot trot(s);
+  trot.still(3);
+  for (int i = 0; i < 10; ++i) trot.episode(slide(Vec3(0.2, 0.0, 0.0)));
+  EXPECT_GT(trot.est.estimate().slips, 0);
+  trot.still(5);  // mu_hat still below the nominal: nothing learnt either
+  EXPECT_LT(trot.est.estimate().mu, kNominalMu);
+  EXPECT_EQ(trot.est.estimate().accel_bias.norm(), 0.0);
+}
+
 TEST(TractionEstimatorTest, LoadsAndRejects) {
   const YAML::Node root = yaml::loadFile(test::sourcePath("config/controller.yaml"));
   const TractionSettings s = TractionSettings::load(yaml::child(root, "", "traction"), "traction");

@@ -22,8 +22,10 @@
 // slope needs (docs/ARCHITECTURE.md "Slopes"). So the reference also learns the bias (integral action),
 // in the trunk's frame R (an accelerometer's bias is the sensor's: learnt on flat ground it holds on a slope):
 //   b_hat' = -R^T clamp(d, +-slip_speed) / (T T_b),  v_ref' = a_imu - R b_hat + d / T,
-// T_b = bias_time; T_b = 4 T damps the reference critically. A slide shows in d at once and is learnt
-// only at the clamped rate (a 0.3 m/s slide for 1 s leaves b_hat 0.015 m/s^2 off with T_b 4 s).
+// T_b = bias_time; T_b = 4 T damps the reference critically. An episode's change of b_hat is kept only if
+// the episode did not slip and mu_hat is not below the nominal (no slip is being recovered from): feet that
+// slide for seconds (mixed_friction, ground mu 0.3) would otherwise be learnt as a bias (est_vx_rmse 0.079
+// there, learning from every episode; 0.062 from those that did not slip; 0.046 with no bias learnt).
 //
 // Traction. The friction coefficient mu_hat handed to the MPC's pyramid is in the units of the commanded
 // forces (the MPC's forces, which also carry the joints' losses, not the contact's own friction). After an
@@ -123,6 +125,7 @@ class TractionEstimator {
   bool have_ref_ = false;         // v_ref_ has been set from the odometry
   Vec3 v_ref_ = Vec3::Zero();
   Vec3 accel_bias_ = Vec3::Zero();  // b_hat, m/s^2, trunk frame
+  Vec3 bias_step_ = Vec3::Zero();   // the current episode's change of b_hat, applied if it did not slip
   Vec3 d_sum_ = Vec3::Zero();     // sum of d over the current episode
   int d_count_ = 0;
   double ratio_max_ = 0.0;        // the largest commanded ratio of the current episode
