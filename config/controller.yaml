@@ -109,8 +109,8 @@ adaptive:                   # paper Sec. IV: lambda = 2, K_D = 200, Gamma_m = Ga
   # the robot towards the side it slides to. Runner, seed 1, contact: push_arc gain 0: 0.22, 2: 1.0, 4: 1.0;
   # push_arc with 3 kg at 0.1 rad/s gain 2: 0.91, 3 and 4: 1.0 (a lighter box turns the robot less per cm of
   # offset); push_5kg pos_err_rmse 0.010 at 0, 0.017 at 2 and 4. Only while Y_f theta_hat_x >=
-  # steer_min_push_force: four times the 5 N bound |Y_f theta_hat| stays within without an object
-  # (test_adaptive_long), so a trot without a box is not steered: at 10 N the fast corner of the cmd_vel limits
+  # steer_min_push_force: about four times what |Y_f theta_hat| reaches without an object (at most 5.2 N,
+  # test_adaptive_long), so a trot without a box is not steered: at 10 N the fast corner of the cmd_vel limits
   # (vx 0.5, vy -0.3, yaw 0.8, test_command_limits) was steered and ran 5.7 % fast; 20 N keeps every
   # test_push_arc case (3-7 kg) at contact 1.0.
   heading_steer_gain: 4.0   # m/s per rad
@@ -130,9 +130,10 @@ traction:                   # the adaptive controller's on-line traction estimat
                             # the box was lost sooner: 4.22 m pushed, 4.79 on main, 4.43 with 0.95)
   load_rise_rate: 0.25      # 1/s, mu_hat's rise above mpc.mu towards that ceiling (0.5 -> 0.7 in 0.8 s; at
                             # rise_rate a robot held back at the slope's foot wound F_b up to force_max)
-  cap_slip_speed: 0.09      # m/s, a slip beyond this caps the widening above mpc.mu at the mu it left: the
-                            # real slides measured 0.12-0.30 (push_5kg_v0.3_mu0.7_deep), the slope's false
-                            # ones 0.060-0.064 (15 deg, feet holding)
+  cap_slip_speed: 0.06      # m/s, a slip beyond this caps the widening above mpc.mu at the mu it left: the
+                            # real slides measured 0.09-0.30 (push_5kg_v0.3_mu0.7_deep, whose first reads
+                            # 0.089-0.092); it was 0.09 to pass the slope's false slips (0.060-0.064 up 15 deg
+                            # with the feet holding), gone since bias_time (at most 0.033), so any slip caps it
   cap_relax_rate: 0.0       # 1/s, that cap's recovery towards mu_max (0.01: the deep push slid again,
                             # vx_rmse 0.026, and false slips on 15 deg stalled it, 0.119; assumed none)
   slip_speed: 0.06          # m/s, mean odometry-vs-accelerometer disagreement over a stance that counts as a slip:
@@ -145,6 +146,9 @@ traction:                   # the adaptive controller's on-line traction estimat
                             # touchdown its odometry was 0.11 m/s off for the whole stance (push_5kg)
   reference_time: 1.0       # s, the accelerometer reference follows the odometry this slowly: a slide
                             # shows in full at its start and fades over this time
+  bias_time: 4.0            # s, the reference learns the accelerometer's bias (4 x reference_time: critically
+                            # damped): a body-fixed accelerometer error tilts into the horizontal on a slope and
+                            # read as a false slip of 0.053 m/s up 15 deg with the feet holding (noise off)
   foot_slide_time: 0.03     # s; a stance foot whose odometry reads the trunk faster than another stance foot's
                             # along its own commanded tangential force slides against its friction: that excess,
                             # low-passed over this time (settle_time's 30 ms), beyond slip_speed lowers its trust

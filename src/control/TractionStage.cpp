@@ -55,7 +55,7 @@ const TractionEstimate& TractionStage::update(const EstimationStage& estimation,
   slide_.update(est.legVelocities(), estimation.scheduledContact(), estimation.trust(), applied.force_world, normal,
                 dt_);
   return estimator_.update(est.accelWorld(), est.legVelocities(), estimation.trust(),
-                           estimation.scheduledContact(), ratio, dt_, load, !applied.safe_stand);
+                           estimation.scheduledContact(), ratio, dt_, load, !applied.safe_stand, est.state().R);
 }
 
 }  // namespace adaptive_locomanip

@@ -30,6 +30,7 @@ TractionSettings TractionSettings::load(const YAML::Node& node, const std::strin
   s.settle_time = yaml::getDouble(node, prefix, "settle_time", 0.0, 0.2);
   s.reference_time = yaml::getDouble(node, prefix, "reference_time", 0.01, 100.0);
   s.foot_slide_time = yaml::getDouble(node, prefix, "foot_slide_time", 0.0, 1.0, 0.0);
+  s.bias_time = yaml::getDouble(node, prefix, "bias_time", 0.0, 1000.0, 0.0);
   return s;
 }
 
@@ -51,6 +52,8 @@ void TractionEstimator::reset() {
   feet_.fill(false);
   have_ref_ = false;
   v_ref_.setZero();
+  accel_bias_.setZero();
+  bias_step_.setZero();
   d_sum_.setZero();
   d_count_ = 0;
   ratio_max_ = 0.0;
@@ -80,6 +83,10 @@ void TractionEstimator::finishEpisode() {
     const double slip = horizontalNorm(d_sum_ / d_count_);
     out_.slip = slip;
     out_.slipping = slip > settings_.slip_speed;
+    // The bias is learnt from episodes whose feet held, on ground the estimate trusts (mu_hat not lowered
+    // by an earlier slip): feet that slide for seconds (mixed_friction) would otherwise be learnt as a bias,
+    // at the clamped rate but without end.
+    if (!out_.slipping && out_.mu >= mu_nominal_) accel_bias_ += bias_step_;
     if (out_.slipping) {
       ++out_.slips;
       if (settings_.enabled) {
@@ -91,6 +98,7 @@ void TractionEstimator::finishEpisode() {
   if (load_count_ > 0) load_ = load_sum_ / load_count_;
   d_sum_.setZero();
   d_count_ = 0;
+  bias_step_.setZero();
   ratio_max_ = 0.0;
   load_sum_ = 0.0;
   load_count_ = 0;
@@ -99,7 +107,7 @@ void TractionEstimator::finishEpisode() {
 const TractionEstimate& TractionEstimator::update(const Vec3& accel_world, const PerLeg<Vec3>& leg_velocity,
                                                   const PerLeg<double>& trust, const PerLeg<bool>& stance,
                                                   double ratio, double dt, double load_ratio,
-                                                  bool forces_applied) {
+                                                  bool forces_applied, const Mat3& body_to_world) {
   PerLeg<bool> feet{};
   Vec3 v_sum = Vec3::Zero();
   double w_sum = 0.0;
@@ -128,7 +136,7 @@ const TractionEstimate& TractionEstimator::update(const Vec3& accel_world, const
     ++load_count_;
   }
 
-  v_ref_ += dt * accel_world;
+  v_ref_ += dt * (accel_world - body_to_world * accel_bias_);
   out_.drift = 0.0;
   if (w_sum > 0.0) {
     const Vec3 v_odo = v_sum / w_sum;
@@ -141,7 +149,13 @@ const TractionEstimate& TractionEstimator::update(const Vec3& accel_world, const
     ++d_count_;
     out_.drift = horizontalNorm(d);
     v_ref_ += (dt / settings_.reference_time) * d;
+    if (settings_.bias_time > 0.0) {
+      const double c = settings_.slip_speed;
+      const Vec3 clamped = d.cwiseMax(-c).cwiseMin(c);
+      bias_step_ -= (dt / (settings_.reference_time * settings_.bias_time)) * (body_to_world.transpose() * clamped);
+    }
   }
+  out_.accel_bias = accel_bias_;
   if (settings_.enabled && !out_.slipping) {
     // Towards the ceiling: up to the nominal at rise_rate (after a slip), above it at load_rise_rate (the
     // load asks for it: a robot held back meanwhile winds F_b up), down at rise_rate (the load has fallen).

@@ -14,6 +14,18 @@
 // with one set of counted feet; its slip is |mean of d over it| (horizontal).
 // What it cannot see: a slide that goes on at one constant velocity for much longer than T (odometry
 // and accelerometer then agree on a wrong velocity).
+// Accelerometer bias. A constant error b in accel_world puts d at about b T / f in steady state (f: the
+// share of time some foot counts; v_ref is pulled only then). A body-fixed error tilts into the horizontal
+// on a slope: the sim's accelerometer read 0.080 m/s^2 off along the trunk's z axis while walking (noise off;
+// vertical on flat ground, 0.028 m/s^2 along x up 15 deg), d read 0.053 m/s with the feet holding, and the
+// sensor noise's random-walking bias took it past slip_speed: false slips that lowered mu_hat below what the
+// slope needs (docs/ARCHITECTURE.md "Slopes"). So the reference also learns the bias (integral action),
+// in the trunk's frame R (an accelerometer's bias is the sensor's: learnt on flat ground it holds on a slope):
+//   b_hat' = -R^T clamp(d, +-slip_speed) / (T T_b),  v_ref' = a_imu - R b_hat + d / T,
+// T_b = bias_time; T_b = 4 T damps the reference critically. An episode's change of b_hat is kept only if
+// the episode did not slip and mu_hat is not below the nominal (no slip is being recovered from): feet that
+// slide for seconds (mixed_friction, ground mu 0.3) would otherwise be learnt as a bias (est_vx_rmse 0.079
+// there, learning from every episode; 0.062 from those that did not slip; 0.046 with no bias learnt).
 //
 // Traction. The friction coefficient mu_hat handed to the MPC's pyramid is in the units of the commanded
 // forces (the MPC's forces, which also carry the joints' losses, not the contact's own friction). After an
@@ -32,9 +44,10 @@
 // pyramid widens as far as the load asks and no slip is seen. A clear slip (beyond cap_slip_speed) also
 // caps the widening at the mu it left, recovering at cap_relax_rate: on mu 0.6 ground a 5 kg box of
 // friction 0.7 asked for 0.55, the feet slid at it (slips 0.12-0.30 m/s), and a ceiling that came back
-// slid again every few seconds (push_5kg_v0.3_mu0.7_deep: vx_rmse 0.052; capped 0.015). Slips just past
-// slip_speed do not cap it: up a slope the slip measure reads 0.05-0.064 while the feet hold (a known
-// limit, docs/ARCHITECTURE.md "Slopes"), and a cap from those stalled 15 deg with 3 kg (vx_rmse 0.113).
+// slid again every few seconds (push_5kg_v0.3_mu0.7_deep: vx_rmse 0.052; capped 0.015). cap_slip_speed was
+// above slip_speed while up a slope the slip measure read 0.05-0.064 with the feet holding (a cap from those
+// stalled 15 deg with 3 kg); with the accelerometer's bias learnt (below) it reads at most 0.033 there, and
+// the shipped config caps at any slip (the deep push's first slide reads 0.089-0.092).
 // With cap_relax_rate 0 a robot that slipped clearly does not widen the pyramid again (a known limit).
 // The manipulation force that traction allows is mu_hat m g (m the robot's nominal mass): in steady
 // pushing the MPC's horizontal ground forces sum to F_b, and they can sum to at most mu_hat times the
@@ -63,6 +76,7 @@ struct TractionSettings {
   double trust_min = 0.9;      // a stance foot trusted at least this much may count for the odometry
   double settle_time = 0.03;   // s a foot must have been trusted before it counts
   double reference_time = 1.0; // s, T: how fast the reference velocity follows the odometry
+  double bias_time = 0.0;      // s, T_b: how fast the reference learns the accelerometer's bias (0: not learnt)
   // Sliding feet (estimation/FootSlideDetector.h, with slip_speed as its slide speed): its low-pass time;
   // 0 = off (every stance foot keeps its contact trust in the leg odometry, the estimator as before).
   double foot_slide_time = 0.0;  // s
@@ -75,6 +89,7 @@ struct TractionEstimate {
                              // (infinite while mu is the nominal one)
   double slip = 0.0;         // m/s, the slip of the last finished episode
   double drift = 0.0;        // m/s, |d| now (horizontal; 0 while no foot counts)
+  Vec3 accel_bias = Vec3::Zero();  // m/s^2, the accelerometer bias the reference has learnt (trunk frame)
   bool slipping = false;     // the last finished episode slipped
   long slips = 0;            // episodes that slipped since reset
 };
@@ -95,9 +110,11 @@ class TractionEstimator {
   // unjudged (its slip, ratio and load), as is every episode with such a tick; the reference filter and
   // mu's move towards its ceiling go on. Without this, a 0.25 s MPC stall mid-push read the stand's own
   // foot motion as a slip at a commanded ratio of 0 and cut mu to mu_min (rostest a1_sim, mpc_stall).
+  // body_to_world: the trunk's rotation (the frame the accelerometer bias is learnt in).
   const TractionEstimate& update(const Vec3& accel_world, const PerLeg<Vec3>& leg_velocity,
                                  const PerLeg<double>& trust, const PerLeg<bool>& stance, double ratio, double dt,
-                                 double load_ratio = 0.0, bool forces_applied = true);
+                                 double load_ratio = 0.0, bool forces_applied = true,
+                                 const Mat3& body_to_world = Mat3::Identity());
   // The ceiling mu_hat moves to while no slip is seen.
   double ceiling() const;
   const TractionEstimate& estimate() const { return out_; }
@@ -116,6 +133,8 @@ class TractionEstimator {
   PerLeg<bool> feet_{};           // the feet counted in the current episode
   bool have_ref_ = false;         // v_ref_ has been set from the odometry
   Vec3 v_ref_ = Vec3::Zero();
+  Vec3 accel_bias_ = Vec3::Zero();  // b_hat, m/s^2, trunk frame
+  Vec3 bias_step_ = Vec3::Zero();   // the current episode's change of b_hat, applied if it did not slip
   Vec3 d_sum_ = Vec3::Zero();     // sum of d over the current episode
   int d_count_ = 0;
   double ratio_max_ = 0.0;        // the largest commanded ratio of the current episode
