@@ -107,3 +107,20 @@ INSTANTIATE_TEST_SUITE_P(
       }
       return n;
     });
+
+// The sim's noise is a draw (config/sim.yaml, reproducible per sim.seed): the push must hold on other draws
+// than the seed 1 every other number here is measured with. Seed 2 is the one that stalled before the
+// traction estimate learnt the accelerometer's bias (main b6e28fa: its false slips narrowed the pyramid to
+// 0.23 after 16 s, vx_rmse 0.063, pos_err_rmse 0.120). After the merge of the bias learning, the inscribed
+// pyramid and the sliding-feet detector (runner): seeds 2-5 vx_rmse 0.009-0.012, pos_err_rmse 0.006-0.014.
+class PushingSeeds : public ::testing::TestWithParam<int> {};
+
+TEST_P(PushingSeeds, AdaptiveTracks) {
+  Scenario s = loadScenario("push_5kg");
+  s.name += "_seed" + std::to_string(GetParam());
+  s.sim = YAML::Node(YAML::NodeType::Map);
+  s.sim["seed"] = GetParam();
+  expectAdaptiveTracks(s);
+}
+
+INSTANTIATE_TEST_SUITE_P(NoiseDraws, PushingSeeds, ::testing::Values(2, 3, 4, 5));
