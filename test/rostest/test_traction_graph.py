@@ -17,8 +17,9 @@ MU_NOMINAL = 0.5     # config/controller.yaml mpc.mu
 # Traction acts: mu_hat drops well below the nominal mu within the run. Measured: min 0.234787 in both the
 # graph's and the runner's log.csv (first below 0.5 at t ~ 1.9 s, when the push starts).
 MU_HAT_MAX = 0.35
-# The graph's ground truth has no foot slip (RunLog.h: -1): the only columns that may differ.
-GRAPH_UNKNOWN_PREFIX = "true_slip_"
+# The only columns that may differ: the graph's ground truth has no foot slip (RunLog.h: -1), and its log
+# has no terrain pitch or weight ratio (the runner's controller internals; NaN, RunLog.h kNotKnown).
+GRAPH_UNKNOWN_PREFIXES = ("true_slip_", "terrain_pitch", "weight_ratio")
 
 
 def read_log(out_dir):
@@ -49,8 +50,8 @@ class TractionGraph(unittest.TestCase):
         self.assertEqual(len(self.graph_log), len(self.runner_log))
         # Measured: every other column of all 600 rows identical (traction_mu, slip, slip_drift included).
         for g, r in zip(self.graph_log, self.runner_log):
-            self.assertEqual({c: v for c, v in g.items() if not c.startswith(GRAPH_UNKNOWN_PREFIX)},
-                             {c: v for c, v in r.items() if not c.startswith(GRAPH_UNKNOWN_PREFIX)}, "t=" + g["t"])
+            self.assertEqual({c: v for c, v in g.items() if not c.startswith(GRAPH_UNKNOWN_PREFIXES)},
+                             {c: v for c, v in r.items() if not c.startswith(GRAPH_UNKNOWN_PREFIXES)}, "t=" + g["t"])
 
 
 if __name__ == "__main__":
