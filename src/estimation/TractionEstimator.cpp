@@ -52,7 +52,6 @@ void TractionEstimator::reset() {
   feet_.fill(false);
   have_ref_ = false;
   v_ref_.setZero();
-  accel_bias_.setZero();
   bias_step_.setZero();
   d_sum_.setZero();
   d_count_ = 0;
@@ -86,7 +85,7 @@ void TractionEstimator::finishEpisode() {
     // The bias is learnt from episodes whose feet held, on ground the estimate trusts (mu_hat not lowered
     // by an earlier slip): feet that slide for seconds (mixed_friction) would otherwise be learnt as a bias,
     // at the clamped rate but without end.
-    if (!out_.slipping && out_.mu >= mu_nominal_) accel_bias_ += bias_step_;
+    if (!out_.slipping && out_.mu >= mu_nominal_) out_.accel_bias += bias_step_;
     if (out_.slipping) {
       ++out_.slips;
       if (settings_.enabled) {
@@ -136,7 +135,7 @@ const TractionEstimate& TractionEstimator::update(const Vec3& accel_world, const
     ++load_count_;
   }
 
-  v_ref_ += dt * (accel_world - body_to_world * accel_bias_);
+  v_ref_ += dt * (accel_world - body_to_world * out_.accel_bias);
   out_.drift = 0.0;
   if (w_sum > 0.0) {
     const Vec3 v_odo = v_sum / w_sum;
@@ -155,7 +154,6 @@ const TractionEstimate& TractionEstimator::update(const Vec3& accel_world, const
       bias_step_ -= (dt / (settings_.reference_time * settings_.bias_time)) * (body_to_world.transpose() * clamped);
     }
   }
-  out_.accel_bias = accel_bias_;
   if (settings_.enabled && !out_.slipping) {
     // Towards the ceiling: up to the nominal at rise_rate (after a slip), above it at load_rise_rate (the
     // load asks for it: a robot held back meanwhile winds F_b up), down at rise_rate (the load has fallen).

@@ -116,18 +116,16 @@ VisualizationSettings VisualizationSettings::load(const ros::NodeHandle& pnh) {
 
   // The running graph's robot (its `a1` tree, what the controllers read); ~robot_params, a file, only
   // where there is none, e.g. rviz on a bag with no graph.
-  if (ros_nodes::hasRobotParams(pnh)) {
-    const RobotParams robot = ros_nodes::loadRobotParams(pnh);
-    s.head_offset_x = robot.head_offset_x + robot.head_half_size.x();
-  } else {
+  const RobotParams robot = [&pnh] {
+    if (ros_nodes::hasRobotParams(pnh)) return ros_nodes::loadRobotParams(pnh);
     const std::string robot_params = requireNonEmpty(pnh, "robot_params");
     try {
-      const RobotParams robot = RobotParams::load(robot_params);
-      s.head_offset_x = robot.head_offset_x + robot.head_half_size.x();
+      return RobotParams::load(robot_params);
     } catch (const ConfigError& e) {
       throw ConfigError("~robot_params", e.what());
     }
-  }
+  }();
+  s.head_offset_x = robot.head_offset_x + robot.head_half_size.x();
 
   // The box size: ~object_size when given, else the scenario file's object (none: no box).
   std::vector<double> size;

@@ -133,7 +133,6 @@ class TractionEstimator {
   PerLeg<bool> feet_{};           // the feet counted in the current episode
   bool have_ref_ = false;         // v_ref_ has been set from the odometry
   Vec3 v_ref_ = Vec3::Zero();
-  Vec3 accel_bias_ = Vec3::Zero();  // b_hat, m/s^2, trunk frame
   Vec3 bias_step_ = Vec3::Zero();   // the current episode's change of b_hat, applied if it did not slip
   Vec3 d_sum_ = Vec3::Zero();     // sum of d over the current episode
   int d_count_ = 0;
