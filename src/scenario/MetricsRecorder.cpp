@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <limits>
 #include <sstream>
 
 namespace adaptive_locomanip {
@@ -102,7 +103,27 @@ MetricsRecorder::MetricsRecorder(const TerrainSpec& terrain, double window_start
       yaw_rate_(window_len_),
       events_(terrain, object.enabled ? object.events : std::vector<ObjectEvent>{},
               object.enabled && !object.friction_given),
-      object_size_(object.size) {}
+      object_size_(object.size) {
+  if (!object.enabled) return;
+  for (std::size_t i = 0; i < object.events.size(); ++i) {
+    if (object.events[i].type != ObjectEvent::Type::Remove) continue;
+    double back = std::numeric_limits<double>::infinity();
+    for (std::size_t j = i + 1; j < object.events.size(); ++j) {
+      if (object.events[j].type == ObjectEvent::Type::PlaceAhead) {
+        back = object.events[j].t;
+        break;
+      }
+    }
+    object_away_.emplace_back(object.events[i].t, back);
+  }
+}
+
+bool MetricsRecorder::objectAway(double t) const {
+  for (const auto& a : object_away_) {
+    if (t + 1e-9 >= a.first && t + 1e-9 < a.second) return true;
+  }
+  return false;
+}
 
 Vec3 MetricsRecorder::forwardDirection(double yaw, const VelocityCommand& cmd, double x, double y,
                                        double* speed) const {
@@ -185,7 +206,10 @@ void MetricsRecorder::record(const MetricsSample& s) {
   const double pos_err = (s.truth.pos - s.desired_pos).head<2>().dot(d.head<2>().normalized()) / cos_a;
   const double est_err = (s.estimate.vel - s.truth.vel).dot(d);
   n_ += 1;
-  if (s.truth.object_contact) n_contact_ += 1;
+  if (!objectAway(s.t)) {
+    n_object_in_play_ += 1;
+    if (s.truth.object_contact) n_contact_ += 1;
+  }
   if (s.truth.has_push_force) {
     n_push_ += 1;
     sum_push_ += s.truth.object_push_force.dot(d);
@@ -215,7 +239,7 @@ void MetricsRecorder::finish(Metrics* m) const {
     m->est_vx_rmse = std::sqrt(sum_est_err2_ / n_);
     m->lateral_vel_rmse = std::sqrt(sum_lat2_ / n_);
     m->yaw_rate_rmse = std::sqrt(sum_yaw_rate_err2_ / n_);
-    m->object_contact_fraction = n_contact_ / n_;
+    m->object_contact_fraction = n_object_in_play_ > 0 ? n_contact_ / n_object_in_play_ : 0.0;
     m->has_push_force = n_push_ > 0;
     m->object_push_force_n = n_push_ > 0 ? sum_push_ / n_push_ : 0.0;
   } else {

@@ -3,7 +3,7 @@
 // (the slippery floor under a grippy box is test_friction.cpp's). Each shipped scenario runs as shipped and in variations (other masses,
 // patch positions, event times, speeds), so that the controller is not fitted to the files.
 // Thresholds: no fall; vx_rmse <= 0.06 m/s (0.07 at >= 10 kg); the head touches the box >= 90 % of the
-// window (load_unload: >= 90 % of the time the box is there to touch).
+// window (the time a `remove` event has taken the box away does not count: MetricsRecorder).
 #include <cmath>
 
 #include "ClosedLoop.h"
@@ -18,8 +18,9 @@ constexpr double kVxRmseMax = 0.06;       // m/s
 constexpr double kVxRmseMaxHeavy = 0.07;  // m/s, boxes of at least kHeavyMass
 constexpr double kHeavyMass = 10.0;       // kg
 constexpr double kContactMin = 0.9;
-// Measured (runner, noise on, seed 1): vx_rmse / object_contact_fraction (/ present share)
-//   load_unload 0.025 / 0.655 (0.653), load_unload_early_short 0.034 / 0.649 (0.646),
+// Measured (runner, noise on, seed 1): vx_rmse / object_contact_fraction
+//   load_unload 0.025 / 0.982, load_unload_early_short 0.031 / 0.943 (efaab58 + the box's away time left
+//   out of the contact share; of the whole window they were 0.655 and 0.649),
 //   time_varying_load 0.0086 / 1.0, time_varying_load_3_to_6kg 0.0075 / 1.0, heavy_10kg 0.0013 / 1.0,
 //   heavy_11kg_mu0.25 0.0012 / 1.0, push_fast 0.013 / 1.0 (0.035 / 1.0 with the traction estimate: one
 //   false slip at 11.5 s, mu_hat 0.454 for about 1 s, F_b clipped to 55 N), push_fast_0.45_4kg 0.0040 /
@@ -47,25 +48,6 @@ void setCommandSpeed(Scenario* s, double v) {
   }
 }
 
-// The share of the metrics window during which the box is in front of the robot to be touched: all of it
-// but the time between a remove and the next place_ahead plus the time the robot needs to close that gap.
-double presentShare(const Scenario& s) {
-  double absent = 0.0;
-  const auto& ev = s.object.events;
-  for (std::size_t i = 0; i < ev.size(); ++i) {
-    if (ev[i].type != ObjectEvent::Type::Remove) continue;
-    double back = s.window_end;
-    for (std::size_t j = i + 1; j < ev.size(); ++j) {
-      if (ev[j].type == ObjectEvent::Type::PlaceAhead) {
-        back = ev[j].t + ev[j].value / s.commandAt(ev[j].t).vx;
-        break;
-      }
-    }
-    absent += std::max(0.0, std::min(back, s.window_end) - std::max(ev[i].t, s.window_start));
-  }
-  return 1.0 - absent / (s.window_end - s.window_start);
-}
-
 double maxMass(const Scenario& s) {
   double m = s.object.mass, peak = m;
   for (const auto& e : s.object.events) {
@@ -88,8 +70,7 @@ TEST_P(Scenarios, AdaptiveHolds) {
     std::printf("[event] %s t=%.3f %s vx_min=%.3f vx_max=%.3f recovery_time_s=%.3f\n", c.name, e.t, e.kind.c_str(),
                 e.vx_min, e.vx_max, e.recovery_time_s);
   }
-  std::printf("[metrics] %s: object_contact_fraction=%.3f present_share=%.3f\n", c.name, m.object_contact_fraction,
-              presentShare(s));
+  std::printf("[metrics] %s: object_contact_fraction=%.3f\n", c.name, m.object_contact_fraction);
   ASSERT_TRUE(m.completed) << m.error;
   EXPECT_FALSE(m.fell) << "fell at " << m.fell_time << " s";
   EXPECT_EQ(m.mpc_failures, 0);
@@ -97,11 +78,7 @@ TEST_P(Scenarios, AdaptiveHolds) {
   EXPECT_LE(m.mass_hat_final, 50.0);
   if (!c.track) return;
   EXPECT_LE(m.vx_rmse, maxMass(s) >= kHeavyMass ? kVxRmseMaxHeavy : kVxRmseMax);
-  const double present = presentShare(s);
-  EXPECT_GE(m.object_contact_fraction, kContactMin * present);
-  if (present < 1.0) {
-    EXPECT_LE(m.object_contact_fraction, present + 0.02) << "no contact while the box is away";
-  }
+  EXPECT_GE(m.object_contact_fraction, kContactMin);
   // Every scheduled object event is reported, and the robot gets back to the command after each event,
   // the terrain's (a patch under the box's front face, its centre, the trunk) included.
   std::size_t object_events = 0;

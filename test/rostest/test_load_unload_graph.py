@@ -12,9 +12,9 @@ import graph_common as gc
 OUT = "/tmp/adaptive_locomanip_rostest/load_unload"
 VX_RMSE_MAX = 0.06          # runner: 0.046 (the unloaded surge after the removal and the re-contact)
 RUNNER_VX_RMSE_TOL = 0.01
-# Window 3-8 s, box away from 4 s until ~6.2 s (placed 5 cm ahead at 6 s, closed at 0.3 m/s): present
-# 57 % of the window (runner: 0.571).
-CONTACT_MIN, CONTACT_MAX = 0.45, 0.65
+# Window 3-8 s, box away from 4 s until 6 s (not counted: MetricsRecorder), placed 5 cm ahead at 6 s and
+# reached at 0.3 m/s about 0.2 s later: contact in about 93 % of the 3 s in play (runner: 0.951, vx_rmse 0.043, efaab58 + this change).
+CONTACT_MIN = 0.9
 
 
 class LoadUnloadGraph(unittest.TestCase):
@@ -30,7 +30,6 @@ class LoadUnloadGraph(unittest.TestCase):
         self.assertFalse(m["fell"])
         self.assertLessEqual(m["vx_rmse"], VX_RMSE_MAX)
         self.assertGreaterEqual(m["object_contact_fraction"], CONTACT_MIN)
-        self.assertLessEqual(m["object_contact_fraction"], CONTACT_MAX)
         self.assertEqual([e["kind"] for e in m["events"]], ["remove", "place_ahead"])
 
     def test_matches_runner(self):

@@ -47,6 +47,42 @@ TEST(MetricsRecorder, ObjectContactFractionIsTheShareOfTheWindowInContact) {
   EXPECT_EQ(no_object.toJson().find("object_contact_fraction"), std::string::npos) << "only with an object";
 }
 
+TEST(MetricsRecorder, ObjectContactFractionLeavesOutTheTimeTheBoxIsTakenAway) {
+  // Window [0, 4] s; the box is removed at 1 s and placed ahead again at 3 s (in play 2 s of the 4).
+  // Contact from 0 to 1 s and from 3.5 s on: 1.0 + 0.5 s of contact in 2 s in play -> 0.75 (of the whole
+  // window it would be 0.375). A contact reported while the box is away does not count either.
+  ObjectSpec object;
+  object.enabled = true;
+  ObjectEvent remove, back;
+  remove.type = ObjectEvent::Type::Remove;
+  remove.t = 1.0;
+  back.type = ObjectEvent::Type::PlaceAhead;
+  back.t = 3.0;
+  back.value = 0.05;
+  object.events = {remove, back};
+  MetricsRecorder r(TerrainSpec{}, 0.0, 4.0, kDt, object);
+  for (long k = 0; k <= 4000; ++k) {
+    const double t = k * kDt;
+    r.record(sample(t, 0.0, 0.0, t < 1.0 || (t > 1.5 && t < 2.0) || t >= 3.5));
+  }
+  Metrics m;
+  m.has_object = true;
+  r.finish(&m);
+  EXPECT_NEAR(m.object_contact_fraction, 1.5 / 2.0, 3.0 * kDt / 2.0);
+
+  // Removed and never put back: only the time before the removal is in play.
+  object.events = {remove};
+  MetricsRecorder gone(TerrainSpec{}, 0.0, 4.0, kDt, object);
+  for (long k = 0; k <= 4000; ++k) {
+    const double t = k * kDt;
+    gone.record(sample(t, 0.0, 0.0, t < 0.5));
+  }
+  Metrics g;
+  g.has_object = true;
+  gone.finish(&g);
+  EXPECT_NEAR(g.object_contact_fraction, 0.5 / 1.0, 3.0 * kDt / 1.0);
+}
+
 namespace {
 // A dip of the moving-mean velocity: v_cmd until t0, down linearly to v_low at t0 + 0.5, back up to v_cmd
 // at t0 + 1, then v_cmd.

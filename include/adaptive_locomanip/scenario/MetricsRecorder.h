@@ -27,7 +27,9 @@ struct Metrics {
   double window_start = 0.0, window_end = 0.0;
   double object_displacement_m = 0.0;
   bool has_object = false;
-  double object_contact_fraction = 0.0;  // share of the window with the trunk's geoms touching the object
+  // Share of the window's ticks with the object in play (not taken away by a `remove` event, until the next
+  // `place_ahead`) during which the trunk's geoms touch it; the whole window when it is never removed.
+  double object_contact_fraction = 0.0;
   // Mean force the robot exerts on the object along the commanded direction over the window, N (the
   // simulator's contacts, measured by the in-process runner only). Not in metrics.json: the runner and the
   // graph write the same keys (rostest push_graph compares them).
@@ -103,10 +105,13 @@ class MetricsRecorder {
   MovingMean fwd_, lat_, yaw_rate_;
   EventMetrics events_;
   Vec3 object_size_;
+  // [t_remove, t_put_back) of each `remove` event (put back: the next place_ahead, else never).
+  std::vector<std::pair<double, double>> object_away_;
+  bool objectAway(double t) const;
   double fwd_mean_ = 0.0;
   // Accumulators over the metrics window.
   double sum_lat2_ = 0, sum_yaw_rate_err2_ = 0;
-  double n_contact_ = 0;
+  double n_contact_ = 0, n_object_in_play_ = 0;
   double n_push_ = 0, sum_push_ = 0;
   double n_ = 0, sum_v_err2_ = 0, sum_v_ = 0, sum_v_des_ = 0, sum_pos_err2_ = 0, sum_est_err2_ = 0;
   bool fell_ = false;
