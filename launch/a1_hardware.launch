@@ -20,6 +20,10 @@
   <!-- SCHED_FIFO for the bridge loop, the callback thread and the MPC thread where the system allows it;
        false: normal scheduling (the MPC thread at nice +5), as on a system that refuses it. -->
   <arg name="fifo" default="true"/>
+  <!-- s wall: each time the graph's callback thread runs no callback for this long, one warning (at most one
+       a second) says what it was doing: waiting for input, or inside a callback and on what (graph_manager,
+       StallWatch). 0: off. -->
+  <arg name="stall_trace" default="0.02"/>
   <!-- true: mpc_node as a process of its own (e.g. to stop it and see the leg loop stand, rostest a1_sim),
        respawned when it dies: the leg loop stands on the stale plan meanwhile and walks on with the new
        process' plans (rostest a1_sim test_mpc_killed_respawns_and_walks_on). -->
@@ -101,6 +105,7 @@
     <param name="num_worker_threads" value="2"/>  <!-- executor nodelet only -->
     <!-- SCHED_FIFO for the callback thread (the controller chain) where allowed: below the bridge loop's 80. -->
     <param name="realtime_priority" value="$(eval 70 if arg('executor') == 'single_thread' and arg('fifo') else 0)"/>
+    <param name="stall_trace" value="$(eval arg('stall_trace') if arg('executor') == 'single_thread' else 0)"/>
     <!-- (arg() is not visible inside a comprehension's condition under eval: zipped in.) -->
     <param name="nodelets" type="yaml" value="$(eval str([n for n, own in zip(['unitree_bridge_node/UnitreeBridgeNodelet',
       'gait_scheduler_node/GaitSchedulerNodelet', 'state_estimator_node/StateEstimatorNodelet',

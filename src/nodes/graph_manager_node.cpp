@@ -12,6 +12,10 @@
 //     ~spin_wait (s wall, default 0): poll the queue that long before sleeping on it.
 //     ~realtime_priority (default 0: none): SCHED_FIFO for the callback thread once the nodelets are
 //     loaded, where the system allows it (a1_hardware.launch: the real-time controller chain).
+//     ~stall_trace (s wall, default 0: off): a StallWatch on the callback thread; every time it runs no
+//     callback for that long, one warning (at most one a second, the others counted) says what it was
+//     doing: waiting for input, or inside a callback and on what (a lock and its owner thread, I/O, not
+//     run). Its watcher thread runs at SCHED_FIFO 90 when the callback thread is real-time.
 //   nodelet: nodelet::Loader with ~num_worker_threads workers. Use it when the graph runs against
 //     hardware in real time, where a 2 ms MPC solve must not hold up the 1 kHz leg controller.
 //
@@ -21,6 +25,7 @@
 // <robot>; sim_node and metrics_node stay in the manager's namespace and serve every robot (robot_graphs).
 // roslaunch cannot read the scenario, so this is how `scenario.launch scenario:=...` runs a robots: file;
 // launch/robots.launch does the same with one manager per robot (and nodelets:=false).
+#include <algorithm>
 #include <memory>
 #include <string>
 #include <vector>
@@ -32,6 +37,7 @@
 #include <ros/ros.h>
 
 #include "adaptive_locomanip/common/ConfigError.h"
+#include "adaptive_locomanip/common/StallWatch.h"
 #include "adaptive_locomanip/common/ThreadPriority.h"
 #include "adaptive_locomanip/ros/GraphNodelet.h"
 #include "adaptive_locomanip/scenario/Scenario.h"
@@ -148,7 +154,26 @@ void raiseCallbackThread(int priority) {
   }
 }
 
-int runSingleThreaded(const std::vector<Entry>& entries, double spin_wait, int priority) {
+constexpr int kStallWatchPriority = 90;  // above the callback thread's and the bridge loop's (80)
+constexpr double kStallWatchPoll = 0.002;  // s
+constexpr double kStallReportPeriod = 1.0;  // s (wall): at most one warning this often
+
+// The warning of a StallWatch (called on its watcher thread only): one a second, the others counted.
+adaptive_locomanip::StallWatch::Report stallWarning() {
+  return [last = ros::WallTime(), skipped = 0L](const std::string& line) mutable {
+    const ros::WallTime now = ros::WallTime::now();
+    if (!last.isZero() && (now - last).toSec() < kStallReportPeriod) {
+      ++skipped;
+      return;
+    }
+    ROS_WARN("callback thread: %s%s", line.c_str(),
+             skipped > 0 ? (" (" + std::to_string(skipped) + " more stalls since the last warning)").c_str() : "");
+    last = now;
+    skipped = 0;
+  };
+}
+
+int runSingleThreaded(const std::vector<Entry>& entries, double spin_wait, int priority, double stall_trace) {
   pluginlib::ClassLoader<nodelet::Nodelet> classes("nodelet", "nodelet::Nodelet");
   ros::CallbackQueue queue;
   std::vector<boost::shared_ptr<nodelet::Nodelet>> instances;  // destroyed before `classes`
@@ -168,9 +193,20 @@ int runSingleThreaded(const std::vector<Entry>& entries, double spin_wait, int p
     }
   }
   raiseCallbackThread(priority);
+  std::unique_ptr<adaptive_locomanip::StallWatch> stalls;
+  if (stall_trace > 0.0) {
+    stalls = std::make_unique<adaptive_locomanip::StallWatch>(stall_trace, std::min(kStallWatchPoll, 0.5 * stall_trace),
+                                          priority > 0 ? kStallWatchPriority : 0, stallWarning());
+    stalls->setWorkQueue(&queue, sizeof queue);
+  }
   constexpr double kIdleWait = 0.1;  // s (wall): how long one wait for callbacks may block
   while (ros::ok()) {
-    queue.callAvailable(ros::WallDuration(0));
+    if (stalls) {
+      while (queue.callOne(ros::WallDuration(0)) == ros::CallbackQueue::Called) stalls->tick();
+      stalls->tick();
+    } else {
+      queue.callAvailable(ros::WallDuration(0));
+    }
     // Poll for up to spin_wait before sleeping: in lockstep the next callback is one sim step away.
     const ros::WallTime spin_until = ros::WallTime::now() + ros::WallDuration(spin_wait);
     while (queue.isEmpty() && ros::ok() && ros::WallTime::now() < spin_until) {
@@ -214,7 +250,17 @@ int main(int argc, char** argv) {
     ROS_FATAL("param %s: only with executor single_thread", pnh.resolveName("realtime_priority").c_str());
     return 1;
   }
-  if (executor == "single_thread") return runSingleThreaded(entries, spin_wait, priority);
+  double stall_trace = 0.0;
+  if (pnh.hasParam("stall_trace") &&
+      (!pnh.getParam("stall_trace", stall_trace) || !(stall_trace >= 0.0 && stall_trace <= 10.0))) {
+    ROS_FATAL("param %s: must be a number of seconds in [0, 10]", pnh.resolveName("stall_trace").c_str());
+    return 1;
+  }
+  if (stall_trace > 0.0 && executor != "single_thread") {
+    ROS_FATAL("param %s: only with executor single_thread", pnh.resolveName("stall_trace").c_str());
+    return 1;
+  }
+  if (executor == "single_thread") return runSingleThreaded(entries, spin_wait, priority, stall_trace);
   if (executor == "nodelet") return runWithNodeletLoader(entries);
   ROS_FATAL("param %s: must be single_thread or nodelet, got '%s'", pnh.resolveName("executor").c_str(),
             executor.c_str());
