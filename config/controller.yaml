@@ -45,6 +45,11 @@ mpc:
   Q: [20.0, 20.0, 50.0,  30.0, 30.0, 50.0,  2.0, 2.0, 2.0,  1.0, 1.0, 2.0,  0.0]
   R: 1.0e-5
   mu: 0.5                   # friction coefficient assumed by the MPC (Cheetah 0.4, DRCL 0.2; 0.4 cannot push 7 kg)
+  # square: |fx|, |fy| <= mu fz each, Cheetah-Software's convex MPC (convexMPC/SolverMPC.cpp), reaching
+  # 1.41 mu fz on a diagonal; inscribed: |fx| + |fy| <= mu fz, inside the cone of mu in every direction
+  # (wip/friction2). Inscribed regresses the trot's roll balance and heavy pushes (docs/ARCHITECTURE.md
+  # "The friction pyramid"), so both controllers use Cheetah's; inscribed is an ablation (config/results.yaml).
+  friction_pyramid: square
   fz_min: 5.0               # N
   fz_max: 250.0             # N
 

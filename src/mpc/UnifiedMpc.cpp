@@ -42,6 +42,12 @@ bool groundFrame(const Vec3& normal, Mat3* R) {
   return true;
 }
 
+double pyramidRatio(FrictionPyramid pyramid, const Vec3& f_G) {
+  if (!(f_G.z() > 0.0)) return 0.0;
+  const double tx = std::abs(f_G.x()), ty = std::abs(f_G.y());
+  return (pyramid == FrictionPyramid::Inscribed ? tx + ty : std::max(tx, ty)) / f_G.z();
+}
+
 void MpcWeights::validate(const std::string& prefix) const {
   for (int i = 0; i < kSrbStates; ++i) {
     yaml::checkRange(Q[i], yaml::join(prefix, "Q") + "[" + std::to_string(i) + "]", 0.0, yaml::kInf);
@@ -64,6 +70,14 @@ MpcSettings MpcSettings::load(const YAML::Node& node, const std::string& prefix)
   s.R = w.R;
   s.mu = yaml::getDouble(node, prefix, "mu", 0.0, kMaxMu);
   if (s.mu <= 0.0) throw ConfigError(yaml::join(prefix, "mu"), "must be > 0");
+  const std::string pyramid = yaml::getString(node, prefix, "friction_pyramid");
+  if (pyramid == "square") {
+    s.pyramid = FrictionPyramid::Square;
+  } else if (pyramid == "inscribed") {
+    s.pyramid = FrictionPyramid::Inscribed;
+  } else {
+    throw ConfigError(yaml::join(prefix, "friction_pyramid"), "must be square or inscribed, got '" + pyramid + "'");
+  }
   s.fz_min = yaml::getDouble(node, prefix, "fz_min", 0.0, yaml::kInf);
   s.fz_max = yaml::getDouble(node, prefix, "fz_max", 0.0, yaml::kInf);
   if (s.fz_max <= s.fz_min) throw ConfigError(yaml::join(prefix, "fz_max"), "must be above fz_min");
@@ -283,10 +297,18 @@ QpProblem UnifiedMpc::referenceProblem() const {
     p.lb.segment<3>(c) << -kNoBound, -kNoBound, settings_.fz_min;
     p.ub.segment<3>(c) << kNoBound, kNoBound, settings_.fz_max;
     const int r = 4 * f;
-    p.A(r + 0, c + 0) = 1.0;   //  fx - mu fz <= 0
-    p.A(r + 1, c + 0) = -1.0;  // -fx - mu fz <= 0
-    p.A(r + 2, c + 1) = 1.0;
-    p.A(r + 3, c + 1) = -1.0;
+    if (settings_.pyramid == FrictionPyramid::Inscribed) {
+      const double sx[4] = {1.0, 1.0, -1.0, -1.0}, sy[4] = {1.0, -1.0, -1.0, 1.0};
+      for (int k = 0; k < 4; ++k) {  // +-fx +-fy - mu fz <= 0
+        p.A(r + k, c + 0) = sx[k];
+        p.A(r + k, c + 1) = sy[k];
+      }
+    } else {
+      p.A(r + 0, c + 0) = 1.0;   //  fx - mu fz <= 0
+      p.A(r + 1, c + 0) = -1.0;  // -fx - mu fz <= 0
+      p.A(r + 2, c + 1) = 1.0;
+      p.A(r + 3, c + 1) = -1.0;
+    }
     p.A.block(r, c + 2, 4, 1).setConstant(-mu);
   }
   return p;
@@ -303,9 +325,15 @@ void UnifiedMpc::referenceForces(const VecX& f, std::vector<PerLeg<Vec3>>* force
 
 void UnifiedMpc::setRays(double mu) {
   rays_mu_ = mu;
-  rays_local_ << mu, mu, -mu, -mu,  //
-      mu, -mu, -mu, mu,              //
-      1.0, 1.0, 1.0, 1.0;
+  if (settings_.pyramid == FrictionPyramid::Inscribed) {
+    rays_local_ << mu, 0.0, -mu, 0.0,  //
+        0.0, mu, 0.0, -mu,              //
+        1.0, 1.0, 1.0, 1.0;
+  } else {
+    rays_local_ << mu, mu, -mu, -mu,  //
+        mu, -mu, -mu, mu,              //
+        1.0, 1.0, 1.0, 1.0;
+  }
   rays_gram_ = rays_local_.transpose() * rays_local_;
 }
 

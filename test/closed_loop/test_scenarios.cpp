@@ -33,7 +33,8 @@ constexpr double kContactMin = 0.9;
 //   0 s); 2kg 0.038 / 0.290 (0.262, 0.95 s; trunk 0.187, 3.74 s); 2kg_patch_at_2m 0.0589 / 0.282 (0.262,
 //   0.77 s; trunk 0.107, 4.02 s: 2 % below the bound); 2kg_patch_at_3_5m 0.041 / 0.288 (0.170, 3.37 s;
 //   trunk 0.28, 0 s); 2kg_patch_ends_at_4m 0.042 / 0.294 (onto the grass 0.262, 0.95 s; back onto the
-//   hardwood 0.307, 1.32 s); contact 1.0 in all.
+//   hardwood 0.307, 1.32 s); contact 1.0 in all. At 69aa644: 3kg 0.0187 / 0.295 (0.233, 1.25 s; trunk
+//   0.275, 0 s); 3kg_patch_at_2m 0.0308 / 0.294 (0.217, 6.75 s; trunk 0.228, 3.49 s).
 
 struct Case {
   const char* name;
@@ -133,6 +134,14 @@ INSTANTIATE_TEST_SUITE_P(
                s->terrain.patches[0].friction = 0.3;
              }},
         Case{"friction_transition_2kg", "friction_transition", [](Scenario* s) { s->object.mass = 2.0; }},
+        // 3 kg (23.5 N on the grass) was a known limit (below) until the sliding-feet detector (wip/robust2):
+        // with traction.foot_slide_time 0 it measures 0.053 / 0.273 (recovered 6.9 s after the front face).
+        Case{"friction_transition_3kg", "friction_transition", [](Scenario* s) { s->object.mass = 3.0; }},
+        Case{"friction_transition_3kg_patch_at_2m", "friction_transition",
+             [](Scenario* s) {
+               s->object.mass = 3.0;
+               s->terrain.patches[0].x_min = 2.0;
+             }},
         Case{"friction_transition_2kg_patch_at_2m", "friction_transition",
              [](Scenario* s) {
                s->object.mass = 2.0;
@@ -169,12 +178,13 @@ INSTANTIATE_TEST_SUITE_P(
 //   already slows once the box's front face is on the grass. Measured (vx_rmse / vx_mean, dip = lowest
 //   0.5 s moving mean after the front face reaches the patch, friction_under_object_front's vx_min): as
 //   shipped 0.261 / 0.048 (dip 0.014 m/s at 6.6 s, never recovered; box centre on the grass at 15.6 s; no fall,
-//   contact 1.0); patch at 2.0 m 0.271 / 0.029 (dip 0.008); patch at 3.5 m 0.224 / 0.114 (dip 0.010); 3 kg
-//   0.127 / 0.211 (23.5 N on the grass: dip 0.094, recovered 10.5 s after the front face reached the patch,
-//   4.4 s after the trunk did); 6 kg 0.270 / 0.040 (dip 0.004); hardwood 0.4 to grass 0.9 (44 N, within
-//   the 49 N of 0.4 m g but not with the losses) 0.217 / 0.092 (dip 0.024); none recovered but 3 kg, none
-//   fell; a patch ending at 4.0 m runs as shipped (the 5 kg box never gets there). The 2 kg box (15.7 N on the grass, about what 5 kg takes on
-//   the hardwood) tracks: above.
+//   contact 1.0); patch at 2.0 m 0.271 / 0.029 (dip 0.008); patch at 3.5 m 0.224 / 0.114 (dip 0.010); 6 kg
+//   0.270 / 0.040 (dip 0.004); hardwood 0.4 to grass 0.9 (44 N, within the 49 N of 0.4 m g but not with
+//   the losses) 0.217 / 0.092 (dip 0.024); none recovered, none fell; a patch ending at 4.0 m runs as
+//   shipped (the 5 kg box never gets there). The 2 kg box (15.7 N on the grass, about what 5 kg takes on
+//   the hardwood) and the 3 kg box track: above. Between them and 5 kg (at 69aa644): 3 kg with the patch at
+//   3.5 m 0.067 / 0.277 (dip 0.094, recovered 8.5 s after the front face, 5.0 s after the trunk); 3.5 kg
+//   (27.5 N) 0.072 / 0.267 (dip 0.140, recovered 3.6 s after the front face).
 // - push_fast_0.45_6kg: 35 N of box friction plus the joint drag at 0.45 m/s is more than the MPC's
 //   friction pyramid lets it command (as push_7kg in test_pushing): vx_rmse 0.108, vx_mean 0.34, no fall.
 // mixed_friction (ground 0.3, box 0.6) no longer falls with the traction estimate: test_friction.cpp.
@@ -186,7 +196,12 @@ INSTANTIATE_TEST_SUITE_P(
              [](Scenario* s) { s->terrain.patches[0].x_min = 2.0; }},
         Case{"friction_transition_patch_at_3_5m", "friction_transition",
              [](Scenario* s) { s->terrain.patches[0].x_min = 3.5; }},
-        Case{"friction_transition_3kg", "friction_transition", [](Scenario* s) { s->object.mass = 3.0; }},
+        Case{"friction_transition_3kg_patch_at_3_5m", "friction_transition",
+             [](Scenario* s) {
+               s->object.mass = 3.0;
+               s->terrain.patches[0].x_min = 3.5;
+             }},
+        Case{"friction_transition_3_5kg", "friction_transition", [](Scenario* s) { s->object.mass = 3.5; }},
         Case{"friction_transition_6kg", "friction_transition", [](Scenario* s) { s->object.mass = 6.0; }},
         Case{"friction_transition_0.4_to_0.9", "friction_transition",
              [](Scenario* s) {

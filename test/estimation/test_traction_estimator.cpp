@@ -377,11 +377,21 @@ TEST(TractionStageTest, LoadRatioIsTheSummedForcesRatio) {
   const PerLeg<Vec3> f{Vec3(10.0, 0.0, 50.0), Vec3(-4.0, 3.0, 50.0), Vec3(30.0, 0.0, 40.0), Vec3(0.0, 0.0, 60.0)};
   const PerLeg<bool> stance{true, true, false, false};
   const Vec3 up(0.0, 0.0, 1.0);
-  EXPECT_NEAR(TractionStage::commandedRatio(f, stance, up), 0.2, 1e-12);
-  EXPECT_NEAR(TractionStage::loadRatio(f, stance, up), 6.0 / 100.0, 1e-12);
+  const auto square = FrictionPyramid::Square;
+  const auto inscribed = FrictionPyramid::Inscribed;
+  EXPECT_NEAR(TractionStage::commandedRatio(f, stance, up, square), 0.2, 1e-12);
+  EXPECT_NEAR(TractionStage::loadRatio(f, stance, up, square), 6.0 / 100.0, 1e-12);
+  // Inscribed: each foot's |fx| + |fy| (foot 1: 7 / 50), and the load sums them: (10 + 7) / 100.
+  EXPECT_NEAR(TractionStage::commandedRatio(f, stance, up, inscribed), 0.2, 1e-12);
+  EXPECT_NEAR(TractionStage::loadRatio(f, stance, up, inscribed), 17.0 / 100.0, 1e-12);
+  const PerLeg<Vec3> diagonal{Vec3(6.0, -6.0, 50.0), Vec3(0.0, 0.0, 50.0), Vec3::Zero(), Vec3::Zero()};
+  EXPECT_NEAR(TractionStage::commandedRatio(diagonal, stance, up, square), 0.12, 1e-12);
+  EXPECT_NEAR(TractionStage::commandedRatio(diagonal, stance, up, inscribed), 0.24, 1e-12);
   const double a = 15.0 * M_PI / 180.0;
   const Vec3 n(-std::sin(a), 0.0, std::cos(a));
   const PerLeg<Vec3> normal_only{60.0 * n, 60.0 * n, Vec3::Zero(), Vec3::Zero()};
-  EXPECT_NEAR(TractionStage::loadRatio(normal_only, stance, n), 0.0, 1e-12);
-  EXPECT_DOUBLE_EQ(TractionStage::loadRatio(f, PerLeg<bool>{}, up), 0.0);
+  for (const auto pyramid : {square, inscribed}) {
+    EXPECT_NEAR(TractionStage::loadRatio(normal_only, stance, n, pyramid), 0.0, 1e-12);
+    EXPECT_DOUBLE_EQ(TractionStage::loadRatio(f, PerLeg<bool>{}, up, pyramid), 0.0);
+  }
 }

@@ -87,6 +87,21 @@ Vec3 sumForces(const MpcOutput& out) {
 
 const PerLeg<bool> kAllStance = {true, true, true, true};
 
+// The pyramid's edge rays in the terrain frame, as columns, from their definition (UnifiedMpc.h).
+Eigen::Matrix<double, 3, 4> edgeRays(const MpcSettings& s) {
+  Eigen::Matrix<double, 3, 4> rays;
+  if (s.pyramid == FrictionPyramid::Inscribed) {
+    rays << s.mu, 0, -s.mu, 0,  //
+        0, s.mu, 0, -s.mu,      //
+        1, 1, 1, 1;
+  } else {
+    rays << s.mu, s.mu, -s.mu, -s.mu,  //
+        s.mu, -s.mu, -s.mu, s.mu,      //
+        1, 1, 1, 1;
+  }
+  return rays;
+}
+
 // The QP of the MPC problem `in` built the straightforward way, from its definition: Ad, Bd by the matrix
 // exponential, the whole prediction matrices by powers of Ad, H and g by dense products, in forces F and then
 // in ray weights u (F = T u).
@@ -126,10 +141,7 @@ QpProblem denseReferenceQp(const MpcSettings& s, const MpcInput& in) {
   // The rays in the terrain frame G of the ground normal (GroundFrameOfAHandDerivedSlope checks G).
   Mat3 G;
   EXPECT_TRUE(groundFrame(in.ground_normal, &G));
-  Eigen::Matrix<double, 3, 4> rays;
-  rays << s.mu, s.mu, -s.mu, -s.mu,  //
-      s.mu, -s.mu, -s.mu, s.mu,      //
-      1, 1, 1, 1;
+  const Eigen::Matrix<double, 3, 4> rays = edgeRays(s);
   MatX T = MatX::Zero(3 * nf, 4 * nf);
   for (int f = 0; f < nf; ++f) T.block<3, 4>(3 * f, 4 * f) = G * rays;
   QpProblem p;
@@ -154,6 +166,7 @@ TEST(MpcSettingsTest, LoadsAndRejects) {
   EXPECT_DOUBLE_EQ(s.Q[12], 0.0);
   EXPECT_DOUBLE_EQ(s.R, 1e-5);
   EXPECT_DOUBLE_EQ(s.mu, 0.5);
+  EXPECT_TRUE(s.pyramid == FrictionPyramid::Square);  // Cheetah-Software's
   EXPECT_TRUE(s.manipulation_states);
   const YAML::Node good = yaml::child(controllerYaml(), "", "mpc");
   auto withValue = [&](const std::string& key, const std::string& value) {
@@ -172,6 +185,9 @@ TEST(MpcSettingsTest, LoadsAndRejects) {
   EXPECT_THROW(MpcSettings::load(withValue("Q", "[1.0, 2.0]"), "mpc"), ConfigError);
   EXPECT_THROW(MpcSettings::load(withValue("Q", "[1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, -1]"), "mpc"), ConfigError);
   EXPECT_FALSE(MpcSettings::load(withValue("manipulation_states", "false"), "mpc").manipulation_states);
+  EXPECT_TRUE(MpcSettings::load(withValue("friction_pyramid", "inscribed"), "mpc").pyramid ==
+              FrictionPyramid::Inscribed);
+  EXPECT_THROW(MpcSettings::load(withValue("friction_pyramid", "round"), "mpc"), ConfigError);
 }
 
 TEST(UnifiedMpcTest, StandingSupportsWeightEvenly) {
@@ -217,15 +233,14 @@ TEST(UnifiedMpcTest, TrotRespectsContactBoundsAndFriction) {
         continue;
       }
       for (int r = 0; r < UnifiedMpc::kRays; ++r) EXPECT_GE(u[col + r], -tol);
-      // The rays' weights stand for f = sum_r u_r (+-mu, +-mu, 1).
-      Vec3 f = Vec3::Zero();
-      const double sx[4] = {1, 1, -1, -1}, sy[4] = {1, -1, -1, 1};
-      for (int r = 0; r < UnifiedMpc::kRays; ++r) f += u[col + r] * Vec3(sx[r] * s.mu, sy[r] * s.mu, 1.0);
+      // The rays' weights stand for f = sum_r u_r ray_r.
+      const Vec3 f = edgeRays(s) * u.segment<UnifiedMpc::kRays>(col);
       EXPECT_LT((f - forces[k][leg]).norm(), 1e-12 * (1.0 + f.norm()));
       EXPECT_GE(f.z(), s.fz_min - tol);
       EXPECT_LE(f.z(), s.fz_max + tol);
       EXPECT_LE(std::abs(f.x()), s.mu * f.z() + tol);
       EXPECT_LE(std::abs(f.y()), s.mu * f.z() + tol);
+      EXPECT_LE(pyramidRatio(s.pyramid, f), s.mu + tol);
     }
   }
   for (int leg : {FR, RL}) EXPECT_EQ(out.force_world[leg], forces[0][leg]);
@@ -501,9 +516,7 @@ TEST(UnifiedMpcTest, CondensedPredictionMatchesStepwiseRollout) {
     const VecX gf = 2.0 * Bqp.transpose() * L.asDiagonal() * (mpc.condensedA() * x0 - x_des);
     MatX T = MatX::Zero(nforce_vars, nvar);
     for (int f = 0; f < nvar / UnifiedMpc::kRays; ++f) {
-      T.block<3, 4>(3 * f, 4 * f) << s.mu, s.mu, -s.mu, -s.mu,  //
-          s.mu, -s.mu, -s.mu, s.mu,                             //
-          1, 1, 1, 1;
+      T.block<3, 4>(3 * f, 4 * f) = edgeRays(s);
     }
     const MatX H = T.transpose() * Hf * T;
     const VecX g = T.transpose() * gf;
@@ -540,12 +553,15 @@ TEST(UnifiedMpcTest, RepeatedSolveWithWarmStartIsConsistent) {
 TEST(UnifiedMpcTest, RaysGiveTheForcesOfTheTextbookFormulation) {
   // The production QP (ray weights) and the textbook QP (forces, pyramid rows, fz bounds) of the same
   // MPC problem, the latter solved by Ipopt's defaults, must give the same forces over the horizon.
-  // Flat, and on ground tilted 15 deg about y and 5 deg about x (the pyramid in the terrain frame).
+  // Flat, and on ground tilted 15 deg about y and 5 deg about x (the pyramid in the terrain frame); both
+  // pyramids.
   const Vec3 tilted = (Eigen::AngleAxisd(5.0 * M_PI / 180.0, Vec3::UnitX()) *
                        Eigen::AngleAxisd(-15.0 * M_PI / 180.0, Vec3::UnitY()) * Vec3::UnitZ());
+  for (const auto pyramid : {FrictionPyramid::Inscribed, FrictionPyramid::Square})
   for (const auto& [pushing, normal] : {std::pair<bool, Vec3>{false, Vec3::UnitZ()}, {true, Vec3::UnitZ()},
                                         {true, tilted}}) {
-    const MpcSettings s = mpcSettings();
+    MpcSettings s = mpcSettings();
+    s.pyramid = pyramid;
     IpoptQpSolver* solver = nullptr;
     UnifiedMpc mpc = makeMpc(s, &solver);
     MpcInput in = constantVelocityInput(s, 0.3, kAllStance);
@@ -622,6 +638,9 @@ TEST(UnifiedMpcTest, QpMatchesDenseReference) {
   MpcSettings no_weight = mpcSettings();
   no_weight.Q.setZero();
   variants.push_back(no_weight);
+  MpcSettings inscribed = mpcSettings();
+  inscribed.pyramid = FrictionPyramid::Inscribed;
+  variants.push_back(inscribed);
   std::mt19937 rng(7);
   for (std::size_t v = 0; v < variants.size(); ++v) {
     const MpcSettings& s = variants[v];

@@ -25,15 +25,21 @@ class TractionStage {
   // Per leg, the leg odometry's trust in the stance foot (FootSlideDetector) from this tick's update: the
   // estimation stage uses it at the next tick.
   const PerLeg<double>& footTrust() const { return slide_.trust(); }
-  // The largest tangential/normal ratio (per terrain-frame axis, as the MPC's pyramid bounds it) among
-  // the forces on the stance legs; 0 when none pushes on the ground.
-  static double commandedRatio(const PerLeg<Vec3>& force_world, const PerLeg<bool>& contact, const Vec3& normal);
-  // The same ratio of the sum of those forces (the whole robot's load); 0 when they do not push on the ground.
-  static double loadRatio(const PerLeg<Vec3>& force_world, const PerLeg<bool>& contact, const Vec3& normal);
+  // The largest tangential/normal ratio in the MPC's pyramid's measure (pyramidRatio(), terrain frame)
+  // among the forces on the stance legs; 0 when none pushes on the ground.
+  static double commandedRatio(const PerLeg<Vec3>& force_world, const PerLeg<bool>& contact, const Vec3& normal,
+                               FrictionPyramid pyramid);
+  // The whole robot's load: Square, the ratio of the sum of those forces (per terrain axis, opposite
+  // tangential forces cancel); Inscribed, the stance feet's tangential measures |t1.f| + |t2.f| summed over
+  // their normal forces summed (what a foot pushes sideways uses up its friction even where another foot
+  // pushes the other way). 0 when they do not push on the ground.
+  static double loadRatio(const PerLeg<Vec3>& force_world, const PerLeg<bool>& contact, const Vec3& normal,
+                          FrictionPyramid pyramid);
 
  private:
   bool enabled_;
   double dt_;
+  FrictionPyramid pyramid_;
   TractionEstimator estimator_;
   FootSlideDetector slide_;
 };

@@ -25,12 +25,24 @@ struct MpcWeights {
   void validate(const std::string& prefix) const;
 };
 
+// The friction pyramid the MPC bounds each stance force by, in the terrain frame (t1, t2, n):
+//   Square     |t1.f| <= mu n.f and |t2.f| <= mu n.f (Cheetah-Software's): it holds the cone of mu but also
+//              forces up to sqrt(2) mu n.f along a diagonal, beyond that cone;
+//   Inscribed  |t1.f| + |t2.f| <= mu n.f: inside the cone of mu in every direction (touching it on the
+//              axes); a foot's lateral force uses up friction its push along t1 then lacks.
+enum class FrictionPyramid { Square, Inscribed };
+
+// The tangential/normal ratio of a terrain-frame force f_G in the pyramid's own measure (the smallest mu
+// whose pyramid holds f_G); 0 for n.f <= 0.
+double pyramidRatio(FrictionPyramid pyramid, const Vec3& f_G);
+
 struct MpcSettings {
   int horizon = 10;
   double dt = 0.04;                 // s per horizon step
   SrbState Q = SrbState::Zero();    // state weights, paper order
   double R = 1e-5;                  // force weight (same on every component)
   double mu = 0.4;                  // friction coefficient assumed by the MPC
+  FrictionPyramid pyramid = FrictionPyramid::Square;  // config: mpc.friction_pyramid (square | inscribed)
   double fz_min = 5.0;              // N, stance leg normal force bounds (along the ground normal)
   double fz_max = 250.0;
   bool manipulation_states = true;  // true: 16 states (unified); false: 13 states (baseline)
@@ -67,8 +79,10 @@ bool groundFrame(const Vec3& normal, Mat3* R);
 // The QP's decision variables: for every stance leg at every horizon step (step-major, legs in order),
 // the four non-negative weights lambda of the friction pyramid's edge rays in the terrain frame G of the
 // ground normal (groundFrame()),
-//   f = G sum_i lambda_i (s_i mu, t_i mu, 1),  (s, t) = (+,+), (+,-), (-,-), (-,+),   lambda >= 0,
-// which is exactly |t1.f| <= mu n.f, |t2.f| <= mu n.f; one general row per force keeps
+//   Square:    f = G sum_i lambda_i (s_i mu, t_i mu, 1),  (s, t) = (+,+), (+,-), (-,-), (-,+),   lambda >= 0,
+//              which is exactly |t1.f| <= mu n.f, |t2.f| <= mu n.f;
+//   Inscribed: f = G sum_i lambda_i (s_i mu, t_i mu, 1),  (s, t) = (+,0), (0,+), (-,0), (0,-),   lambda >= 0,
+//              which is exactly |t1.f| + |t2.f| <= mu n.f; one general row per force keeps
 // fz_min <= n.f = sum lambda <= fz_max. The cost is the paper's, in f: sum_k |x_k - x_des,k|^2_Q + R |f|^2.
 class UnifiedMpc {
  public:
