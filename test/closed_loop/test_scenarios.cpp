@@ -33,7 +33,7 @@ constexpr double kContactMin = 0.9;
 //   0 s); 2kg 0.038 / 0.290 (0.262, 0.95 s; trunk 0.187, 3.74 s); 2kg_patch_at_2m 0.0589 / 0.282 (0.262,
 //   0.77 s; trunk 0.107, 4.02 s: 2 % below the bound); 2kg_patch_at_3_5m 0.041 / 0.288 (0.170, 3.37 s;
 //   trunk 0.28, 0 s); 2kg_patch_ends_at_4m 0.042 / 0.294 (onto the grass 0.262, 0.95 s; back onto the
-//   hardwood 0.307, 1.32 s); contact 1.0 in all. At 69aa644: 3kg 0.0187 / 0.295 (0.233, 1.25 s; trunk
+//   hardwood 0.307, 1.32 s); contact 1.0 in all. At 746abc7: 3kg 0.0187 / 0.295 (0.233, 1.25 s; trunk
 //   0.275, 0 s); 3kg_patch_at_2m 0.0308 / 0.294 (0.217, 6.75 s; trunk 0.228, 3.49 s).
 
 struct Case {
@@ -182,7 +182,7 @@ INSTANTIATE_TEST_SUITE_P(
 //   0.270 / 0.040 (dip 0.004); hardwood 0.4 to grass 0.9 (44 N, within the 49 N of 0.4 m g but not with
 //   the losses) 0.217 / 0.092 (dip 0.024); none recovered, none fell; a patch ending at 4.0 m runs as
 //   shipped (the 5 kg box never gets there). The 2 kg box (15.7 N on the grass, about what 5 kg takes on
-//   the hardwood) and the 3 kg box track: above. Between them and 5 kg (at 69aa644): 3 kg with the patch at
+//   the hardwood) and the 3 kg box track: above. Between them and 5 kg (main efaab58): 3 kg with the patch at
 //   3.5 m 0.067 / 0.277 (dip 0.094, recovered 8.5 s after the front face, 5.0 s after the trunk); 3.5 kg
 //   (27.5 N) 0.072 / 0.267 (dip 0.140, recovered 3.6 s after the front face).
 // - push_fast_0.45_6kg: 35 N of box friction plus the joint drag at 0.45 m/s is more than the MPC's
