@@ -33,7 +33,7 @@ constexpr double kContactMin = 0.9;
 //   0 s); 2kg 0.038 / 0.290 (0.262, 0.95 s; trunk 0.187, 3.74 s); 2kg_patch_at_2m 0.0589 / 0.282 (0.262,
 //   0.77 s; trunk 0.107, 4.02 s: 2 % below the bound); 2kg_patch_at_3_5m 0.041 / 0.288 (0.170, 3.37 s;
 //   trunk 0.28, 0 s); 2kg_patch_ends_at_4m 0.042 / 0.294 (onto the grass 0.262, 0.95 s; back onto the
-//   hardwood 0.307, 1.32 s); contact 1.0 in all. At 746abc7: 3kg 0.0187 / 0.295 (0.233, 1.25 s; trunk
+//   hardwood 0.307, 1.32 s); contact 1.0 in all. At 57ccd5e: 3kg 0.0187 / 0.295 (0.233, 1.25 s; trunk
 //   0.275, 0 s); 3kg_patch_at_2m 0.0308 / 0.294 (0.217, 6.75 s; trunk 0.228, 3.49 s).
 
 struct Case {
