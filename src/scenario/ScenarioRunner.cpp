@@ -202,6 +202,7 @@ Metrics ScenarioRunner::run(const Scenario& scenario, const RunOptions& options)
         sample.desired_yaw = controller.desired().yaw();
         sample.command = rr.current;
         rr.recorder.record(sample);
+        if (r == 0 && options.on_tick) options.on_tick(sim, controller);
 
         if (rr.log.is_open() && tick % options.log_every == 0) {
           RunLogRow row;

@@ -267,6 +267,7 @@ struct RobotSlot {
   Vec12 tau_applied = Vec12::Zero();
   Vec3 accel_body = Vec3::Zero();     // specific force over the last step, trunk axes
   PerLeg<double> foot_force{};        // contact normal forces over the last step
+  PerLeg<Vec3> foot_contact_force{};  // the ground's force on each foot over the last step, world
   Vec3 object_push_force = Vec3::Zero();  // its geoms' contact force on the object over the last step
   LowState measured;                  // what read() returns
 };
@@ -635,6 +636,24 @@ struct MujocoSim::Impl {
     return sum;
   }
 
+  // The contact forces on each foot (world frame), as objectPushForce: MuJoCo's force acts on geom2.
+  PerLeg<Vec3> footContactForces(const RobotSlot& r) const {
+    PerLeg<Vec3> out{};
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      out[leg].setZero();
+      for (int c = 0; c < d->ncon; ++c) {
+        const mjContact& con = d->contact[c];
+        if (con.geom1 != r.foot_geom[leg] && con.geom2 != r.foot_geom[leg]) continue;
+        mjtNum f[6];
+        mj_contactForce(m, d, c, f);
+        Vec3 world = Vec3::Zero();
+        for (int k = 0; k < 3; ++k) world += f[k] * Vec3(con.frame[3 * k], con.frame[3 * k + 1], con.frame[3 * k + 2]);
+        out[leg] += con.geom2 == r.foot_geom[leg] ? world : Vec3(-world);
+      }
+    }
+    return out;
+  }
+
   PerLeg<double> contactNormalForces(const RobotSlot& r) const {
     PerLeg<double> out{};
     for (int leg = 0; leg < kNumLegs; ++leg) {
@@ -722,6 +741,7 @@ struct MujocoSim::Impl {
     for (RobotSlot& r : robots) {
       r.accel_body = r.imu_in_trunk * sensorVec3(r.accel_adr);
       r.foot_force = contactNormalForces(r);
+      r.foot_contact_force = footContactForces(r);
       r.object_push_force = objectPushForce(r);
     }
     step1WithGroundFriction(m, d, ground_friction);
@@ -791,6 +811,18 @@ void MujocoSim::step() { impl_->step(); }
 
 double MujocoSim::time() const { return impl_->d->time; }
 
+const PerLeg<Vec3>& MujocoSim::footContactForces(int robot) const { return impl_->robot(robot).foot_contact_force; }
+
+Vec3 MujocoSim::footSlipVelocity(int leg, int robot) const {
+  if (leg < 0 || leg >= kNumLegs) throw std::runtime_error("MujocoSim: leg index " + std::to_string(leg) + " out of range");
+  const Impl& s = *impl_;
+  const int g = s.robot(robot).foot_geom[leg];
+  mjtNum vel[6];  // angular, linear; world axes, at the geom's centre
+  mj_objectVelocity(s.m, s.d, mjOBJ_GEOM, g, vel, 0);
+  const Vec3 w(vel[0], vel[1], vel[2]);
+  return Vec3(vel[3], vel[4], vel[5]) + w.cross(Vec3(0.0, 0.0, -s.m->geom_size[3 * g]));
+}
+
 GroundTruth MujocoSim::groundTruth(int robot) const {
   const Impl& s = *impl_;
   const RobotSlot& r = s.robot(robot);
@@ -812,11 +844,7 @@ GroundTruth MujocoSim::groundTruth(int robot) const {
   const PerLeg<double> normal = s.contactNormalForces(r);
   for (int leg = 0; leg < kNumLegs; ++leg) {
     if (normal[leg] <= 0.0) continue;
-    const int g = r.foot_geom[leg];
-    mjtNum vel[6];  // angular, linear; world axes, at the geom's centre
-    mj_objectVelocity(s.m, d, mjOBJ_GEOM, g, vel, 0);
-    const Vec3 w(vel[0], vel[1], vel[2]);
-    const Vec3 v = Vec3(vel[3], vel[4], vel[5]) + w.cross(Vec3(0.0, 0.0, -s.m->geom_size[3 * g]));
+    const Vec3 v = footSlipVelocity(leg, robot);
     gt.foot_slip_speed[leg] = std::hypot(v.x(), v.y());
   }
   return gt;

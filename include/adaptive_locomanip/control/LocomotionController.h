@@ -50,6 +50,9 @@ class LocomotionController {
   const PerLeg<bool>& contact() const { return gait_.output().contact; }
   const TerrainEstimator& terrain() const { return estimation_.terrain(); }
   const TractionEstimate& traction() const { return traction_.output(); }
+  // The stages behind estimate() and traction() (per-foot trust and leg odometry, for diagnostics).
+  const EstimationStage& estimationStage() const { return estimation_; }
+  const TractionStage& tractionStage() const { return traction_; }
   const WeightEstimator& weight() const { return mpc_.weight(); }
   const ControllerSettings& settings() const { return settings_; }
   // The QP of the last MPC solve (for recording benchmark problems).

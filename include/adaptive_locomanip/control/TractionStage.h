@@ -25,6 +25,7 @@ class TractionStage {
   // Per leg, the leg odometry's trust in the stance foot (FootSlideDetector) from this tick's update: the
   // estimation stage uses it at the next tick.
   const PerLeg<double>& footTrust() const { return slide_.trust(); }
+  const FootSlideDetector& footSlide() const { return slide_; }
   // The largest tangential/normal ratio (per terrain-frame axis, as the MPC's pyramid bounds it) among
   // the forces on the stance legs; 0 when none pushes on the ground.
   static double commandedRatio(const PerLeg<Vec3>& force_world, const PerLeg<bool>& contact, const Vec3& normal);

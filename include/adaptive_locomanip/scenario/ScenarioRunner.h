@@ -11,6 +11,8 @@
 
 namespace adaptive_locomanip {
 
+class MujocoSim;
+
 struct RunOptions {
   std::string controller = "adaptive";  // adaptive | baseline
   std::string out_dir;                  // empty: write nothing
@@ -29,6 +31,9 @@ struct RunOptions {
   // saw and its command; what it returns is what the sim gets (a safety layer in the loop, e.g.
   // BridgeCore, or a recorder that returns the command unchanged). May be empty.
   std::function<LowCmd(double t, const LowState& state, const LowCmd& cmd)> command_filter;
+  // Called every tick after the physics step with the sim and the first robot's controller (diagnostics
+  // that compare the controller's view with the sim's truth). May be empty.
+  std::function<void(const MujocoSim& sim, const LocomotionController& controller)> on_tick;
 };
 
 class ScenarioRunner {

@@ -95,6 +95,11 @@ class MujocoSim : public RobotIo {
   // Sliding friction coefficient of every contact between the object and the terrain in the solver, as
   // MuJoCo mixed it.
   std::vector<double> objectGroundFrictions() const;
+  // Ground truth for diagnostics, never for control: the ground's contact force on each foot over the last
+  // step (world, N; zero in the air), and the velocity of a foot sphere's lowest point (world, m/s; what
+  // GroundTruth::foot_slip_speed takes the horizontal norm of, meaningful while the foot touches).
+  const PerLeg<Vec3>& footContactForces(int robot = 0) const;
+  Vec3 footSlipVelocity(int leg, int robot = 0) const;
   // Physics steps taken since the last reset.
   long stepCount() const;
   // The sensor model (its biases, offsets and scale errors; for tests and reports, never for control).
