@@ -4,11 +4,13 @@
 // hypot(fx, fy) / fz by the ground's mu), the foot's true sliding speed, its leg odometry's error against the
 // true trunk velocity, and that error as the estimator weighs it (trust t = contact trust x the sliding-feet
 // detector's factor; the filter inflates a foot's noise by 1 + (1 - t) swing_noise_scale and blends in t of
-// its measurement). Mid-stance only: scheduled stance, contact trust >= 0.9, a true normal force >= 1 N,
-// inside the scenario's metrics window. Diagnostic: DISABLED_, run on request with
-// --gtest_also_run_disabled_tests; $FOOT_FRICTION_MODEL (a path in the package, default
-// test/models/corners/soft.xml), $FOOT_FRICTION_SCENARIO (push_5kg) and $FOOT_FRICTION_LATENCY (s, default
-// 0.001) choose the run (adaptive controller, sim noise on, seed 1); it prints one line per foot.
+// its measurement). The same with the sim's truth as the detector (t = 0 for every foot sliding faster than
+// 5 mm/s) is what a perfect sliding-feet detector could remove (open loop: the run itself is unchanged).
+// Per-foot lines: mid-stance only (scheduled stance, contact trust >= 0.9, a true normal force >= 1 N), inside
+// the scenario's metrics window. Diagnostic: DISABLED_, run on request with --gtest_also_run_disabled_tests;
+// $FOOT_FRICTION_MODEL (a path in the package, default test/models/corners/soft.xml), $FOOT_FRICTION_SCENARIO
+// (push_5kg) and $FOOT_FRICTION_LATENCY (s, default 0.001) choose the run (adaptive controller, sim noise on,
+// seed 1).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -55,7 +57,8 @@ TEST(FootFriction, DISABLED_ComparesCommandedAndContactForces) {
   s.sim = YAML::Node(YAML::NodeType::Map);
   s.sim["command_latency"] = std::stod(env("FOOT_FRICTION_LATENCY", "0.001"));
   PerLeg<FootStats> feet;
-  double weight_sum = 0.0;
+  double weight_sum = 0.0, oracle_err = 0.0, oracle_weight = 0.0;
+  constexpr double kOracleSlip = 0.005;  // m/s
   RunOptions options;
   options.quiet = true;
   options.on_tick = [&](const MujocoSim& sim, const LocomotionController& c) {
@@ -71,6 +74,13 @@ TEST(FootFriction, DISABLED_ComparesCommandedAndContactForces) {
       const double w = t / (1.0 + (1.0 - t) * scale);
       feet[leg].weighted_err += w * odo_err;
       weight_sum += w;
+      const Vec3 slip_velocity = sim.footSlipVelocity(leg);
+      const bool slides = sim.footContactForces()[leg].z() > 0.0 &&
+                          std::hypot(slip_velocity.x(), slip_velocity.y()) > kOracleSlip;
+      const double t_oracle = slides ? 0.0 : trust;
+      const double w_oracle = t_oracle / (1.0 + (1.0 - t_oracle) * scale);
+      oracle_err += w_oracle * odo_err;
+      oracle_weight += w_oracle;
       const Vec3 fc = c.groundForces()[leg];
       const Vec3 ft = sim.footContactForces()[leg];
       if (trust < 0.9 || ft.z() < 1.0 || fc.z() < 1.0) continue;
@@ -107,5 +117,6 @@ TEST(FootFriction, DISABLED_ComparesCommandedAndContactForces) {
         median(f.cmd_cone), median(f.true_cone), percentile90(f.true_cone), median(f.slip), percentile90(f.slip),
         f.odo_err / f.n, f.detector_trust / f.n, f.weighted_err / weight_sum);
   }
-  std::printf("odometry vx bias as the filter weighs it: %+.4f m/s\n", bias);
+  std::printf("odometry vx bias as the filter weighs it: %+.4f m/s; with the truth as the detector: %+.4f m/s\n", bias,
+              oracle_err / oracle_weight);
 }
