@@ -151,6 +151,32 @@ TEST_F(MujocoSimTest, StandPdHoldsTheRobotAndFeetCarryItsWeight) {
               sim.groundTruth().pos.z(), forceSum / samples, weight);
 }
 
+// The diagnostics' ground truth (test_foot_friction): the ground's force on the feet carries the standing
+// robot's weight upwards with no net horizontal part, and the standing feet do not slide.
+TEST_F(MujocoSimTest, FootContactForcesCarryTheWeightAndStandingFeetDoNotSlide) {
+  MujocoSim sim(model_, flat_, none_, params_, settings_);
+  sim.write(standCmd());
+  Vec3 sum = Vec3::Zero();
+  double slip_max = 0.0;
+  int samples = 0;
+  for (int i = 0; i < 2000; ++i) {
+    sim.step();
+    if (i < 1500) continue;
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      sum += sim.footContactForces()[leg];
+      const Vec3 v = sim.footSlipVelocity(leg);
+      slip_max = std::max(slip_max, std::hypot(v.x(), v.y()));
+    }
+    ++samples;
+  }
+  const double weight = sim.totalRobotMass() * params_.gravity;
+  const Vec3 mean = sum / samples;
+  EXPECT_NEAR(mean.z(), weight, 0.05 * weight);
+  EXPECT_LT(std::hypot(mean.x(), mean.y()), 0.01 * weight);
+  EXPECT_LT(slip_max, 1e-3);  // m/s
+  EXPECT_THROW(sim.footSlipVelocity(kNumLegs), std::runtime_error);
+}
+
 TEST_F(MujocoSimTest, TorqueIsClampedToTheLimit) {
   MujocoSim sim(model_, flat_, none_, params_, settings_);
   LowCmd c = standCmd(1e6, 0.0);
