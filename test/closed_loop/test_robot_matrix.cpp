@@ -77,19 +77,19 @@ TEST_P(RobotMatrix, PushesFiveKilograms) {
   EXPECT_GT(m.object_displacement_m, 0.8 * s.command.back().cmd.vx * (s.duration - 2.0));
   const std::string model = GetParam().model;
   if (model.find("/soft.") != std::string::npos) {
-    // Known limit (docs/ARCHITECTURE.md, "Known limits on the robot matrix"), measured on this commit's
-    // parent (runner, seed 1, latency 1 / 3 ms): pos_err_rmse 0.147 / 0.149, nearly all of it the estimator's
-    // drift from the truth (1 ms: 0.153 rms, est vx bias +0.011 m/s; the controller's own error 0.011). Why
-    // (test_foot_friction): the MPC's square pyramid lets a foot's tangential force reach 0.71 mpc.mu fz on
-    // its diagonals; the trot's lightly loaded front feet (29-36 N of a 10 kg robot) are put on both edges
+    // Known limit (docs/ARCHITECTURE.md, "Known limits on the robot matrix"), measured here (seed 1, commit
+    // 76f7391, latency 1 / 3 ms): pos_err_rmse 0.147 / 0.149, nearly all of it the estimator's drift from the truth
+    // (runner, 1 ms: 0.153 rms, est vx bias +0.011 m/s; the controller's own error 0.011). Why
+    // (test_foot_friction): the MPC's square pyramid lets a foot's tangential force reach 1.41 mpc.mu fz (0.71 fz)
+    // on its diagonals; the trot's lightly loaded front feet (29-36 N of a 10 kg robot) are put on both edges
     // (max(|fx|, |fy|) / fz 0.50), and on this corner's joints, with no damping or friction loss to take part of
-    // the commanded force (the shipped A1's front feet get 11-14 N of 17-20 N commanded), the contact force
-    // sits on the ground's friction cone (|ft| / fz 0.60 = mu, median) and the front feet creep at the limit
-    // (median 0.018, p90 0.10 m/s). FootSlideDetector removes the clear slides but not the creep under its
-    // 0.06 m/s; even a perfect detector (the sim's truth, open loop) leaves +0.006 m/s of odometry bias (the
-    // rear feet read fast, the 18 mm feet's rolling against the controller's 20 mm). Lower detector speeds
-    // and a firm-feet creep channel were tried (0.110-0.327, not robust), the inscribed pyramid stops the
-    // creep (drift 0.020) but not pushing at mpc.mu. Held at 0.2.
+    // the commanded force (the shipped A1's front feet get 11-14 N of 17-20 N commanded), the contact force sits on
+    // the ground's friction cone (|ft| / fz 0.60 = mu, median) and the front feet creep at the limit (median 0.018,
+    // p90 0.10 m/s). FootSlideDetector removes the clear slides but not the creep under its 0.06 m/s; even a
+    // perfect detector (the sim's truth, open loop) leaves +0.007 m/s of odometry bias (the rear feet read +0.005 /
+    // +0.007 fast while they hold; the 18 mm feet's rolling against the controller's 20 mm is part of it). Lower
+    // detector speeds and a firm-feet creep channel were tried (0.110-0.327, not robust), the inscribed pyramid
+    // stops the creep (drift 0.020) but not pushing at mpc.mu. Held at 0.2.
     EXPECT_LE(m.pos_err_rmse, 0.2);
     return;
   }
