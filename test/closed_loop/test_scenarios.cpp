@@ -170,6 +170,8 @@ INSTANTIATE_TEST_SUITE_P(
 
 // Known limits, measured (runner, noise on, seed 1) and kept runnable with --gtest_also_run_disabled_tests:
 // - friction_transition as shipped and its 5 kg variations are beyond the robot's traction on the hardwood
+//   at the command (what does hold for them, no fall, the box kept, the dip reported, the creep past the
+//   edge, is asserted in make test by the BeyondTraction suite and FrictionTransition test below)
 //   (patches are friction regions of a flat ground since the sim's 0.5 mm patch step was removed: the box no
 //   longer catches on the edge, friction_transition_patch_at_hardwood_mu tracks). The box fully on the grass
 //   needs 0.8 * 5 * 9.81 = 39.2 N, while the 12.45 kg robot standing on mu 0.3 can push with at most
@@ -215,3 +217,83 @@ INSTANTIATE_TEST_SUITE_P(
                s->duration = s->window_end = 12.0;
              }}),
     caseName);
+
+// The shipped friction transition (Fig. 4, 5 kg) and its 5-6 kg variations are beyond the traction at the
+// command (the known limits above: no vx_rmse is asserted for them). What does hold, and is asserted: no
+// fall, the head keeps the box (object_contact_fraction >= kContactMin), the friction change under the
+// box's front face is reported as an event with its dip, the robot does not stall in place (the box moves
+// at least kCreepMin past the patch's edge in the run) and the shipped push tracks the command until the
+// box reaches the grass (ShippedTracksBeforeTheTransition). The idea is wip/friction2's (24fa3b2), the
+// numbers are main's. Measured (scripts/run_scenario --out DIR, noise on, seed 1, a3e24bd; vx_rmse /
+// vx_mean over [6, 20] s, dip = friction_under_object_front vx_min, creep = object_displacement_m minus
+// the distance from the box's front face to the patch edge): shipped 0.254 / 0.056, dip 0.009 m/s at
+// 6.69 s, creep 0.65 m; patch at 2 m 0.264 / 0.036, 0.014, 0.75 m; at 3.5 m 0.220 / 0.118, 0.016, 0.49 m;
+// 6 kg 0.270 / 0.040, 0.007, 0.43 m; hardwood 0.4 to grass 0.9 0.150 / 0.176, 0.037, 2.38 m (the trunk
+// on the grass at 14.0 s, not back at the command by 20 s); none recovered, none fell, contact 1.000,
+// no MPC failure. Before the grass (window [3, 6.5] s, the front face reaches it at 6.69 s): vx_rmse
+// 0.0032, vx_mean 0.300, contact 1.000, no event. The assertions can fail: a 10 kg box measured creep
+// 0.12 m (front face on the grass only at 13.6 s, then 0.00 m/s), below kCreepMin; a fall or a box lost off
+// the head fails the fall and contact checks as in the Scenarios suite.
+constexpr double kCreepMin = 0.3;  // m past the patch's edge in the run (measured 0.43-2.38, 10 kg 0.12)
+// m/s over the shipped push before the box reaches the grass (the tracked cases' bound)
+constexpr double kBeforeVxRmseMax = kVxRmseMax;
+
+class BeyondTraction : public ::testing::TestWithParam<Case> {};
+
+TEST_P(BeyondTraction, AdaptiveCreepsAcrossWithoutFalling) {
+  const Case& c = GetParam();
+  Scenario s = loadScenario(c.scenario);
+  s.name = c.name;
+  if (c.vary) c.vary(&s);
+  const Metrics m = runScenario(s, "adaptive");
+  const EventMetric* front = nullptr;
+  for (const EventMetric& e : m.events) {
+    std::printf("[event] %s t=%.3f %s vx_min=%.3f vx_max=%.3f recovery_time_s=%.3f\n", c.name, e.t, e.kind.c_str(),
+                e.vx_min, e.vx_max, e.recovery_time_s);
+    if (!front && e.kind == "friction_under_object_front") front = &e;
+  }
+  const double edge = s.terrain.patches[0].x_min - (s.object.x + 0.5 * s.object.size.x());
+  const double creep = m.object_displacement_m - edge;
+  std::printf("[metrics] %s: vx_rmse=%.4f vx_mean=%.3f object_contact_fraction=%.3f creep=%.3f m\n", c.name,
+              m.vx_rmse, m.vx_mean, m.object_contact_fraction, creep);
+  ASSERT_TRUE(m.completed) << m.error;
+  EXPECT_FALSE(m.fell) << "fell at " << m.fell_time << " s";
+  EXPECT_EQ(m.mpc_failures, 0);
+  EXPECT_GE(m.mass_hat_final, 0.0);
+  EXPECT_LE(m.mass_hat_final, 50.0);
+  EXPECT_GE(m.object_contact_fraction, kContactMin);
+  ASSERT_NE(front, nullptr) << "the box's front face never reached the patch";
+  EXPECT_TRUE(std::isfinite(front->vx_min)) << "the dip at " << front->t << " s is not reported";
+  EXPECT_GE(creep, kCreepMin) << "stalled in place";
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    FrictionTransition, BeyondTraction,
+    ::testing::Values(
+        Case{"friction_transition", "friction_transition", nullptr},
+        Case{"friction_transition_patch_at_2m", "friction_transition",
+             [](Scenario* s) { s->terrain.patches[0].x_min = 2.0; }},
+        Case{"friction_transition_patch_at_3_5m", "friction_transition",
+             [](Scenario* s) { s->terrain.patches[0].x_min = 3.5; }},
+        Case{"friction_transition_6kg", "friction_transition", [](Scenario* s) { s->object.mass = 6.0; }},
+        Case{"friction_transition_0.4_to_0.9", "friction_transition",
+             [](Scenario* s) {
+               s->terrain.friction = 0.4;
+               s->terrain.patches[0].friction = 0.9;
+             }}),
+    caseName);
+
+// The shipped push up to just before the box's front face reaches the grass: the command is tracked.
+TEST(FrictionTransition, ShippedTracksBeforeTheTransition) {
+  Scenario s = loadScenario("friction_transition");
+  s.window_start = 3.0;
+  s.duration = s.window_end = 6.5;
+  const Metrics m = runScenario(s, "adaptive");
+  std::printf("[metrics] friction_transition before the grass: vx_rmse=%.4f vx_mean=%.3f contact=%.3f\n", m.vx_rmse,
+              m.vx_mean, m.object_contact_fraction);
+  ASSERT_TRUE(m.completed) << m.error;
+  EXPECT_FALSE(m.fell) << "fell at " << m.fell_time << " s";
+  EXPECT_TRUE(m.events.empty()) << "a friction change before " << s.duration << " s";
+  EXPECT_LE(m.vx_rmse, kBeforeVxRmseMax);
+  EXPECT_GE(m.object_contact_fraction, kContactMin);
+}
