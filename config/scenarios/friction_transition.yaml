@@ -2,7 +2,8 @@
 # patch changes the friction under the feet and, as the box has no friction of its own, under the box:
 # its friction force grows from 0.3 * 5 * 9.81 = 14.7 N to 0.8 * 5 * 9.81 = 39.2 N as it crosses x = 2.5.
 # That is more than the robot on the hardwood can push (0.3 * 12.45 kg * 9.81 = 36.6 N at most until its
-# feet reach the grass): a known limit, measured in test/closed_loop/test_scenarios.cpp.
+# feet reach the grass): a known limit, measured in test/closed_loop/test_scenarios.cpp, whose
+# BeyondTraction suite asserts what holds (no fall, the box kept, the dip reported, the creep past the edge).
 # The box is 0.6 m deep: pushed at head height h ~ 0.3 m it would tip before sliding once
 # mu h > d / 2 (0.8 * 0.3 = 0.24 m), so d / 2 = 0.3 m keeps it sliding.
 name: friction_transition
