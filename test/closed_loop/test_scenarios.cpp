@@ -178,11 +178,11 @@ INSTANTIATE_TEST_SUITE_P(
 //   0.3 * 12.45 * 9.81 = 36.6 N in all (its feet reach the grass 0.3 m after the box's rear face does); with
 //   the joints' losses in the commanded forces (docs/ARCHITECTURE.md "Slippery ground") it pushes less, and
 //   already slows once the box's front face is on the grass. Measured (vx_rmse / vx_mean, dip = lowest
-//   0.5 s moving mean after the front face reaches the patch, friction_under_object_front's vx_min): as
-//   shipped 0.261 / 0.048 (dip 0.014 m/s at 6.6 s, never recovered; box centre on the grass at 15.6 s; no fall,
-//   contact 1.0); patch at 2.0 m 0.271 / 0.029 (dip 0.008); patch at 3.5 m 0.224 / 0.114 (dip 0.010); 6 kg
-//   0.270 / 0.040 (dip 0.004); hardwood 0.4 to grass 0.9 (44 N, within the 49 N of 0.4 m g but not with
-//   the losses) 0.217 / 0.092 (dip 0.024); none recovered, none fell; a patch ending at 4.0 m runs as
+//   0.5 s moving mean after the front face reaches the patch, friction_under_object_front's vx_min; main
+//   a3e24bd): as shipped 0.254 / 0.056 (dip 0.009 m/s at 6.69 s, never recovered; no fall, contact 1.0);
+//   patch at 2.0 m 0.264 / 0.036 (dip 0.014); patch at 3.5 m 0.220 / 0.118 (dip 0.016); 6 kg 0.270 / 0.040
+//   (dip 0.007); hardwood 0.4 to grass 0.9 (44 N, within the 49 N of 0.4 m g but not with the losses)
+//   0.150 / 0.176 (dip 0.037); none recovered, none fell; a patch ending at 4.0 m runs as
 //   shipped (the 5 kg box never gets there). The 2 kg box (15.7 N on the grass, about what 5 kg takes on
 //   the hardwood) and the 3 kg box track: above. Between them and 5 kg (main efaab58): 3 kg with the patch at
 //   3.5 m 0.067 / 0.277 (dip 0.094, recovered 8.5 s after the front face, 5.0 s after the trunk); 3.5 kg
