@@ -10,11 +10,13 @@ control:
   max_position_error: 0.1   # m; the MPC's reference anchor is re-set to at most this far from the robot and
                             # moves on with the desired velocity from there (Cheetah-Software,
                             # user/MIT_Controller/Controllers/convexMPC/ConvexMPCLocomotion.cpp: max_pos_error = .1)
-  max_plan_age: 0.1         # s, real-time mode only: the leg loop applies the newest MPC plan at the current
-                            # time within it; an older plan (MPC stalled or gone) gives safety's joint-PD stand. Plans
-                            # come every mpc_period: measured plan age p99 12-13 ms, max 19 ms (push_5kg in
-                            # real time, load 7 on 2 cores). 0.1 s leaves room for about nine late or failed
-                            # solves and is a quarter of the 0.4 s horizon.
+  max_plan_age: 0.02        # s of robot time, real-time mode only: the leg loop applies the newest MPC plan at the
+                            # current time within it while its observation is younger than this; from the tick it
+                            # is this old (the MPC, or an input it waits for, stopped, was killed or stalled: a
+                            # plan is never solved from an observation after the fault) safety's joint-PD stand.
+                            # Issue 11: stand within 20 ms of robot time of the fault. Plans come every mpc_period
+                            # and are then 2-5 ms old (the solve): measured plan age p99 12-13 ms, max 19 ms
+                            # (push_5kg in real time, load 4-7 on 2 cores; README "Real-time mode")
   max_failed_solves: 3      # a failed MPC solve is counted and the previous solution, shifted to the current time,
                             # is applied; this many failed solves in a row (3 x mpc_period = 0.03 s, well inside
                             # the 0.4 s horizon) or a shift past the horizon: safety's joint-PD stand until a

@@ -14,6 +14,8 @@ geometry_msgs/Vector3[4] foot_velocity_body  # relative to the trunk, trunk fram
 geometry_msgs/Point[4] terrain_footholds     # last firm stance position per foot (the terrain plane's data)
 geometry_msgs/Point[4] liftoff               # estimated foot position at its last lift-off
 bool fallen                                  # latched: tilted beyond safety.max_tilt, safe damping mode
+bool legs_stood                              # the legs stood on joint PD at the previous tick (ground_forces.safe_stand:
+                                             # failed solves, a stale plan): the adaptive law holds (AdaptiveStage)
 # The traction estimate (control/TractionStage.h) from this tick's estimate and the ground forces applied at
 # the previous tick. traction_enabled false (baseline, traction.enabled false): the controller nodes run on
 # mpc.mu and the fields below stay the estimator's start values.

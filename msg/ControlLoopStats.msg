@@ -8,4 +8,5 @@ float64 period_max_ms
 float64 plan_age_p99_ms   # age of the applied MPC plan at the tick (robot time), 99th percentile
 float64 plan_age_max_ms
 int64 stale_plan_ticks    # ticks with no plan younger than control.max_plan_age: joint-PD stand
+int64 stale_plan_episodes # runs of such ticks (stands begun)
 int64 late_ticks          # periods longer than kLatePeriodFactor (1.5) control periods (GraphConfig.h)

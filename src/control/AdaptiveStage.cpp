@@ -11,18 +11,20 @@ AdaptiveStage::AdaptiveStage(const ControllerSettings& settings)
     : enabled_(settings.adaptive_enabled),
       dt_(settings.dt),
       max_position_error_(settings.max_position_error),
+      max_accel_(settings.trajectory.max_accel),
       adaptive_(settings.adaptive) {}
 
 void AdaptiveStage::reset() {
   adaptive_.reset();
   reference_offset_.setZero();
+  velocity_offset_.setZero();
   steer_offset_.setZero();
   out_.F_b_world.setZero();
   out_.state = adaptive_.state();
 }
 
 const AdaptiveOutput& AdaptiveStage::update(const BodyState& body, const DesiredSample& desired, bool fallen,
-                                            const TractionEstimate* traction) {
+                                            const TractionEstimate* traction, bool legs_stood) {
   if (fallen) return out_;
   if (!enabled_) {
     out_.F_b_world.setZero();
@@ -30,11 +32,34 @@ const AdaptiveOutput& AdaptiveStage::update(const BodyState& body, const Desired
   }
   const Mat3 Rz = rotationZ(desired.yaw);
   const Mat3 Rt = Rz.transpose();
+  const Vec3 x = Rt * body.pos;
+  const AdaptiveState& last = adaptive_.state();
+  if (legs_stood) {
+    // On the adapted axes x_d = x - e (e: x - x_d at the last tick the legs walked) and x_dot_d the robot's
+    // velocity, through the offsets.
+    const Vec3 x_d_command = Rt * (desired.position + steer_offset_);
+    const Vec3 v = Rt * body.vel;
+    const Vec3 v_command = Rt * desired.velocity;
+    for (int i = 0; i < 3; ++i) {
+      if (adaptive_.settings().active_axes[i] == 0.0) continue;
+      reference_offset_[i] = x[i] - last.e[i] - x_d_command[i];
+      velocity_offset_[i] = v[i] - v_command[i];
+    }
+    return out_;
+  }
+  // After a stand the law's desired velocity returns to the command's at control.max_accel (as the desired
+  // trajectory approaches a new command) and its desired position follows it.
+  Vec3 accel_offset = Vec3::Zero();
+  const double step = max_accel_ * dt_;
+  for (int i = 0; i < 3; ++i) {
+    const double change = std::clamp(velocity_offset_[i], -step, step);
+    velocity_offset_[i] -= change;
+    accel_offset[i] = -change / dt_;
+  }
+  reference_offset_ += velocity_offset_ * dt_;
   const double force_max = adaptive_.settings().force_max;
   Vec3 limit = Vec3::Constant(force_max);
   if (traction) limit.head<2>().setConstant(std::min(force_max, traction->force_limit));
-  const Vec3 x = Rt * body.pos;
-  const AdaptiveState& last = adaptive_.state();
   // Keeping the box on the head: a box that slides to one side of the head pushes on the head off the
   // trunk's centre line, and its moment turns the robot towards that side (yaw below yaw_d when the box is
   // on the right). While pushing, the desired position moves sideways towards that side, so that the
@@ -51,14 +76,14 @@ const AdaptiveOutput& AdaptiveStage::update(const BodyState& body, const Desired
   if (std::abs(lateral_error) >= max_position_error_ && lateral_rate * lateral_error > 0.0) lateral_rate = 0.0;
   steer_offset_ += Rz * Vec3(0.0, lateral_rate * dt_, 0.0);
   Vec3 x_d = Rt * (desired.position + steer_offset_) + reference_offset_;
-  const Vec3 x_dot_d = Rt * desired.velocity + Vec3(0.0, lateral_rate, 0.0);
+  const Vec3 x_dot_d = Rt * desired.velocity + velocity_offset_ + Vec3(0.0, lateral_rate, 0.0);
   for (int i = 0; i < 2; ++i) {
     if (limit[i] >= force_max || std::abs(last.F_b_unclamped[i]) <= limit[i]) continue;
     const double clamped = x[i] - std::clamp(x[i] - x_d[i], -max_position_error_, max_position_error_);
     reference_offset_[i] += clamped - x_d[i];
     x_d[i] = clamped;
   }
-  const Vec3 F_heading = adaptive_.update(x, Rt * body.vel, x_d, x_dot_d, Rt * desired.acceleration,
+  const Vec3 F_heading = adaptive_.update(x, Rt * body.vel, x_d, x_dot_d, Rt * desired.acceleration + accel_offset,
                                           dt_, limit);
   out_.F_b_world = Rz * F_heading;
   out_.state = adaptive_.state();

@@ -29,7 +29,10 @@ LowCmd LocomotionController::update(const LowState& state, const BodyState* exte
       state, gait, external_state, traction_.enabled() ? &traction_.footTrust() : nullptr);
   // The MPC stage's output before this tick's solve: the forces the legs applied at the previous tick.
   const TractionEstimate* traction = traction_.enabled() ? &traction_.update(estimation_, mpc_.output()) : nullptr;
-  const AdaptiveOutput& adaptive = adaptive_.update(estimation.body, desired, estimation.fallen, traction);
+  // The legs stood at the previous tick (the MPC stage's safe stand): the adaptive law holds, as the
+  // graph's adaptive node does on BodyEstimate.legs_stood (the estimator's copy of that tick's forces).
+  const AdaptiveOutput& adaptive =
+      adaptive_.update(estimation.body, desired, estimation.fallen, traction, mpc_.output().safe_stand);
   const MpcStageOutput& mpc = mpc_.update(estimation.body, estimation_.terrain(), desired, gait, adaptive.F_b_world,
                                           estimation.fallen, traction);
   if (mpc.safe_stand) return legs_.safeStand(estimation);

@@ -11,11 +11,16 @@ void MpcPlan::resize(int rows) {
   contact.assign(rows, PerLeg<bool>{});
 }
 
+namespace {
+// Robot times are ROS stamps (integer nanoseconds): an age within this of the limit has reached it.
+constexpr double kStampTolerance = 1e-9;  // s
+}  // namespace
+
 PlanSample evaluatePlan(const MpcPlan& plan, double t, double max_age) {
   PlanSample s;
   s.age = t - plan.t0;
   const double since = std::max(0.0, s.age);
-  if (plan.rows() == 0 || plan.dt <= 0.0 || s.age > max_age || since >= plan.rows() * plan.dt) {
+  if (plan.rows() == 0 || plan.dt <= 0.0 || s.age >= max_age - kStampTolerance || since >= plan.rows() * plan.dt) {
     s.status = PlanStatus::Stale;
     return s;
   }

@@ -1,5 +1,5 @@
 // AdaptiveStage's steering by the heading error while pushing (docs/ARCHITECTURE.md "Keeping the box on
-// the head"): hand cases on config/controller.yaml's settings.
+// the head") and its hold while the legs stand: hand cases on config/controller.yaml's settings.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -66,6 +66,66 @@ TEST(AdaptiveStage, SteersTowardsTheHeadingErrorWhilePushing) {
   EXPECT_NEAR(moved.y(), -a.heading_steer_gain * 0.1 * n * s.dt, 1e-9);
   stage.reset();
   EXPECT_EQ(stage.steerOffset().norm(), 0.0);
+}
+
+// A desired trajectory running on at 0.3 m/s (push_5kg's command) past a robot that pushes at 0.3 m/s and
+// then stands still for 0.25 s (rostest a1_sim's MPC stall). `stood` says which ticks the legs stood.
+struct StandRun {
+  AdaptiveStage stage{settings()};
+  double t = 0.0;
+  double x = 0.0;  // robot position along the push
+  static constexpr double kSpeed = 0.3;
+
+  DesiredSample desired() const {
+    DesiredSample d;
+    d.position = Vec3(kSpeed * t, 0.0, 0.3);
+    d.velocity = Vec3(kSpeed, 0.0, 0.0);
+    return d;
+  }
+  // One tick: the robot at x, moving at v.
+  const AdaptiveOutput& tick(double v, bool stood) {
+    BodyState b = bodyAt(Vec3(x, 0.0, 0.3), 0.0);
+    b.vel = Vec3(v, 0.0, 0.0);
+    const AdaptiveOutput& out = stage.update(b, desired(), false, nullptr, stood);
+    t += 0.001;
+    x += v * 0.001;
+    return out;
+  }
+};
+
+TEST(AdaptiveStage, NothingIntegratesWhileTheLegsStandAndWalkingResumesFromTheSameError) {
+  const int walk = 2000, stand = 250;
+  StandRun run;
+  run.x = -0.05;  // 5 cm behind: the law pushes (theta_hat grows)
+  for (int i = 0; i < walk; ++i) run.tick(StandRun::kSpeed, false);
+  const AdaptiveState before = run.stage.output().state;
+  const Vec3 F_before = run.stage.output().F_b_world;
+  ASSERT_GT(before.theta_hat[0], 0.0);
+  for (int i = 0; i < stand; ++i) {
+    const AdaptiveOutput& out = run.tick(0.0, true);
+    ASSERT_EQ(out.F_b_world, F_before) << "tick " << i << " of the stand";
+    ASSERT_EQ(out.state.theta_hat, before.theta_hat);
+    ASSERT_EQ(out.state.m_hat, before.m_hat);
+  }
+  // The first tick walking again, the robot still at rest: the desired position ran 0.075 m on during the
+  // stand, the law's did not (e as before), and the law's desired velocity is the robot's, returning to the
+  // command's at control.max_accel: F_b goes on from its held value. Without that, -K_D s would have added
+  // K_D x 0.3 m/s = 60 N at once.
+  const AdaptiveOutput& resumed = run.tick(0.0, false);
+  EXPECT_NEAR(resumed.state.e[0], before.e[0], 1e-3);
+  EXPECT_NEAR(resumed.state.e_dot[0], 0.0, 1e-2);
+  EXPECT_NEAR(resumed.F_b_world.x(), F_before.x(), 3.0);
+  // Walking on at the command's speed: 0.3 s later the law's desired velocity is the command's again.
+  for (int i = 0; i < 300; ++i) run.tick(StandRun::kSpeed, false);
+  EXPECT_NEAR(run.stage.output().state.e_dot[0], 0.0, 1e-9);
+
+  // What the hold prevents: the same stand fed to the law as walking (no legs_stood) winds it up.
+  StandRun unheld;
+  unheld.x = -0.05;
+  for (int i = 0; i < walk; ++i) unheld.tick(StandRun::kSpeed, false);
+  for (int i = 0; i < stand; ++i) unheld.tick(0.0, false);
+  EXPECT_GT(unheld.stage.output().F_b_world.x(), F_before.x() + 20.0);
+  EXPECT_LT(unheld.stage.output().state.e[0], before.e[0] - 0.07);
 }
 
 TEST(AdaptiveStage, BaselineNeitherPushesNorSteers) {

@@ -71,6 +71,22 @@ TEST(PlanEvaluation, AgeLimitAndEnd) {
   EXPECT_EQ(evaluatePlan(MpcPlan{}, 1.0, 0.1).status, PlanStatus::Stale);  // empty plan
 }
 
+// The leg loop's watchdog on robot time: at 1 kHz ticks stamped in nanoseconds, a plan whose observation was
+// at t0 is applied up to the tick before t0 + max_age and stood on from the tick at t0 + max_age on (the
+// stamps' rounding either way), so a leg loop stands at most max_age after the MPC's last observation.
+TEST(PlanEvaluation, StaleFromTheTickTheAgeReachesTheLimit) {
+  const double max_age = 0.02;
+  for (const long t0_ms : {1000L, 2537L, 123456L}) {
+    const MpcPlan p = numberedPlan(t0_ms * 1e-3);
+    for (long k = 0; k <= 25; ++k) {
+      // As the leg loop computes it: both times from ROS stamps (integer ns) converted to seconds.
+      const double t = static_cast<double>((t0_ms + k) * 1000000L) * 1e-9;
+      const PlanStatus expected = k < 20 ? PlanStatus::Fresh : PlanStatus::Stale;
+      EXPECT_EQ(evaluatePlan(p, t, max_age).status, expected) << "t0 " << t0_ms << " ms, tick +" << k << " ms";
+    }
+  }
+}
+
 TEST(PlanBufferTest, SwapsInTheNewestPlanOnUpdateOnly) {
   PlanBuffer buffer(kRows);
   EXPECT_FALSE(buffer.update());
@@ -208,7 +224,8 @@ TEST(MpcThreadTest, SolvesTheNewestObservationOffTheCallersThread) {
 
 TEST(ControllerSettingsTest, MaxPlanAgeWithinTheHorizon) {
   const std::string config = ScenarioRunner::defaultConfigPath();
-  EXPECT_DOUBLE_EQ(loadControllerSettings(config, YAML::Node(), "trot", "adaptive").max_plan_age, 0.1);
+  // config/controller.yaml: issue 11's 20 ms from a stopped MPC to the stand.
+  EXPECT_DOUBLE_EQ(loadControllerSettings(config, YAML::Node(), "trot", "adaptive").max_plan_age, 0.02);
   EXPECT_DOUBLE_EQ(loadControllerSettings(config, YAML::Load("{control: {max_plan_age: 0.2}}"), "trot", "adaptive")
                        .max_plan_age,
                    0.2);

@@ -121,3 +121,37 @@ def pids_of(node):
     """The pids of the processes running the package's executable `node` (pgrep on its path)."""
     out = subprocess.run(["pgrep", "-f", "lib/adaptive_locomanip/" + node], capture_output=True, text=True).stdout
     return [int(p) for p in out.split()]
+
+
+# Issue 11: a killed or stalled controller node -> the robot stands (or damps) within 20 ms of robot time.
+STAND_REACTION_MAX_S = 0.020
+STAMP_TOLERANCE_S = 1e-6
+
+
+def stand_reaction(input_stamps, stand_stamps, end):
+    """How soon, in robot time, the leg loop stood after an input stopped: (t_stop, reaction s or None).
+    input_stamps: the robot times of the stopped input's messages (an MPC plan's observation, F_b's tick);
+    t_stop is the newest of them before their longest silence, the silence running to `end` (the newest robot
+    time seen) if they never came back. Nothing after a fault is stamped with a later time, so t_stop is at or
+    before the fault and the reaction returned is at least the reaction to the fault itself. stand_stamps: the
+    robot times of the leg loop's stand ticks (ground_forces.safe_stand); the reaction is the first after
+    t_stop minus t_stop."""
+    stamps = sorted(input_stamps)
+    if not stamps:
+        return None, None
+    silences = [(b - a, a) for a, b in zip(stamps, stamps[1:])] + [(end - stamps[-1], stamps[-1])]
+    t_stop = max(silences)[1]
+    after = [t for t in stand_stamps if t > t_stop]
+    return t_stop, (min(after) - t_stop if after else None)
+
+
+def log_column(out_dir, name, log="log.csv"):
+    """(t, value) of one column of a run's log.csv."""
+    with open(os.path.join(out_dir, log)) as f:
+        header = f.readline().strip().split(",")
+        i, ti = header.index(name), header.index("t")
+        rows = []
+        for line in f:
+            v = line.strip().split(",")
+            rows.append((float(v[ti]), float(v[i])))
+    return rows

@@ -7,16 +7,17 @@ rostest a1_sim's (its plan ages: the leg loop stands, a respawned MPC walks on).
   ends: completed false, "controller lost", the cause (the input that stopped first, its node, that node's
   process gone or stopped), the reaction <= 20 ms of robot time, the trunk up, no torque asked over the limit.
 - The adaptive force estimator: the MPC waits for its force, so plans stop and the leg loop stands on the
-  stale plan after control.max_plan_age (0.1 s: the plan is valid that long, so the reaction is that age, not
-  20 ms). The bridge keeps getting commands; the run ends when nothing advances after the scenario's end
-  (metrics_node input_timeout): "stalled:", naming the adaptive node's topic and process.
+  stale plan once its observation is control.max_plan_age (20 ms) old: the stand comes <= 20 ms of robot time
+  after the adaptive node's last F_b (issue 11; no plan is solved from a later observation). The bridge keeps
+  getting commands; the run ends when nothing advances after the scenario's end (metrics_node input_timeout):
+  "stalled:", naming the adaptive node's topic and process.
 - The sim link (unitree_bridge_node, the robot side): the controllers get no state; the record says the robot
   side stalled, naming its process, never a lost controller. (A stopped or killed sim cannot be asked about
   its trunk: nothing is asserted about the robot.)
 Measured (commit of this test, 2-core machine at load 6-10, two runs, all 10 cases in 109 s and 103 s, 7-17 s wall
 each): reaction 18-19 ms, trunk >= 0.198 m over the 0.5 s of damping, tilt <= 0.157 rad, |tau| asked <= 13.3 N m
 (limit 33.5);
-adaptive node lost: 5239-5310 stand ticks, no fall. With the nodes at normal scheduling (no chrt) and a 15 ms
+adaptive node lost: 5239-5310 stand ticks, no fall (both at max_plan_age 0.1 s). With the nodes at normal scheduling (no chrt) and a 15 ms
 watchdog the start-up alone damped the robot in 3 of 3 tries (16-80 ms gaps between commands)."""
 import os
 import re
@@ -29,7 +30,8 @@ import unittest
 import graph_common as gc  # first: puts the devel space's messages on the path
 import rospy
 import rostest
-from adaptive_locomanip.msg import ControlLoopStats
+from adaptive_locomanip.msg import ControlLoopStats, GroundReactionForces
+from geometry_msgs.msg import WrenchStamped
 from std_msgs.msg import String
 
 OUT = os.path.join(os.environ.get("TMPDIR", "/tmp"), "adaptive_locomanip_rostest", "a1_faults")
@@ -70,12 +72,13 @@ class A1Faults(unittest.TestCase):
         rospy.Subscriber("/bridge/stats", ControlLoopStats, lambda m: cls.periods.__setitem__(0, m.ticks), queue_size=1)
         rospy.Subscriber("/bridge/mode", String, lambda m: cls.modes.append(m.data), queue_size=10)
 
-    def run_fault(self, node, sig, extra_args=()):
+    def run_fault(self, node, sig, extra_args=(), on_attempt=lambda: None):
         """run_fault_once, again once when the bridge damped before the fault: with the short watchdog
         (COMMAND_TIMEOUT_S) a loaded, non-real-time host can leave one late command before the fault, and such
         a run says nothing about the fault's handling. A second damping before the fault fails the test. A graph
         that never reaches the fault fails at once (see run_fault_once)."""
         for attempt in range(PRE_FAULT_ATTEMPTS):
+            on_attempt()  # a record of the run the result comes from
             result = self.run_fault_once(node, sig, extra_args, last=attempt + 1 == PRE_FAULT_ATTEMPTS)
             if result is not None:
                 return result
@@ -158,11 +161,35 @@ class A1Faults(unittest.TestCase):
 
     def check_adaptive_lost(self, sig):
         node = "adaptive_force_node"
-        m, _, wall = self.run_fault(node, sig)
+        # Subscribed for these two cases only: two more 1 kHz TCP subscribers of the graph's callback thread.
+        f_b, stands, newest = [], [], [0.0]
+
+        def clear():
+            del f_b[:], stands[:]
+            newest[0] = 0.0
+
+        def on_forces(msg):
+            t = msg.header.stamp.to_sec()
+            newest[0] = max(newest[0], t)
+            if msg.safe_stand:
+                stands.append(t)
+        subs = [rospy.Subscriber("/adaptive/force", WrenchStamped, lambda msg: f_b.append(msg.header.stamp.to_sec()),
+                                 queue_size=5000, tcp_nodelay=True),
+                rospy.Subscriber("/mpc/ground_forces", GroundReactionForces, on_forces, queue_size=5000,
+                                 tcp_nodelay=True)]
+        try:
+            m, _, wall = self.run_fault(node, sig, on_attempt=clear)
+        finally:
+            for sub in subs:
+                sub.unregister()
         state = "gone" if sig == signal.SIGKILL else "stopped"
-        print("%s %s: %s | stale_plan_ticks %d, fell %s; %.0f s wall" % (
+        t_stop, reaction = gc.stand_reaction(f_b, stands, newest[0])
+        print("%s %s: %s | stale_plan_ticks %d, fell %s, last F_b t=%s, stood %s ms after it; %.0f s wall" % (
             "kill -9" if sig == signal.SIGKILL else "SIGSTOP", node, m.get("error"), m["stale_plan_ticks"], m["fell"],
-            wall))
+            "%.3f" % t_stop if t_stop is not None else "none",
+            "%.1f" % (reaction * 1e3) if reaction is not None else "never", wall))
+        self.assertIsNotNone(reaction, "the leg loop never stood after the adaptive node's F_b stopped")
+        self.assertLessEqual(reaction, gc.STAND_REACTION_MAX_S + gc.STAMP_TOLERANCE_S)
         self.assertFalse(m["completed"])
         error = m.get("error", "")
         self.assertTrue(error.startswith("stalled: "), error)

@@ -1,8 +1,9 @@
 #!/usr/bin/python3
 """a1_hardware.launch: link:=sim pushes a 5 kg box for 8 s in real time (no fall, tracking, completed, the
 real-time keys in metrics.json, graph_manager's exit status 0 after it; timing itself is reported, never
-asserted: the machine may be loaded); with the MPC's process stopped for 0.25 s mid-push the leg loop stands
-on its own and walks on once plans come again; link:=sdk refuses to start without robot_ip:= and, in a build without the SDK, with it."""
+asserted: the machine may be loaded); with the MPC's process stopped for 0.25 s mid-push, or killed and
+respawned, the leg loop stands within 20 ms of robot time of the MPC's last observation (issue 11), F_b holds
+while it stands, and it walks on once plans come again; link:=sdk refuses to start without robot_ip:= and, in a build without the SDK, with it."""
 import os
 import signal
 import subprocess
@@ -13,7 +14,7 @@ import unittest
 import graph_common as gc  # first: puts the devel space's messages on the path
 import rospy
 import rostest
-from adaptive_locomanip.msg import ControlLoopStats, MpcPlanStamped
+from adaptive_locomanip.msg import ControlLoopStats, GroundReactionForces, MpcPlanStamped
 from nav_msgs.msg import Odometry
 from adaptive_locomanip.srv import SetMode
 from std_msgs.msg import Empty, String
@@ -30,7 +31,14 @@ OBJECT_MOVED_MIN_M = 1.5   # 0.3 m/s from t = 1 s, the box met at about 1.5 s: a
 
 
 STALL_AFTER_PERIODS = 3000  # bridge periods (3 s of robot time): walking, against the box
-STALL_S = 0.25              # > control.max_plan_age (0.1 s): the leg loop must stand for about 0.15 s
+STALL_S = 0.25              # >> control.max_plan_age (0.02 s): the leg loop must stand for about 0.23 s
+# While the legs stand the adaptive law holds (AdaptiveStage, BodyEstimate.legs_stood): F_b over the stand stays
+# within its largest value over the FB_BEFORE_S of robot time before the MPC stopped + FB_MARGIN_N (the adaptive
+# node learns of the stand a tick or two after the leg loop, from the estimator's copy of the applied forces;
+# the law moves F_b by well under 1 N a tick). Without the hold the velocity error alone (K_D 200 x 0.3 m/s)
+# added 60 N at once and the integral wound F_b up to its 150 N clamp.
+FB_BEFORE_S = 0.5
+FB_MARGIN_N = 5.0
 STALL_WAIT_S = 300.0
 # The respawned MPC: its plans (those that came RESPAWN_GAP_MIN_S of wall time after the kill, longer than a
 # process takes to die and be replaced) must bring walking back: the trunk's mean forward velocity over
@@ -51,7 +59,43 @@ def launch(args, timeout):
     return subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=timeout)
 
 
+class StandRecord:
+    """The robot times of the MPC's plans (their observations) and of the leg loop's stand ticks
+    (/mpc/ground_forces, safe_stand), and the newest robot time the leg loop answered."""
+    def __init__(self):
+        self.plans, self.stands, self.newest = [], [], [0.0]
+        self.subs = [
+            rospy.Subscriber("/mpc/plan", MpcPlanStamped, lambda m: self.plans.append(m.header.stamp.to_sec()),
+                             queue_size=100),
+            rospy.Subscriber("/mpc/ground_forces", GroundReactionForces, self.on_forces, queue_size=5000,
+                             tcp_nodelay=True)]
+
+    def on_forces(self, m):
+        t = m.header.stamp.to_sec()
+        self.newest[0] = max(self.newest[0], t)
+        if m.safe_stand:
+            self.stands.append(t)
+
+    def close(self):
+        for sub in self.subs:
+            sub.unregister()
+
+    def reaction(self):
+        """(robot time of the MPC's last observation before its plans stopped, s from it to the first stand)"""
+        return gc.stand_reaction(self.plans, self.stands, self.newest[0])
+
+
 class A1Sim(unittest.TestCase):
+    def check_stand_reaction(self, record, what):
+        t_stop, reaction = record.reaction()
+        print("%s: the MPC's last observation before the gap at t=%.3f, the leg loop stood %s ms after it"
+              % (what, t_stop if t_stop is not None else float("nan"),
+                 "%.1f" % (reaction * 1e3) if reaction is not None else "never"))
+        self.assertIsNotNone(reaction, "the leg loop never stood after the MPC's plans stopped")
+        # Issue 11: within 20 ms of robot time of the fault, which came at or after t_stop.
+        self.assertLessEqual(reaction, gc.STAND_REACTION_MAX_S + gc.STAMP_TOLERANCE_S)
+        return t_stop, reaction
+
     def wait_for_periods(self, proc, periods, before):
         """Waits until the bridge has run STALL_AFTER_PERIODS periods (periods[0], from /bridge/stats) while
         the launch `proc` is still up; returns the deadline, for the waits that follow."""
@@ -102,6 +146,8 @@ class A1Sim(unittest.TestCase):
         rospy.init_node("a1_sim_test", anonymous=True)
         periods = [0]
         rospy.Subscriber("/bridge/stats", ControlLoopStats, lambda m: periods.__setitem__(0, m.ticks), queue_size=1)
+        record = StandRecord()
+        self.addCleanup(record.close)
         cmd = ["roslaunch", "adaptive_locomanip", "a1_hardware.launch", "link:=sim", "mpc_process:=true",
                "scenario:=" + scenario, "out:=" + out_dir]
         with open(os.path.join(OUT, "mpc_stall.launch.log"), "w") as log:
@@ -126,14 +172,27 @@ class A1Sim(unittest.TestCase):
         self.assertTrue(m["completed"], m.get("error"))
         self.assertGreater(m["stale_plan_ticks"], 0, "the leg loop never saw a stale plan")
         self.assertFalse(m["fell"])
-        # Measured in 10 runs (2026-12-22, wip/rtstall2): 181-254 stand ticks, vx_rmse 0.033-0.066 over [4, 8] s
-        # (the recovery included), box moved 1.83-1.91 m. What this caught: the traction estimate read the
-        # stand's foot motion as a slip and held F_b at 24 N for seconds after the stall (box 1.0-1.15 m).
+        # Measured in 10 runs (2026-12-22, wip/rtstall2, max_plan_age 0.1 s): 181-254 stand ticks, vx_rmse
+        # 0.033-0.066 over [4, 8] s (the recovery included), box moved 1.83-1.91 m. What this caught: the traction
+        # estimate read the stand's foot motion as a slip and held F_b at 24 N for seconds after the stall (box
+        # 1.0-1.15 m).
         self.assertGreaterEqual(m["object_displacement_m"], OBJECT_MOVED_MIN_M)
+        t_stop, reaction = self.check_stand_reaction(record, "MPC stopped")
+        # The stand: from its first tick to the observation of the first plan after the stall.
+        onset = t_stop + reaction
+        resumed = min([p for p in record.plans if p > t_stop] or [record.newest[0]])
+        f_b = gc.log_column(out_dir, "F_b_x")
+        before = [f for t, f in f_b if t_stop - FB_BEFORE_S <= t <= t_stop]
+        during = [f for t, f in f_b if onset <= t <= resumed]
+        self.assertTrue(before and during, "no log.csv rows around the stall")
+        print("F_b_x: max %.1f N over the %.1f s before the stall, %.1f-%.1f N while the legs stood (t %.3f-%.3f)"
+              % (max(before), FB_BEFORE_S, min(during), max(during), onset, resumed))
+        self.assertLessEqual(max(during), max(before) + FB_MARGIN_N)
 
     def test_mpc_killed_respawns_and_walks_on(self):
         # kill -9 of the MPC's own process mid-push: roslaunch respawns it (a1_hardware.launch, respawn), the
-        # leg loop stands on the stale plan meanwhile, and the new process' plans make it walk on.
+        # leg loop stands on the stale plan meanwhile (within 20 ms of the killed MPC's last observation), and
+        # the new process' plans make it walk on.
         scenario = os.path.join(os.path.dirname(os.path.abspath(__file__)), "scenarios", "push_5kg_8s.yaml")
         out_dir = os.path.join(OUT, "mpc_killed")
         metrics = os.path.join(out_dir, "metrics.json")
@@ -144,6 +203,8 @@ class A1Sim(unittest.TestCase):
         periods = [0]
         plans = []   # (robot time of the plan, wall time it came)
         truth = []   # (robot time, vx)
+        record = StandRecord()
+        self.addCleanup(record.close)
         rospy.Subscriber("/bridge/stats", ControlLoopStats, lambda m: periods.__setitem__(0, m.ticks), queue_size=1)
         rospy.Subscriber("/mpc/plan", MpcPlanStamped, lambda m: plans.append((m.header.stamp.to_sec(), time.monotonic())),
                          queue_size=100)
@@ -181,6 +242,7 @@ class A1Sim(unittest.TestCase):
         self.assertFalse(m["fell"])
         # Measured in 2 runs: no plan for 0.95-1.08 s of robot time (the new process' start-up), 855-1086 stand ticks.
         self.assertGreater(m["stale_plan_ticks"], 0, "the leg loop never stood on a stale plan")
+        self.check_stand_reaction(record, "MPC killed")
         self.assertTrue(walk, "no ground truth after the new MPC's first plan")
         # Measured: 0.41-0.47 m/s (catching up with the desired trajectory after the stand), box moved 1.79-1.94 m.
         self.assertGreaterEqual(vx_mean, RESUMED_VX_MIN)

@@ -17,8 +17,21 @@ class AdaptiveStage {
   // horizontal components of F_b by its force_limit; while that bound holds F_b back, the desired
   // position the law tracks is kept within control.max_position_error of the robot (as the MPC's anchor):
   // a robot that cannot push harder is not also asked to catch up afterwards.
+  //
+  // legs_stood: the legs stood on joint PD at the previous tick and applied no force of the MPC
+  // (MpcStageOutput::safe_stand: failed solves in lockstep, a stale plan in real time; the graph carries it
+  // in BodyEstimate.legs_stood). The desired trajectory moves on while the robot stands still, and the error
+  // that builds is not the load's: integrated, it wound F_b up to its clamp. So nothing integrates, F_b is
+  // held, and the law's desired trajectory moves with the robot: its position at the error the robot had
+  // when the stand began, its velocity the robot's. Walking resumes from that error, not from the distance
+  // the command ran on meanwhile (the MPC's own anchor, control.max_position_error, limits the MPC's), and
+  // the law's desired velocity returns to the command's at control.max_accel, so F_b resumes from its held
+  // value instead of jumping by K_D times the command's speed.
   const AdaptiveOutput& update(const BodyState& body, const DesiredSample& desired, bool fallen,
-                               const TractionEstimate* traction = nullptr);
+                               const TractionEstimate* traction, bool legs_stood);
+  const AdaptiveOutput& update(const BodyState& body, const DesiredSample& desired, bool fallen) {
+    return update(body, desired, fallen, nullptr, false);
+  }
 
   // New gains from the next update() on, the estimates kept; throws ConfigError (AdaptiveGains::validate)
   // and keeps the previous gains when one is bad.
@@ -33,7 +46,9 @@ class AdaptiveStage {
   bool enabled_;
   double dt_;
   double max_position_error_;
+  double max_accel_;                      // control.max_accel, the law's desired velocity's return after a stand
   Vec3 reference_offset_ = Vec3::Zero();  // heading frame: the law's desired position minus the command's
+  Vec3 velocity_offset_ = Vec3::Zero();   // heading frame: the law's desired velocity minus the command's
   Vec3 steer_offset_ = Vec3::Zero();      // world: the steering's sideways shift of that position (steer())
   AdaptiveForceEstimator adaptive_;
   AdaptiveOutput out_;

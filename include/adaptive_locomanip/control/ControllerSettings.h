@@ -58,7 +58,7 @@ struct ControllerSettings {
   double mpc_period = 0.03;
   double startup_time = 0.5;
   double max_position_error = 0.1;  // m, the MPC reference anchor's largest distance from the robot
-  double max_plan_age = 0.1;         // s; real-time mode: an older MPC plan is not applied (joint-PD stand)
+  double max_plan_age = 0.02;        // s; real-time mode: a plan this old is not applied (joint-PD stand)
   int max_failed_solves = 3;         // failed MPC solves in a row (each: the previous solution, shifted) before the stand
   TrajectorySettings trajectory;
   GaitSettings gait;

@@ -32,8 +32,8 @@ struct MpcPlan {
 
 enum class PlanStatus {
   None,   // no plan yet
-  Fresh,  // a plan no older than the allowed age covers t
-  Stale,  // the newest plan is older than the allowed age (or t is past its end)
+  Fresh,  // a plan younger than the allowed age covers t
+  Stale,  // the newest plan has reached the allowed age (or t is past its end)
 };
 
 struct PlanSample {
@@ -44,9 +44,12 @@ struct PlanSample {
   PerLeg<bool> contact{};
 };
 
-// The plan at time t: Fresh with row floor((t - t0) / dt) when 0 <= t - t0 <= max_age and t is before the
-// plan's end; a t slightly before t0 (a plan solved from a newer observation than the caller's) evaluates
-// row 0. Stale otherwise.
+// The plan at time t: Fresh with row floor((t - t0) / dt) when t - t0 < max_age and t is before the plan's
+// end; a t slightly before t0 (a plan solved from a newer observation than the caller's) evaluates row 0.
+// Stale otherwise: from the tick at which the newest plan's observation is max_age old. Since no plan can be
+// solved from an observation made after the MPC (or an input it waits for) stopped, t0 is never later than
+// that fault, and a leg loop on robot time stands at most max_age after it, whether the process was killed,
+// stopped or only its thread stalled (they look alike to the leg loop: no new plan).
 PlanSample evaluatePlan(const MpcPlan& plan, double t, double max_age);
 
 class PlanBuffer {

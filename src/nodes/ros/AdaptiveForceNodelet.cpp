@@ -1,6 +1,6 @@
 // adaptive_force_node: estimate + desired state -> AdaptiveStage -> F_b (WrenchStamped, odom frame) and
 // the adaptive law's state (m_hat, theta_hat, s). Live gains: dynamic_reconfigure (cfg/AdaptiveGains.cfg),
-// applied at the next tick. F_b's bound from traction comes in BodyEstimate. Diagnostics: the input rate and the estimates (saturation).
+// applied at the next tick. F_b's bound from traction and whether the legs stood (the law then holds) come in BodyEstimate. Diagnostics: the input rate and the estimates (saturation).
 #include <cstdio>
 
 #include <pluginlib/class_list_macros.hpp>
@@ -90,7 +90,8 @@ class AdaptiveForceNodelet : public GraphNodelet {
       const EstimationOutput est = fromMsg(*body);
       const TractionEstimate traction = tractionFrom(*body);
       const AdaptiveOutput& out =
-          stage_->update(est.body, fromMsg(*desired), est.fallen, body->traction_enabled ? &traction : nullptr);
+          stage_->update(est.body, fromMsg(*desired), est.fallen, body->traction_enabled ? &traction : nullptr,
+                         body->legs_stood);
       auto force = boost::make_shared<geometry_msgs::WrenchStamped>(toWrench(out, frames_));
       auto state = boost::make_shared<AdaptiveStateStamped>(toMsg(out, stage_->enabled()));
       force->header.stamp = state->header.stamp = body->header.stamp;

@@ -2,9 +2,12 @@
 // -> LegStage -> the low-level joint command (LowCmd) stamped t_k, every tick.
 // Lockstep (~realtime false): waits for the MPC's forces stamped with the same tick.
 // Real time (~realtime true): never waits for the MPC. Plans (mpc_plan) go into a PlanBuffer; each tick
-// takes the newest and evaluates it at the tick's own time. With no plan younger than control.max_plan_age
-// (the MPC is stalled or gone; without its balance feedback no force is safe to hold) every joint is held
-// by PD at the stand pose (LegController::stand), or damped once fallen. No command is published
+// takes the newest and evaluates it at the tick's own time. From the tick at which the newest plan's
+// observation is control.max_plan_age (20 ms) old, robot time (the MPC, or an input it waits for, stopped,
+// killed or stalled; without its balance feedback no force is safe to hold) every joint is held by PD at the
+// stand pose (LegController::stand), or damped once fallen. A killed MPC process is not told apart from a
+// stopped one here: roscpp keeps a dropped publisher's link (retrying) until the master drops it, so the
+// subscription's publisher count does not fall at once; the plan's own stamp is the watchdog for both. No command is published
 // before the first plan: the robot side keeps its own safe command until the controller is ready. Publishes
 // the forces it applied (ground_forces) and its own loop statistics (control_stats).
 #include <chrono>
@@ -165,6 +168,7 @@ class LegControllerNodelet : public GraphNodelet {
       const TerrainEstimator terrain = terrainFromFootholds(config_.params.foot_radius, est.terrain_footholds);
       cmd = stage_->update(low, est, terrain, fromMsg(*gait), fromMsg(*desired), plan.force_world);
     } else {
+      if (!standing_) ++stale_episodes_;
       ++stale_ticks_;
       NODELET_WARN_THROTTLE(1.0, "no MPC plan younger than max_plan_age %.3f s at t=%.3f (newest %.3f s old): %s",
                             config_.settings.max_plan_age, t, plan.age, est.fallen ? "damping" : "joint-PD stand");
@@ -174,6 +178,7 @@ class LegControllerNodelet : public GraphNodelet {
         safe_->stand(&cmd);
       }
     }
+    standing_ = plan.status != PlanStatus::Fresh;
     publishCommand(joints->header, cmd);
     cmd_pub_.publish(cmd_);
 
@@ -204,6 +209,7 @@ class LegControllerNodelet : public GraphNodelet {
     s->plan_age_p99_ms = plan_age_.percentile(0.99);
     s->plan_age_max_ms = plan_age_.max();
     s->stale_plan_ticks = stale_ticks_;
+    s->stale_plan_episodes = stale_episodes_;
     s->late_ticks = late_ticks_;
     stats_pub_.publish(s);
   }
@@ -228,7 +234,8 @@ class LegControllerNodelet : public GraphNodelet {
   LogHistogram period_{kHistogramMinMs, kHistogramMaxMs, kHistogramResolution};
   LogHistogram plan_age_{kHistogramMinMs, kHistogramMaxMs, kHistogramResolution};
   std::chrono::steady_clock::time_point last_tick_;
-  long ticks_ = 0, stale_ticks_ = 0, late_ticks_ = 0;
+  long ticks_ = 0, stale_ticks_ = 0, stale_episodes_ = 0, late_ticks_ = 0;
+  bool standing_ = false;  // the last tick stood on a stale plan
   long stale_reported_ = 0;
   std::unique_ptr<NodeDiagnostics> diagnostics_;
 };

@@ -339,6 +339,7 @@ class MetricsNodelet : public GraphNodelet {
       m.extra.emplace_back("plan_age_ms_p99", stats.plan_age_p99_ms);
       m.extra.emplace_back("plan_age_ms_max", stats.plan_age_max_ms);
       m.extra.emplace_back("stale_plan_ticks", static_cast<double>(stats.stale_plan_ticks));
+      m.extra.emplace_back("stale_plan_episodes", static_cast<double>(stats.stale_plan_episodes));
       m.extra.emplace_back("control_late_ticks", static_cast<double>(stats.late_ticks));
       m.extra.emplace_back("metrics_ticks_without_controller_output", static_cast<double>(tr.rows_missing));
       const ControlLoopStats bridge = tr.bridge_stats ? *tr.bridge_stats : ControlLoopStats();

@@ -158,6 +158,7 @@ class StateEstimatorNodelet : public GraphNodelet {
         traction_->enabled() ? traction_->update(*stage_, applied) : traction_->output();
     auto body = boost::make_shared<BodyEstimate>(toMsg(est, frames_));
     setTraction(traction, traction_->enabled(), body.get());
+    body->legs_stood = applied.safe_stand;  // for the adaptive node, as the runner's stages see it
     body->header.stamp = stamp;
     auto odom = boost::make_shared<nav_msgs::Odometry>(toOdometry(est.body, frames_));
     odom->header.stamp = stamp;
