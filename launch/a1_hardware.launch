@@ -93,10 +93,10 @@
               ns="analyzers/$(arg diagnostics_robot)"/>
   </node>
 
-  <!-- With processes:=, graph_manager's own threads too (roscpp's network threads now carry the commands between
+  <!-- With processes:= or mpc_process:=true, graph_manager's own threads too (roscpp's network threads now carry the commands between
        processes; at normal scheduling they were late by 16-80 ms at load 10). -->
   <node pkg="adaptive_locomanip" type="graph_manager_node" name="graph_manager" output="screen" required="true"
-        launch-prefix="$(eval arg('own_process_prefix') if arg('processes') != '' else '')">
+        launch-prefix="$(eval arg('own_process_prefix') if arg('processes') != '' or arg('mpc_process') else '')">
     <param name="executor" value="$(arg executor)"/>
     <param name="num_worker_threads" value="2"/>  <!-- executor nodelet only -->
     <!-- SCHED_FIFO for the callback thread (the controller chain) where allowed: below the bridge loop's 80. -->
@@ -109,8 +109,11 @@
       + ([] if arg('mpc_process') else ['mpc_node/MpcNodelet'])
       + (['scenario_playback_node/ScenarioPlaybackNodelet', 'metrics_node/MetricsNodelet'] if arg('has_scenario') else [])))"/>
   </node>
+  <!-- Its plans cross processes on roscpp's network threads: at normal scheduling (its own and graph_manager's)
+       they came late enough for 36 stands on plans 20 ms old (control.max_plan_age) in an 8 s push without a
+       fault (rostest a1_sim, 2026-12-22); SCHED_FIFO 70 as the other processes (the MPC thread sets its own 60). -->
   <node if="$(arg mpc_process)" pkg="adaptive_locomanip" type="mpc_node" name="mpc_node" output="screen"
-        respawn="true"/>
+        respawn="true" launch-prefix="$(arg own_process_prefix)"/>
   <node if="$(eval 'gait_scheduler_node' in str(arg('processes')).split(','))" pkg="adaptive_locomanip"
         type="gait_scheduler_node" name="gait_scheduler_node" output="screen"
         launch-prefix="$(arg own_process_prefix)"/>

@@ -122,10 +122,13 @@ class A1Sim(unittest.TestCase):
         self.assertEqual(gc.required_exit_status(result.stdout), 0,
                          "graph_manager's exit status; launch output in %s/push.launch.log" % OUT)
         m = gc.read_metrics(out_dir)
+        # Stands without a fault (a plan 20 ms old: a solve of about 10 ms) are reported, not asserted: they
+        # depend on the machine's load.
         print("real time: vx_rmse %.4f pos_err_rmse %.4f control_period_p99_ms %.3f (max %.3f) plan_age_ms_p99 %.2f "
-              "stale_plan_ticks %d mpc_solves %d mpc_solve_ms_p99 %.3f"
+              "(max %.2f) stale_plan_ticks %d in %d stands, mpc_solves %d mpc_solve_ms_p99 %.3f (max %.3f)"
               % (m["vx_rmse"], m["pos_err_rmse"], m["control_period_p99_ms"], m["control_period_max_ms"],
-                 m["plan_age_ms_p99"], m["stale_plan_ticks"], m["mpc_solves"], m["mpc_solve_ms_p99"]))
+                 m["plan_age_ms_p99"], m["plan_age_ms_max"], m["stale_plan_ticks"], m["stale_plan_episodes"],
+                 m["mpc_solves"], m["mpc_solve_ms_p99"], m["mpc_solve_ms_max"]))
         self.assertTrue(m["completed"], m.get("error"))
         self.assertFalse(m["fell"])
         self.assertLessEqual(m["vx_rmse"], VX_RMSE_MAX)
@@ -133,7 +136,7 @@ class A1Sim(unittest.TestCase):
         self.assertGreaterEqual(m["object_displacement_m"], OBJECT_MOVED_MIN_M)
         self.assertGreater(m["mpc_solves"], 0)
         self.assertGreater(m["control_ticks"], 0)
-        for key in ("control_period_p99_ms", "plan_age_ms_p99", "stale_plan_ticks"):
+        for key in ("control_period_p99_ms", "plan_age_ms_p99", "stale_plan_ticks", "stale_plan_episodes"):
             self.assertIn(key, m)
 
     def test_mpc_stall_stands_then_walks_on(self):
