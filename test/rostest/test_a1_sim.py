@@ -39,6 +39,7 @@ STALL_S = 0.25              # >> control.max_plan_age (0.02 s): the leg loop mus
 # added 60 N at once and the integral wound F_b up to its 150 N clamp.
 FB_BEFORE_S = 0.5
 FB_MARGIN_N = 5.0
+STAND_TICK_GAP_S = 0.0015  # between two stand ticks of one stand (1 kHz)
 STALL_WAIT_S = 300.0
 # The respawned MPC: its plans (those that came RESPAWN_GAP_MIN_S of wall time after the kill, longer than a
 # process takes to die and be replaced) must bring walking back: the trunk's mean forward velocity over
@@ -175,15 +176,23 @@ class A1Sim(unittest.TestCase):
         self.assertTrue(m["completed"], m.get("error"))
         self.assertGreater(m["stale_plan_ticks"], 0, "the leg loop never saw a stale plan")
         self.assertFalse(m["fell"])
+        # At 20 ms with the adaptive hold (2 runs, 2026-12-22, load 5-10): 398 / 444 stand ticks (the MPC's
+        # process needs 0.15-0.2 s of robot time after SIGCONT for its first plan), box 1.71 / 1.72 m, the stand
+        # 20.0 ms after the MPC's last observation, F_b held at 46.9 / 54.5 N (pre-stall max 46.9 / 71.5 N).
         # Measured in 10 runs (2026-12-22, wip/rtstall2, max_plan_age 0.1 s): 181-254 stand ticks, vx_rmse
         # 0.033-0.066 over [4, 8] s (the recovery included), box moved 1.83-1.91 m. What this caught: the traction
         # estimate read the stand's foot motion as a slip and held F_b at 24 N for seconds after the stall (box
         # 1.0-1.15 m).
         self.assertGreaterEqual(m["object_displacement_m"], OBJECT_MOVED_MIN_M)
         t_stop, reaction = self.check_stand_reaction(record, "MPC stopped")
-        # The stand: from its first tick to the observation of the first plan after the stall.
+        # The stand: its ticks from the first on, while they follow each other (a plan from the observations queued
+        # during the stop comes stale: the legs stand on past its observation's time).
         onset = t_stop + reaction
-        resumed = min([p for p in record.plans if p > t_stop] or [record.newest[0]])
+        resumed = onset
+        for t in sorted(t for t in record.stands if t >= onset):
+            if t - resumed > STAND_TICK_GAP_S:
+                break
+            resumed = t
         f_b = gc.log_column(out_dir, "F_b_x")
         before = [f for t, f in f_b if t_stop - FB_BEFORE_S <= t <= t_stop]
         during = [f for t, f in f_b if onset <= t <= resumed]
@@ -243,11 +252,14 @@ class A1Sim(unittest.TestCase):
                  m["object_displacement_m"]))
         self.assertTrue(m["completed"], m.get("error"))
         self.assertFalse(m["fell"])
-        # Measured in 2 runs: no plan for 0.95-1.08 s of robot time (the new process' start-up), 855-1086 stand ticks.
+        # Measured in 2 runs (max_plan_age 0.1 s): no plan for 0.95-1.08 s of robot time (the new process'
+        # start-up), 855-1086 stand ticks. At 20 ms with the adaptive hold (2 runs, 2026-12-22, load 5-10): no
+        # plan for 1.07 / 0.63 s, 1234 / 1240 stand ticks, the stand 20.0 ms after the last observation.
         self.assertGreater(m["stale_plan_ticks"], 0, "the leg loop never stood on a stale plan")
         self.check_stand_reaction(record, "MPC killed")
         self.assertTrue(walk, "no ground truth after the new MPC's first plan")
-        # Measured: 0.41-0.47 m/s (catching up with the desired trajectory after the stand), box moved 1.79-1.94 m.
+        # Measured: 0.41-0.47 m/s (catching up with the desired trajectory after the stand), box moved 1.79-1.94 m;
+        # with the adaptive law holding over the stand (F_b no longer wound up): 0.28 / 0.32 m/s, box 1.46 / 1.55 m.
         self.assertGreaterEqual(vx_mean, RESUMED_VX_MIN)
 
     def test_estop_damps_at_once_and_latches(self):
