@@ -176,9 +176,10 @@ class A1Sim(unittest.TestCase):
         self.assertTrue(m["completed"], m.get("error"))
         self.assertGreater(m["stale_plan_ticks"], 0, "the leg loop never saw a stale plan")
         self.assertFalse(m["fell"])
-        # At 20 ms with the adaptive hold (2 runs, 2026-12-22, load 5-10): 398 / 444 stand ticks (the MPC's
-        # process needs 0.15-0.2 s of robot time after SIGCONT for its first plan), box 1.71 / 1.72 m, the stand
-        # 20.0 ms after the MPC's last observation, F_b held at 46.9 / 54.5 N (pre-stall max 46.9 / 71.5 N).
+        # At 20 ms with the adaptive hold (3 runs, 2026-12-22, load 5-10): 398 / 444 / 251 stand ticks (under load
+        # the MPC's process needed up to 0.2 s of robot time after SIGCONT for a fresh plan), box 1.71-1.72 m, the
+        # stand 20.0 ms after the MPC's last observation, F_b held at 46.9 / 54.5 / 49.4 N (pre-stall max 46.9 /
+        # 71.5 / 55.8 N).
         # Measured in 10 runs (2026-12-22, wip/rtstall2, max_plan_age 0.1 s): 181-254 stand ticks, vx_rmse
         # 0.033-0.066 over [4, 8] s (the recovery included), box moved 1.83-1.91 m. What this caught: the traction
         # estimate read the stand's foot motion as a slip and held F_b at 24 N for seconds after the stall (box
@@ -253,13 +254,13 @@ class A1Sim(unittest.TestCase):
         self.assertTrue(m["completed"], m.get("error"))
         self.assertFalse(m["fell"])
         # Measured in 2 runs (max_plan_age 0.1 s): no plan for 0.95-1.08 s of robot time (the new process'
-        # start-up), 855-1086 stand ticks. At 20 ms with the adaptive hold (2 runs, 2026-12-22, load 5-10): no
-        # plan for 1.07 / 0.63 s, 1234 / 1240 stand ticks, the stand 20.0 ms after the last observation.
+        # start-up), 855-1086 stand ticks. At 20 ms with the adaptive hold (3 runs, 2026-12-22, load 5-10): no
+        # plan for 1.07 / 0.63 / 0.69 s, 1234 / 1240 / 650 stand ticks, the stand 20.0 ms after the last observation.
         self.assertGreater(m["stale_plan_ticks"], 0, "the leg loop never stood on a stale plan")
         self.check_stand_reaction(record, "MPC killed")
         self.assertTrue(walk, "no ground truth after the new MPC's first plan")
         # Measured: 0.41-0.47 m/s (catching up with the desired trajectory after the stand), box moved 1.79-1.94 m;
-        # with the adaptive law holding over the stand (F_b no longer wound up): 0.28 / 0.32 m/s, box 1.46 / 1.55 m.
+        # with the adaptive law holding over the stand (F_b no longer wound up): 0.28-0.32 m/s, box 1.46-1.62 m.
         self.assertGreaterEqual(vx_mean, RESUMED_VX_MIN)
 
     def test_estop_damps_at_once_and_latches(self):
