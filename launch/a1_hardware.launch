@@ -1,6 +1,6 @@
 <?xml version="1.0"?>
 <!-- CONTRACT: roslaunch adaptive_locomanip a1_hardware.launch [link:=sdk|sim] [robot_ip:=ADDRESS] [scenario:=PATH]
-     [out:=DIR]. The controller nodes in real time (wall clock, no lockstep: the MPC on its own thread, the leg
+     [out:=DIR] [ns:=NAME]. The controller nodes in real time (wall clock, no lockstep: the MPC on its own thread, the leg
      controller applying its newest plan) against unitree_bridge_node, whose 1 kHz loop drives the robot link:
        link:=sdk (default): a real A1 through unitree_legged_sdk 3.3.x. Needs robot_ip:= (no default, so that
                  no command goes to a robot by accident) and a build made with UNITREE_SDK_DIR; refuses otherwise.
@@ -56,12 +56,18 @@
   <arg name="scenario_stem" value="$(eval arg('scenario').split('/')[-1].rsplit('.', 1)[0])"/>
   <arg name="out_dir" value="$(eval (arg('out') if arg('out').startswith('/') else env('PWD') + '/' + arg('out')) if arg('out') != '' else env('PWD') + '/results/' + arg('scenario_stem') + '_realtime')"/>
 
+  <!-- The robot's namespace, as sim.launch's: "" (default) keeps the global names (/a1/imu, /mpc/plan, frames odom,
+       base, ...); ns:=NAME puts every node, topic and param under /NAME/ and prefixes the frames with NAME/
+       (tf_prefix). /use_sim_time stays global. -->
+  <arg name="ns" default=""/>
+
+  <param name="/use_sim_time" value="false"/>
+  <group ns="$(eval arg('ns') if arg('ns') else '/')">  <!-- roslaunch refuses ns="": "/" is the root -->
+  <param name="tf_prefix" value="$(arg ns)" if="$(eval arg('ns') != '')"/>
   <!-- link:=sdk: robot_ip is read here, so roslaunch refuses to start without it ("requires the 'robot_ip' arg to be set"). -->
   <group if="$(eval arg('link') == 'sdk')">
     <param name="unitree_bridge_node/robot_ip" value="$(arg robot_ip)"/>
   </group>
-
-  <param name="/use_sim_time" value="false"/>
   <group ns="graph">
     <param name="scenario" value="$(arg scenario_path)"/>
     <param name="controller" value="$(arg controller)"/>
@@ -142,4 +148,5 @@
   <!-- The robot's tf tree from the estimator's joint_states (as in sim.launch). -->
   <param name="robot_description" textfile="$(find adaptive_locomanip)/urdf/a1.urdf"/>
   <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher"/>
+  </group>
 </launch>

@@ -3,7 +3,7 @@
 real-time keys in metrics.json, graph_manager's exit status 0 after it; timing itself is reported, never
 asserted: the machine may be loaded); with the MPC's process stopped for 0.25 s mid-push, or killed and
 respawned, the leg loop stands within 20 ms of robot time of the MPC's last observation (issue 11), F_b holds
-while it stands, and it walks on once plans come again; link:=sdk refuses to start without robot_ip:= and, in a build without the SDK, with it."""
+while it stands, and it walks on once plans come again; ns:=r1 runs the same under /r1/; link:=sdk refuses to start without robot_ip:= and, in a build without the SDK, with it."""
 import os
 import signal
 import subprocess
@@ -304,6 +304,33 @@ class A1Sim(unittest.TestCase):
                 if proc.poll() is None:
                     proc.send_signal(signal.SIGINT)
                     proc.wait(timeout=60)
+
+    def test_sim_link_in_a_namespace(self):
+        # ns:=r1 (as scenario.launch's): the graph, its topics and params under /r1/, the run as without it.
+        scenario = os.path.join(os.path.dirname(os.path.abspath(__file__)), "scenarios", "push_5kg_8s.yaml")
+        out_dir = os.path.join(OUT, "namespace")
+        metrics = os.path.join(out_dir, "metrics.json")
+        if os.path.exists(metrics):
+            os.remove(metrics)
+        os.makedirs(OUT, exist_ok=True)
+        rospy.init_node("a1_sim_test", anonymous=True)
+        plans = {"/r1/mpc/plan": 0, "/mpc/plan": 0}
+        subs = [rospy.Subscriber(t, MpcPlanStamped, lambda m, t=t: plans.__setitem__(t, plans[t] + 1), queue_size=100)
+                for t in plans]
+        self.addCleanup(lambda: [sub.unregister() for sub in subs])
+        result = launch(["link:=sim", "ns:=r1", "scenario:=" + scenario, "out:=" + out_dir], LAUNCH_TIMEOUT_S)
+        with open(os.path.join(OUT, "namespace.launch.log"), "w") as f:
+            f.write(result.stdout)
+        self.assertTrue(os.path.exists(metrics), "no metrics.json; launch output in %s/namespace.launch.log" % OUT)
+        m = gc.read_metrics(out_dir)
+        print("ns:=r1: completed %s, fell %s, box %.2f m, plans on /r1/mpc/plan %d, on /mpc/plan %d"
+              % (m["completed"], m["fell"], m["object_displacement_m"], plans["/r1/mpc/plan"], plans["/mpc/plan"]))
+        self.assertTrue(m["completed"], m.get("error"))
+        self.assertFalse(m["fell"])
+        self.assertGreaterEqual(m["object_displacement_m"], OBJECT_MOVED_MIN_M)
+        self.assertGreater(plans["/r1/mpc/plan"], 0)
+        self.assertEqual(plans["/mpc/plan"], 0)
+        self.assertIn("process[r1/graph_manager-", result.stdout)  # roslaunch: "process[r1/graph_manager-2]: started"
 
     def test_sdk_link_needs_robot_ip(self):
         result = launch(["link:=sdk"], REFUSE_TIMEOUT_S)
