@@ -34,6 +34,20 @@ const AdaptiveOutput& AdaptiveStage::update(const BodyState& body, const Desired
   const Mat3 Rt = Rz.transpose();
   const Vec3 x = Rt * body.pos;
   const AdaptiveState& last = adaptive_.state();
+  // Keeping the box on the head: a box that slides to one side of the head pushes on the head off the
+  // trunk's centre line, and its moment turns the robot towards that side (yaw below yaw_d when the box is
+  // on the right). While pushing, the desired position moves sideways towards that side, so that the
+  // head moves back under the box: measured on push_arc, the box's offset and the heading error have the
+  // same sign from the first centimetre (docs/ARCHITECTURE.md "Keeping the box").
+  const AdaptiveSettings& p = adaptive_.settings();
+  double lateral_rate = 0.0;
+  if (p.heading_steer_gain > 0.0 && p.Y_f * last.theta_hat[0] >= p.steer_min_push_force) {
+    lateral_rate = p.heading_steer_gain * wrapAngle(body.rpy.z() - desired.yaw);
+  }
+  // Never steer the reference further than max_position_error beside the robot (as the MPC's anchor): a
+  // robot that cannot follow (stalled, slipping) is not dragged sideways.
+  const double lateral_error = (Rt * (desired.position + steer_offset_))[1] + reference_offset_[1] - x[1];
+  if (std::abs(lateral_error) >= max_position_error_ && lateral_rate * lateral_error > 0.0) lateral_rate = 0.0;
   if (legs_stood) {
     // On the adapted axes x_d = x - e (e: x - x_d at the last tick the legs walked) and x_dot_d the robot's
     // velocity, through the offsets.
@@ -43,7 +57,10 @@ const AdaptiveOutput& AdaptiveStage::update(const BodyState& body, const Desired
     for (int i = 0; i < 3; ++i) {
       if (adaptive_.settings().active_axes[i] == 0.0) continue;
       reference_offset_[i] = x[i] - last.e[i] - x_d_command[i];
-      velocity_offset_[i] = v[i] - v_command[i];
+      // The steering's sideways rate is part of the law's desired velocity too: it returns with the rest (the
+      // stand turns the trunk, 0.06-0.13 rad in rostest a1_sim; at heading_steer_gain 4 m/s per rad its rate
+      // at once had put K_D x 0.4 m/s = 80-100 N sideways into F_b, and the robot once drifted off the box).
+      velocity_offset_[i] = v[i] - v_command[i] - (i == 1 ? lateral_rate : 0.0);
     }
     return out_;
   }
@@ -60,20 +77,6 @@ const AdaptiveOutput& AdaptiveStage::update(const BodyState& body, const Desired
   const double force_max = adaptive_.settings().force_max;
   Vec3 limit = Vec3::Constant(force_max);
   if (traction) limit.head<2>().setConstant(std::min(force_max, traction->force_limit));
-  // Keeping the box on the head: a box that slides to one side of the head pushes on the head off the
-  // trunk's centre line, and its moment turns the robot towards that side (yaw below yaw_d when the box is
-  // on the right). While pushing, the desired position moves sideways towards that side, so that the
-  // head moves back under the box: measured on push_arc, the box's offset and the heading error have the
-  // same sign from the first centimetre (docs/ARCHITECTURE.md "Keeping the box").
-  const AdaptiveSettings& p = adaptive_.settings();
-  double lateral_rate = 0.0;
-  if (p.heading_steer_gain > 0.0 && p.Y_f * last.theta_hat[0] >= p.steer_min_push_force) {
-    lateral_rate = p.heading_steer_gain * wrapAngle(body.rpy.z() - desired.yaw);
-  }
-  // Never steer the reference further than max_position_error beside the robot (as the MPC's anchor): a
-  // robot that cannot follow (stalled, slipping) is not dragged sideways.
-  const double lateral_error = (Rt * (desired.position + steer_offset_))[1] + reference_offset_[1] - x[1];
-  if (std::abs(lateral_error) >= max_position_error_ && lateral_rate * lateral_error > 0.0) lateral_rate = 0.0;
   steer_offset_ += Rz * Vec3(0.0, lateral_rate * dt_, 0.0);
   Vec3 x_d = Rt * (desired.position + steer_offset_) + reference_offset_;
   const Vec3 x_dot_d = Rt * desired.velocity + velocity_offset_ + Vec3(0.0, lateral_rate, 0.0);
