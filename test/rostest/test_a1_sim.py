@@ -32,13 +32,17 @@ OBJECT_MOVED_MIN_M = 1.5   # 0.3 m/s from t = 1 s, the box met at about 1.5 s: a
 
 STALL_AFTER_PERIODS = 3000  # bridge periods (3 s of robot time): walking, against the box
 STALL_S = 0.25              # >> control.max_plan_age (0.02 s): the leg loop must stand for about 0.23 s
-# While the legs stand the adaptive law holds (AdaptiveStage, BodyEstimate.legs_stood): F_b over the stand stays
-# within its largest value over the FB_BEFORE_S of robot time before the MPC stopped + FB_MARGIN_N (the adaptive
-# node learns of the stand a tick or two after the leg loop, from the estimator's copy of the applied forces;
-# the law moves F_b by well under 1 N a tick). Without the hold the velocity error alone (K_D 200 x 0.3 m/s)
-# added 60 N at once and the integral wound F_b up to its 150 N clamp.
+# While the legs stand the adaptive law holds (AdaptiveStage, BodyEstimate.legs_stood): over the stand, from
+# FB_HOLD_DELAY_S after its first tick (the adaptive node learns of it a tick or two after the leg loop, from the
+# estimator's copy of the applied forces), F_b moves by at most FB_HOLD_SPREAD_N; and it stays within its largest
+# value over the FB_BEFORE_S of robot time before the MPC stopped + FB_MARGIN_N (the law moves on while the legs
+# still apply the ageing plan, up to 20 ms: F_b rose 14.2 N above that maximum so in one run of 2026-12-22).
+# Without the hold the velocity error alone (K_D 200 x 0.3 m/s) added 60 N at once and the integral wound F_b
+# up to its 150 N clamp.
 FB_BEFORE_S = 0.5
-FB_MARGIN_N = 5.0
+FB_MARGIN_N = 25.0
+FB_HOLD_DELAY_S = 0.003
+FB_HOLD_SPREAD_N = 1.0
 STAND_TICK_GAP_S = 0.0015  # between two stand ticks of one stand (1 kHz)
 STALL_WAIT_S = 300.0
 # The respawned MPC: its plans (those that came RESPAWN_GAP_MIN_S of wall time after the kill, longer than a
@@ -197,9 +201,11 @@ class A1Sim(unittest.TestCase):
         f_b = gc.log_column(out_dir, "F_b_x")
         before = [f for t, f in f_b if t_stop - FB_BEFORE_S <= t <= t_stop]
         during = [f for t, f in f_b if onset <= t <= resumed]
-        self.assertTrue(before and during, "no log.csv rows around the stall")
+        held = [f for t, f in f_b if onset + FB_HOLD_DELAY_S <= t <= resumed]
+        self.assertTrue(before and held, "no log.csv rows around the stall")
         print("F_b_x: max %.1f N over the %.1f s before the stall, %.1f-%.1f N while the legs stood (t %.3f-%.3f)"
               % (max(before), FB_BEFORE_S, min(during), max(during), onset, resumed))
+        self.assertLessEqual(max(held) - min(held), FB_HOLD_SPREAD_N)
         self.assertLessEqual(max(during), max(before) + FB_MARGIN_N)
 
     def test_mpc_killed_respawns_and_walks_on(self):
