@@ -17,8 +17,8 @@ rostest a1_sim's (its plan ages: the leg loop stands, a respawned MPC walks on).
 Measured (commit of this test, 2-core machine at load 6-10, two runs, all 10 cases in 109 s and 103 s, 7-17 s wall
 each): reaction 18-19 ms, trunk >= 0.198 m over the 0.5 s of damping, tilt <= 0.157 rad, |tau| asked <= 13.3 N m
 (limit 33.5);
-adaptive node lost: 5239-5310 stand ticks, no fall (both at max_plan_age 0.1 s). At 20 ms (2026-12-22, two runs): the
-stand 20.0 / 17.0 ms after the last F_b (kill / stop, load 5, 10/10 passed) and 17.0 / 1.0 ms (load 10; that run
+adaptive node lost: 5239-5310 stand ticks, no fall (both at max_plan_age 0.1 s). At 20 ms (2026-12-22, three runs): the
+stand 20.0 / 17.0 and 16.0 / 16.0 ms after the last F_b (kill / stop, load 5, 10/10 passed) and 17.0 / 1.0 ms (load 10; that run
 failed three command-lost cases: two late commands before the fault, two causes named /a1/foot_forces). With the nodes at normal scheduling (no chrt) and a 15 ms
 watchdog the start-up alone damped the robot in 3 of 3 tries (16-80 ms gaps between commands)."""
 import os
