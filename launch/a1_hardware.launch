@@ -1,6 +1,6 @@
 <?xml version="1.0"?>
 <!-- CONTRACT: roslaunch adaptive_locomanip a1_hardware.launch [link:=sdk|sim] [robot_ip:=ADDRESS] [scenario:=PATH]
-     [out:=DIR]. The controller nodes in real time (wall clock, no lockstep: the MPC on its own thread, the leg
+     [out:=DIR] [ns:=NAME]. The controller nodes in real time (wall clock, no lockstep: the MPC on its own thread, the leg
      controller applying its newest plan) against unitree_bridge_node, whose 1 kHz loop drives the robot link:
        link:=sdk (default): a real A1 through unitree_legged_sdk 3.3.x. Needs robot_ip:= (no default, so that
                  no command goes to a robot by accident) and a build made with UNITREE_SDK_DIR; refuses otherwise.
@@ -60,12 +60,18 @@
   <arg name="scenario_stem" value="$(eval arg('scenario').split('/')[-1].rsplit('.', 1)[0])"/>
   <arg name="out_dir" value="$(eval (arg('out') if arg('out').startswith('/') else env('PWD') + '/' + arg('out')) if arg('out') != '' else env('PWD') + '/results/' + arg('scenario_stem') + '_realtime')"/>
 
+  <!-- The robot's namespace, as sim.launch's: "" (default) keeps the global names (/a1/imu, /mpc/plan, frames odom,
+       base, ...); ns:=NAME puts every node, topic and param under /NAME/ and prefixes the frames with NAME/
+       (tf_prefix). /use_sim_time stays global. -->
+  <arg name="ns" default=""/>
+
+  <param name="/use_sim_time" value="false"/>
+  <group ns="$(eval arg('ns') if arg('ns') else '/')">  <!-- roslaunch refuses ns="": "/" is the root -->
+  <param name="tf_prefix" value="$(arg ns)" if="$(eval arg('ns') != '')"/>
   <!-- link:=sdk: robot_ip is read here, so roslaunch refuses to start without it ("requires the 'robot_ip' arg to be set"). -->
   <group if="$(eval arg('link') == 'sdk')">
     <param name="unitree_bridge_node/robot_ip" value="$(arg robot_ip)"/>
   </group>
-
-  <param name="/use_sim_time" value="false"/>
   <group ns="graph">
     <param name="scenario" value="$(arg scenario_path)"/>
     <param name="controller" value="$(arg controller)"/>
@@ -97,10 +103,10 @@
               ns="analyzers/$(arg diagnostics_robot)"/>
   </node>
 
-  <!-- With processes:=, graph_manager's own threads too (roscpp's network threads now carry the commands between
+  <!-- With processes:= or mpc_process:=true, graph_manager's own threads too (roscpp's network threads now carry the commands between
        processes; at normal scheduling they were late by 16-80 ms at load 10). -->
   <node pkg="adaptive_locomanip" type="graph_manager_node" name="graph_manager" output="screen" required="true"
-        launch-prefix="$(eval arg('own_process_prefix') if arg('processes') != '' else '')">
+        launch-prefix="$(eval arg('own_process_prefix') if arg('processes') != '' or arg('mpc_process') else '')">
     <param name="executor" value="$(arg executor)"/>
     <param name="num_worker_threads" value="2"/>  <!-- executor nodelet only -->
     <!-- SCHED_FIFO for the callback thread (the controller chain) where allowed: below the bridge loop's 80. -->
@@ -114,8 +120,11 @@
       + ([] if arg('mpc_process') else ['mpc_node/MpcNodelet'])
       + (['scenario_playback_node/ScenarioPlaybackNodelet', 'metrics_node/MetricsNodelet'] if arg('has_scenario') else [])))"/>
   </node>
+  <!-- Its plans cross processes on roscpp's network threads: at normal scheduling (its own and graph_manager's)
+       they came late enough for 36 stands on plans 20 ms old (control.max_plan_age) in an 8 s push without a
+       fault (rostest a1_sim, 2026-12-22); SCHED_FIFO 70 as the other processes (the MPC thread sets its own 60). -->
   <node if="$(arg mpc_process)" pkg="adaptive_locomanip" type="mpc_node" name="mpc_node" output="screen"
-        respawn="true"/>
+        respawn="true" launch-prefix="$(arg own_process_prefix)"/>
   <node if="$(eval 'gait_scheduler_node' in str(arg('processes')).split(','))" pkg="adaptive_locomanip"
         type="gait_scheduler_node" name="gait_scheduler_node" output="screen"
         launch-prefix="$(arg own_process_prefix)"/>
@@ -144,4 +153,5 @@
   <!-- The robot's tf tree from the estimator's joint_states (as in sim.launch). -->
   <param name="robot_description" textfile="$(find adaptive_locomanip)/urdf/a1.urdf"/>
   <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher"/>
+  </group>
 </launch>

@@ -1,8 +1,9 @@
 #!/usr/bin/python3
 """a1_hardware.launch: link:=sim pushes a 5 kg box for 8 s in real time (no fall, tracking, completed, the
 real-time keys in metrics.json, graph_manager's exit status 0 after it; timing itself is reported, never
-asserted: the machine may be loaded); with the MPC's process stopped for 0.25 s mid-push the leg loop stands
-on its own and walks on once plans come again; link:=sdk refuses to start without robot_ip:= and, in a build without the SDK, with it."""
+asserted: the machine may be loaded); with the MPC's process stopped for 0.25 s mid-push, or killed and
+respawned, the leg loop stands within 20 ms of robot time of the MPC's last observation (issue 11), F_b holds
+while it stands, and it walks on once plans come again; ns:=r1 runs the same under /r1/; link:=sdk refuses to start without robot_ip:= and, in a build without the SDK, with it."""
 import os
 import signal
 import subprocess
@@ -13,7 +14,7 @@ import unittest
 import graph_common as gc  # first: puts the devel space's messages on the path
 import rospy
 import rostest
-from adaptive_locomanip.msg import ControlLoopStats, MpcPlanStamped
+from adaptive_locomanip.msg import ControlLoopStats, GroundReactionForces, MpcPlanStamped
 from nav_msgs.msg import Odometry
 from adaptive_locomanip.srv import SetMode
 from std_msgs.msg import Empty, String
@@ -30,7 +31,19 @@ OBJECT_MOVED_MIN_M = 1.5   # 0.3 m/s from t = 1 s, the box met at about 1.5 s: a
 
 
 STALL_AFTER_PERIODS = 3000  # bridge periods (3 s of robot time): walking, against the box
-STALL_S = 0.25              # > control.max_plan_age (0.1 s): the leg loop must stand for about 0.15 s
+STALL_S = 0.25              # >> control.max_plan_age (0.02 s): the leg loop must stand for about 0.23 s
+# While the legs stand the adaptive law holds (AdaptiveStage, BodyEstimate.legs_stood): over the stand, from
+# FB_HOLD_DELAY_S after its first tick (the adaptive node learns of it a tick or two after the leg loop, from the
+# estimator's copy of the applied forces), F_b moves by at most FB_HOLD_SPREAD_N; and it stays within its largest
+# value over the FB_BEFORE_S of robot time before the MPC stopped + FB_MARGIN_N (the law moves on while the legs
+# still apply the ageing plan, up to 20 ms: F_b rose 14.2 N above that maximum so in one run of 2026-12-22).
+# Without the hold the velocity error alone (K_D 200 x 0.3 m/s) added 60 N at once and the integral wound F_b
+# up to its 150 N clamp.
+FB_BEFORE_S = 0.5
+FB_MARGIN_N = 25.0
+FB_HOLD_DELAY_S = 0.003
+FB_HOLD_SPREAD_N = 1.0
+STAND_TICK_GAP_S = 0.0015  # between two stand ticks of one stand (1 kHz)
 STALL_WAIT_S = 300.0
 # The respawned MPC: its plans (those that came RESPAWN_GAP_MIN_S of wall time after the kill, longer than a
 # process takes to die and be replaced) must bring walking back: the trunk's mean forward velocity over
@@ -51,7 +64,43 @@ def launch(args, timeout):
     return subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=timeout)
 
 
+class StandRecord:
+    """The robot times of the MPC's plans (their observations) and of the leg loop's stand ticks
+    (/mpc/ground_forces, safe_stand), and the newest robot time the leg loop answered."""
+    def __init__(self):
+        self.plans, self.stands, self.newest = [], [], [0.0]
+        self.subs = [
+            rospy.Subscriber("/mpc/plan", MpcPlanStamped, lambda m: self.plans.append(m.header.stamp.to_sec()),
+                             queue_size=100),
+            rospy.Subscriber("/mpc/ground_forces", GroundReactionForces, self.on_forces, queue_size=5000,
+                             tcp_nodelay=True)]
+
+    def on_forces(self, m):
+        t = m.header.stamp.to_sec()
+        self.newest[0] = max(self.newest[0], t)
+        if m.safe_stand:
+            self.stands.append(t)
+
+    def close(self):
+        for sub in self.subs:
+            sub.unregister()
+
+    def reaction(self):
+        """(robot time of the MPC's last observation before its plans stopped, s from it to the first stand)"""
+        return gc.stand_reaction(self.plans, self.stands, self.newest[0])
+
+
 class A1Sim(unittest.TestCase):
+    def check_stand_reaction(self, record, what):
+        t_stop, reaction = record.reaction()
+        print("%s: the MPC's last observation before the gap at t=%.3f, the leg loop stood %s ms after it"
+              % (what, t_stop if t_stop is not None else float("nan"),
+                 "%.1f" % (reaction * 1e3) if reaction is not None else "never"))
+        self.assertIsNotNone(reaction, "the leg loop never stood after the MPC's plans stopped")
+        # Issue 11: within 20 ms of robot time of the fault, which came at or after t_stop.
+        self.assertLessEqual(reaction, gc.STAND_REACTION_MAX_S + gc.STAMP_TOLERANCE_S)
+        return t_stop, reaction
+
     def wait_for_periods(self, proc, periods, before):
         """Waits until the bridge has run STALL_AFTER_PERIODS periods (periods[0], from /bridge/stats) while
         the launch `proc` is still up; returns the deadline, for the waits that follow."""
@@ -78,10 +127,13 @@ class A1Sim(unittest.TestCase):
         self.assertEqual(gc.required_exit_status(result.stdout), 0,
                          "graph_manager's exit status; launch output in %s/push.launch.log" % OUT)
         m = gc.read_metrics(out_dir)
+        # Stands without a fault (a plan 20 ms old: a solve of about 10 ms) are reported, not asserted: they
+        # depend on the machine's load.
         print("real time: vx_rmse %.4f pos_err_rmse %.4f control_period_p99_ms %.3f (max %.3f) plan_age_ms_p99 %.2f "
-              "stale_plan_ticks %d mpc_solves %d mpc_solve_ms_p99 %.3f"
+              "(max %.2f) stale_plan_ticks %d in %d stands, mpc_solves %d mpc_solve_ms_p99 %.3f (max %.3f)"
               % (m["vx_rmse"], m["pos_err_rmse"], m["control_period_p99_ms"], m["control_period_max_ms"],
-                 m["plan_age_ms_p99"], m["stale_plan_ticks"], m["mpc_solves"], m["mpc_solve_ms_p99"]))
+                 m["plan_age_ms_p99"], m["plan_age_ms_max"], m["stale_plan_ticks"], m["stale_plan_episodes"],
+                 m["mpc_solves"], m["mpc_solve_ms_p99"], m["mpc_solve_ms_max"]))
         self.assertTrue(m["completed"], m.get("error"))
         self.assertFalse(m["fell"])
         self.assertLessEqual(m["vx_rmse"], VX_RMSE_MAX)
@@ -89,7 +141,7 @@ class A1Sim(unittest.TestCase):
         self.assertGreaterEqual(m["object_displacement_m"], OBJECT_MOVED_MIN_M)
         self.assertGreater(m["mpc_solves"], 0)
         self.assertGreater(m["control_ticks"], 0)
-        for key in ("control_period_p99_ms", "plan_age_ms_p99", "stale_plan_ticks"):
+        for key in ("control_period_p99_ms", "plan_age_ms_p99", "stale_plan_ticks", "stale_plan_episodes"):
             self.assertIn(key, m)
 
     def test_mpc_stall_stands_then_walks_on(self):
@@ -102,6 +154,8 @@ class A1Sim(unittest.TestCase):
         rospy.init_node("a1_sim_test", anonymous=True)
         periods = [0]
         rospy.Subscriber("/bridge/stats", ControlLoopStats, lambda m: periods.__setitem__(0, m.ticks), queue_size=1)
+        record = StandRecord()
+        self.addCleanup(record.close)
         cmd = ["roslaunch", "adaptive_locomanip", "a1_hardware.launch", "link:=sim", "mpc_process:=true",
                "scenario:=" + scenario, "out:=" + out_dir]
         with open(os.path.join(OUT, "mpc_stall.launch.log"), "w") as log:
@@ -126,14 +180,38 @@ class A1Sim(unittest.TestCase):
         self.assertTrue(m["completed"], m.get("error"))
         self.assertGreater(m["stale_plan_ticks"], 0, "the leg loop never saw a stale plan")
         self.assertFalse(m["fell"])
-        # Measured in 10 runs (2026-12-22, wip/rtstall2): 181-254 stand ticks, vx_rmse 0.033-0.066 over [4, 8] s
-        # (the recovery included), box moved 1.83-1.91 m. What this caught: the traction estimate read the
-        # stand's foot motion as a slip and held F_b at 24 N for seconds after the stall (box 1.0-1.15 m).
+        # At 20 ms with the adaptive hold (3 runs, 2026-12-22, load 5-10): 398 / 444 / 251 stand ticks (under load
+        # the MPC's process needed up to 0.2 s of robot time after SIGCONT for a fresh plan), box 1.71-1.72 m, the
+        # stand 20.0 ms after the MPC's last observation, F_b held at 46.9 / 54.5 / 49.4 N (pre-stall max 46.9 /
+        # 71.5 / 55.8 N).
+        # Measured in 10 runs (2026-12-22, wip/rtstall2, max_plan_age 0.1 s): 181-254 stand ticks, vx_rmse
+        # 0.033-0.066 over [4, 8] s (the recovery included), box moved 1.83-1.91 m. What this caught: the traction
+        # estimate read the stand's foot motion as a slip and held F_b at 24 N for seconds after the stall (box
+        # 1.0-1.15 m).
         self.assertGreaterEqual(m["object_displacement_m"], OBJECT_MOVED_MIN_M)
+        t_stop, reaction = self.check_stand_reaction(record, "MPC stopped")
+        # The stand: its ticks from the first on, while they follow each other (a plan from the observations queued
+        # during the stop comes stale: the legs stand on past its observation's time).
+        onset = t_stop + reaction
+        resumed = onset
+        for t in sorted(t for t in record.stands if t >= onset):
+            if t - resumed > STAND_TICK_GAP_S:
+                break
+            resumed = t
+        f_b = gc.log_column(out_dir, "F_b_x")
+        before = [f for t, f in f_b if t_stop - FB_BEFORE_S <= t <= t_stop]
+        during = [f for t, f in f_b if onset <= t <= resumed]
+        held = [f for t, f in f_b if onset + FB_HOLD_DELAY_S <= t <= resumed]
+        self.assertTrue(before and held, "no log.csv rows around the stall")
+        print("F_b_x: max %.1f N over the %.1f s before the stall, %.1f-%.1f N while the legs stood (t %.3f-%.3f)"
+              % (max(before), FB_BEFORE_S, min(during), max(during), onset, resumed))
+        self.assertLessEqual(max(held) - min(held), FB_HOLD_SPREAD_N)
+        self.assertLessEqual(max(during), max(before) + FB_MARGIN_N)
 
     def test_mpc_killed_respawns_and_walks_on(self):
         # kill -9 of the MPC's own process mid-push: roslaunch respawns it (a1_hardware.launch, respawn), the
-        # leg loop stands on the stale plan meanwhile, and the new process' plans make it walk on.
+        # leg loop stands on the stale plan meanwhile (within 20 ms of the killed MPC's last observation), and
+        # the new process' plans make it walk on.
         scenario = os.path.join(os.path.dirname(os.path.abspath(__file__)), "scenarios", "push_5kg_8s.yaml")
         out_dir = os.path.join(OUT, "mpc_killed")
         metrics = os.path.join(out_dir, "metrics.json")
@@ -144,6 +222,8 @@ class A1Sim(unittest.TestCase):
         periods = [0]
         plans = []   # (robot time of the plan, wall time it came)
         truth = []   # (robot time, vx)
+        record = StandRecord()
+        self.addCleanup(record.close)
         rospy.Subscriber("/bridge/stats", ControlLoopStats, lambda m: periods.__setitem__(0, m.ticks), queue_size=1)
         rospy.Subscriber("/mpc/plan", MpcPlanStamped, lambda m: plans.append((m.header.stamp.to_sec(), time.monotonic())),
                          queue_size=100)
@@ -179,10 +259,14 @@ class A1Sim(unittest.TestCase):
                  m["object_displacement_m"]))
         self.assertTrue(m["completed"], m.get("error"))
         self.assertFalse(m["fell"])
-        # Measured in 2 runs: no plan for 0.95-1.08 s of robot time (the new process' start-up), 855-1086 stand ticks.
+        # Measured in 2 runs (max_plan_age 0.1 s): no plan for 0.95-1.08 s of robot time (the new process'
+        # start-up), 855-1086 stand ticks. At 20 ms with the adaptive hold (3 runs, 2026-12-22, load 5-10): no
+        # plan for 1.07 / 0.63 / 0.69 s, 1234 / 1240 / 650 stand ticks, the stand 20.0 ms after the last observation.
         self.assertGreater(m["stale_plan_ticks"], 0, "the leg loop never stood on a stale plan")
+        self.check_stand_reaction(record, "MPC killed")
         self.assertTrue(walk, "no ground truth after the new MPC's first plan")
-        # Measured: 0.41-0.47 m/s (catching up with the desired trajectory after the stand), box moved 1.79-1.94 m.
+        # Measured: 0.41-0.47 m/s (catching up with the desired trajectory after the stand), box moved 1.79-1.94 m;
+        # with the adaptive law holding over the stand (F_b no longer wound up): 0.28-0.32 m/s, box 1.46-1.62 m.
         self.assertGreaterEqual(vx_mean, RESUMED_VX_MIN)
 
     def test_estop_damps_at_once_and_latches(self):
@@ -226,6 +310,33 @@ class A1Sim(unittest.TestCase):
                 if proc.poll() is None:
                     proc.send_signal(signal.SIGINT)
                     proc.wait(timeout=60)
+
+    def test_sim_link_in_a_namespace(self):
+        # ns:=r1 (as scenario.launch's): the graph, its topics and params under /r1/, the run as without it.
+        scenario = os.path.join(os.path.dirname(os.path.abspath(__file__)), "scenarios", "push_5kg_8s.yaml")
+        out_dir = os.path.join(OUT, "namespace")
+        metrics = os.path.join(out_dir, "metrics.json")
+        if os.path.exists(metrics):
+            os.remove(metrics)
+        os.makedirs(OUT, exist_ok=True)
+        rospy.init_node("a1_sim_test", anonymous=True)
+        plans = {"/r1/mpc/plan": 0, "/mpc/plan": 0}
+        subs = [rospy.Subscriber(t, MpcPlanStamped, lambda m, t=t: plans.__setitem__(t, plans[t] + 1), queue_size=100)
+                for t in plans]
+        self.addCleanup(lambda: [sub.unregister() for sub in subs])
+        result = launch(["link:=sim", "ns:=r1", "scenario:=" + scenario, "out:=" + out_dir], LAUNCH_TIMEOUT_S)
+        with open(os.path.join(OUT, "namespace.launch.log"), "w") as f:
+            f.write(result.stdout)
+        self.assertTrue(os.path.exists(metrics), "no metrics.json; launch output in %s/namespace.launch.log" % OUT)
+        m = gc.read_metrics(out_dir)
+        print("ns:=r1: completed %s, fell %s, box %.2f m, plans on /r1/mpc/plan %d, on /mpc/plan %d"
+              % (m["completed"], m["fell"], m["object_displacement_m"], plans["/r1/mpc/plan"], plans["/mpc/plan"]))
+        self.assertTrue(m["completed"], m.get("error"))
+        self.assertFalse(m["fell"])
+        self.assertGreaterEqual(m["object_displacement_m"], OBJECT_MOVED_MIN_M)
+        self.assertGreater(plans["/r1/mpc/plan"], 0)
+        self.assertEqual(plans["/mpc/plan"], 0)
+        self.assertIn("process[r1/graph_manager-", result.stdout)  # roslaunch: "process[r1/graph_manager-2]: started"
 
     def test_sdk_link_needs_robot_ip(self):
         result = launch(["link:=sdk"], REFUSE_TIMEOUT_S)
