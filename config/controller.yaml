@@ -122,6 +122,12 @@ adaptive:                   # paper Sec. IV: lambda = 2, K_D = 200, Gamma_m = Ga
   # test_push_arc case (3-7 kg) at contact 1.0.
   heading_steer_gain: 4.0   # m/s per rad
   steer_min_push_force: 20.0  # N
+  # Once engaged the steer holds until Y_f theta_hat_x falls below steer_release_push_force: a 3.2 kg box
+  # (18.8 N of friction) turned at -0.18 rad/s had its learnt push force hover about 20 N (15-37 N), the steer
+  # switched off mid-turn and the box rotated off the head (contact 0.70, runner, seed 5; 1.0 with the
+  # release). 10 N: twice the 5.2 N the estimate stays within without an object, so a trot after the box is
+  # taken away stops steering.
+  steer_release_push_force: 10.0  # N
 
 traction:                   # the adaptive controller's on-line traction estimate (estimation/TractionEstimator.h)
   enabled: true             # false: the MPC keeps mpc.mu and F_b only adaptive.force_max (as before)

@@ -65,6 +65,12 @@ AdaptiveSettings AdaptiveSettings::load(const YAML::Node& node, const std::strin
   }
   s.heading_steer_gain = yaml::getDouble(node, prefix, "heading_steer_gain", 0.0, yaml::kInf, 0.0);
   s.steer_min_push_force = yaml::getDouble(node, prefix, "steer_min_push_force", 0.0, yaml::kInf, 0.0);
+  s.steer_release_push_force =
+      yaml::getDouble(node, prefix, "steer_release_push_force", 0.0, yaml::kInf, s.steer_min_push_force);
+  if (s.steer_release_push_force > s.steer_min_push_force) {
+    throw ConfigError(yaml::join(prefix, "steer_release_push_force"),
+                      "must be at most steer_min_push_force (" + std::to_string(s.steer_min_push_force) + ")");
+  }
   // theta is in F / Y_f units (kg for Y_f = g): a bound beyond force_max / Y_f could never be applied and
   // only lets theta_hat wind up; this also rejects a bound written in newtons.
   const double theta_limit = s.force_max / s.Y_f;

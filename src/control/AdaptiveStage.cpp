@@ -19,6 +19,7 @@ void AdaptiveStage::reset() {
   reference_offset_.setZero();
   velocity_offset_.setZero();
   steer_offset_.setZero();
+  steering_ = false;
   out_.F_b_world.setZero();
   out_.state = adaptive_.state();
 }
@@ -40,8 +41,17 @@ const AdaptiveOutput& AdaptiveStage::update(const BodyState& body, const Desired
   // head moves back under the box: measured on push_arc, the box's offset and the heading error have the
   // same sign from the first centimetre (docs/ARCHITECTURE.md "Keeping the box").
   const AdaptiveSettings& p = adaptive_.settings();
+  // Engaged at steer_min_push_force, released below steer_release_push_force: a light box's learnt push
+  // force hovers about the engage level (3.2 kg at mu 0.6, 18.8 N of friction: Y_f theta_hat_x 15-37 N on
+  // push_arc at -0.18 rad/s), and a steer that switches off mid-turn lets the box's offset run off the head.
+  const double push_force = p.Y_f * last.theta_hat[0];
+  if (push_force >= p.steer_min_push_force) {
+    steering_ = true;
+  } else if (push_force < p.steer_release_push_force) {
+    steering_ = false;
+  }
   double lateral_rate = 0.0;
-  if (p.heading_steer_gain > 0.0 && p.Y_f * last.theta_hat[0] >= p.steer_min_push_force) {
+  if (p.heading_steer_gain > 0.0 && steering_) {
     lateral_rate = p.heading_steer_gain * wrapAngle(body.rpy.z() - desired.yaw);
   }
   // Never steer the reference further than max_position_error beside the robot (as the MPC's anchor): a

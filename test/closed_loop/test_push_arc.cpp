@@ -32,12 +32,14 @@ struct ArcCase {
   const char* name;
   double yaw_rate, mass;
   double turn_start;  // s; push_arc's own is 5.0
+  int seed = 0;       // sim.seed; 0: the sim's default
 };
 
 Scenario arc(const ArcCase& c) {
   Scenario s = loadScenario("push_arc");
   s.name = c.name;
   s.object.mass = c.mass;
+  if (c.seed > 0) s.sim["seed"] = c.seed;
   for (auto& seg : s.command) {
     if (seg.cmd.yaw_rate != 0.0) {
       seg.cmd.yaw_rate = c.yaw_rate;
@@ -75,7 +77,12 @@ INSTANTIATE_TEST_SUITE_P(YawRateMass, PushArc,
                                            ArcCase{"arc_right_0_1_3kg", -0.1, 3.0, 5.0},
                                            ArcCase{"arc_left_0_2_5kg", 0.2, 5.0, 5.0},
                                            ArcCase{"arc_right_0_2_5kg", -0.2, 5.0, 5.0},
-                                           ArcCase{"arc_left_0_15_5kg_late", 0.15, 5.0, 9.0}),
+                                           ArcCase{"arc_left_0_15_5kg_late", 0.15, 5.0, 9.0},
+                                           // An outside-style variation (probe sweep): a light box whose
+                                           // learnt push force hovers about steer_min_push_force; before
+                                           // the steer's release level it switched off mid-turn and the
+                                           // box rotated off (contact 0.70, seed 5).
+                                           ArcCase{"arc_right_0_18_3_2kg_seed5", -0.18, 3.2, 4.3, 5}),
                          [](const ::testing::TestParamInfo<ArcCase>& info) { return std::string(info.param.name); });
 
 // KNOWN LIMIT: heavier boxes reach the friction budget. 7 kg (41 N of box friction) on this box stalls

@@ -147,3 +147,50 @@ TEST(AdaptiveStage, NegativeSteerGainIsRefusedByName) {
     EXPECT_NE(std::string(e.what()).find("adaptive.heading_steer_gain"), std::string::npos) << e.what();
   }
 }
+
+// Hysteresis: engaged at steer_min_push_force, the steer holds while the learnt push force is between the
+// two levels and releases below steer_release_push_force.
+TEST(AdaptiveStage, SteerHoldsUntilThePushForceFallsBelowTheReleaseLevel) {
+  const ControllerSettings s = settings();
+  const AdaptiveSettings& a = s.adaptive;
+  ASSERT_LT(a.steer_release_push_force, a.steer_min_push_force);
+  AdaptiveStage stage(s);
+  const auto pushForce = [&] { return a.Y_f * stage.output().state.theta_hat[0]; };
+  int ticks = 0;
+  while (pushForce() < a.steer_min_push_force && ticks < 1000) {
+    stage.update(bodyAt(Vec3(-0.25, 0.0, 0.0), 0.0), desiredAt(0.0), false);
+    ++ticks;
+  }
+  ASSERT_LT(ticks, 1000);
+  stage.update(bodyAt(Vec3(-0.25, 0.0, 0.0), 0.0), desiredAt(0.0), false);  // the gate reads the last tick's
+  EXPECT_TRUE(stage.steering());
+  // Ahead of the desired position: theta_hat_x falls through the band, then below the release level.
+  bool held_in_band = false;
+  ticks = 0;
+  while (pushForce() >= a.steer_release_push_force && ticks < 5000) {
+    stage.update(bodyAt(Vec3(0.25, 0.0, 0.0), 0.0), desiredAt(0.0), false);
+    if (pushForce() < a.steer_min_push_force && pushForce() >= a.steer_release_push_force) {
+      EXPECT_TRUE(stage.steering()) << "released at " << pushForce() << " N";
+      held_in_band = true;
+    }
+    ++ticks;
+  }
+  ASSERT_LT(ticks, 5000);
+  EXPECT_TRUE(held_in_band);
+  // Again one tick for the gate to see it.
+  stage.update(bodyAt(Vec3(0.25, 0.0, 0.0), 0.0), desiredAt(0.0), false);
+  EXPECT_FALSE(stage.steering());
+  stage.reset();
+  EXPECT_FALSE(stage.steering());
+}
+
+TEST(AdaptiveStage, ReleaseAboveTheEngageLevelIsRefusedByName) {
+  YAML::Node node = yaml::loadFile(test::sourcePath("config/controller.yaml"));
+  node["adaptive"]["steer_release_push_force"] = node["adaptive"]["steer_min_push_force"].as<double>() + 1.0;
+  try {
+    AdaptiveSettings::load(node["adaptive"], "adaptive");
+    FAIL() << "accepted a release level above the engage level";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("adaptive.steer_release_push_force"), std::string::npos) << e.what();
+  }
+}

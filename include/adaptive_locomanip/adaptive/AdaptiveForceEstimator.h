@@ -48,10 +48,13 @@ struct AdaptiveSettings {
   double force_max = 150.0;         // N, bound on |F_b| per axis handed to the MPC
   // Steering by the heading error while pushing (AdaptiveStage; docs/ARCHITECTURE.md "Keeping the box"):
   // the law's desired position moves sideways, in the desired heading frame, at
-  // heading_steer_gain x (yaw - yaw_d) while the learnt push force Y_f theta_hat_x is at least
-  // steer_min_push_force. Optional keys; 0 = off (the paper's law).
+  // heading_steer_gain x (yaw - yaw_d) once the learnt push force Y_f theta_hat_x has reached
+  // steer_min_push_force, until it falls below steer_release_push_force (hysteresis: a light box's push
+  // force hovers about the engage level). Optional keys; 0 = off (the paper's law); the release level
+  // defaults to the engage level and may not exceed it.
   double heading_steer_gain = 0.0;  // m/s per rad
   double steer_min_push_force = 0.0;  // N
+  double steer_release_push_force = 0.0;  // N
   static AdaptiveSettings load(const YAML::Node& node, const std::string& prefix);
   AdaptiveGains gains() const;
   void setGains(const AdaptiveGains& gains);  // no validation: AdaptiveGains::validate

@@ -40,6 +40,7 @@ class AdaptiveStage {
 
   const AdaptiveOutput& output() const { return out_; }
   const Vec3& steerOffset() const { return steer_offset_; }
+  bool steering() const { return steering_; }
   bool enabled() const { return enabled_; }
 
  private:
@@ -50,6 +51,7 @@ class AdaptiveStage {
   Vec3 reference_offset_ = Vec3::Zero();  // heading frame: the law's desired position minus the command's
   Vec3 velocity_offset_ = Vec3::Zero();   // heading frame: the law's desired velocity minus the command's
   Vec3 steer_offset_ = Vec3::Zero();      // world: the steering's sideways shift of that position (steer())
+  bool steering_ = false;                 // the push force has reached steer_min_push_force, not yet released
   AdaptiveForceEstimator adaptive_;
   AdaptiveOutput out_;
 };
