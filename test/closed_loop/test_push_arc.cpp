@@ -55,6 +55,8 @@ class PushArc : public ::testing::TestWithParam<ArcCase> {};
 
 // Issue 12's targets. Measured (runner, seed 1, this commit): contact 1.0 in all seven, vx_rmse 0.009-0.049
 // (0.049: 5 kg at -0.2 rad/s), lateral_vel_rmse 0.07-0.14 m/s (the robot leaves the arc to follow the box).
+// The eighth (3.2 kg, -0.18 rad/s, turn at 4.3 s, seed 5): contact 1.0, vx_rmse 0.0138, lateral 0.133 (0.68
+// with steer_release_push_force at the engage level, i.e. without the hysteresis).
 TEST_P(PushArc, KeepsTheBoxAndTracksTheSpeed) {
   const Scenario s = arc(GetParam());
   const Metrics a = runScenario(s, "adaptive");
