@@ -125,9 +125,12 @@ adaptive:                   # paper Sec. IV: lambda = 2, K_D = 200, Gamma_m = Ga
   # Once engaged the steer holds until Y_f theta_hat_x falls below steer_release_push_force: a 3.2 kg box
   # (18.8 N of friction) turned at -0.18 rad/s had its learnt push force hover about 20 N (15-37 N), the steer
   # switched off mid-turn and the box rotated off the head (contact 0.70, runner, seed 5; 1.0 with the
-  # release). 10 N: twice the 5.2 N the estimate stays within without an object, so a trot after the box is
-  # taken away stops steering.
-  steer_release_push_force: 10.0  # N
+  # release). 15 N: three times the 5.2 N the estimate stays within without an object, so a trot after the
+  # box is taken away stops steering. At 10 N the fast corner of the cmd_vel limits (0.5, -0.3, 0.8) without
+  # a box, once a transient had taken Y_f theta_hat_x over 20 N, stayed steered and ran 5.3 % fast (vx_mean
+  # 0.614 of 0.583, test_command_limits through the bridge, full make test at 3788194); at 15 N that corner
+  # and the 3.2 kg arc (contact 1.0) both pass (seed 1 / seed 5).
+  steer_release_push_force: 15.0  # N
 
 traction:                   # the adaptive controller's on-line traction estimate (estimation/TractionEstimator.h)
   enabled: true             # false: the MPC keeps mpc.mu and F_b only adaptive.force_max (as before)
