@@ -38,6 +38,6 @@ ablations:
     - {label: "baseline, reference clamp 0.2 m", controller: baseline, overrides: {control: {max_position_error: 0.2}}}
     # Both controllers use Cheetah-Software's square friction pyramid (|fx|, |fy| <= mu fz each); the one
     # inscribed in the cone, for both (docs/ARCHITECTURE.md "The friction pyramid"):
-    - {label: "adaptive, inscribed friction pyramid (|fx| + |fy| <= mu fz)", controller: adaptive,
+    - {label: "adaptive, inscribed friction pyramid (abs fx + abs fy <= mu fz)", controller: adaptive,
        overrides: {mpc: {friction_pyramid: inscribed}}}
     - {label: "baseline, inscribed friction pyramid", controller: baseline, overrides: {mpc: {friction_pyramid: inscribed}}}
