@@ -57,15 +57,21 @@ double maxMass(const Scenario& s) {
   return peak;
 }
 
+// The case's scenario: the shipped file, named after the case, with its variation applied.
+Scenario scenarioOf(const Case& c) {
+  Scenario s = loadScenario(c.scenario);
+  s.name = c.name;
+  if (c.vary) c.vary(&s);
+  return s;
+}
+
 }  // namespace
 
 class Scenarios : public ::testing::TestWithParam<Case> {};
 
 TEST_P(Scenarios, AdaptiveHolds) {
   const Case& c = GetParam();
-  Scenario s = loadScenario(c.scenario);
-  s.name = c.name;
-  if (c.vary) c.vary(&s);
+  const Scenario s = scenarioOf(c);
   const Metrics m = runScenario(s, "adaptive");
   for (const EventMetric& e : m.events) {
     std::printf("[event] %s t=%.3f %s vx_min=%.3f vx_max=%.3f recovery_time_s=%.3f\n", c.name, e.t, e.kind.c_str(),
@@ -242,9 +248,7 @@ class BeyondTraction : public ::testing::TestWithParam<Case> {};
 
 TEST_P(BeyondTraction, AdaptiveCreepsAcrossWithoutFalling) {
   const Case& c = GetParam();
-  Scenario s = loadScenario(c.scenario);
-  s.name = c.name;
-  if (c.vary) c.vary(&s);
+  const Scenario s = scenarioOf(c);
   const Metrics m = runScenario(s, "adaptive");
   const EventMetric* front = nullptr;
   for (const EventMetric& e : m.events) {
