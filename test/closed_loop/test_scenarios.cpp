@@ -5,6 +5,7 @@
 // Thresholds: no fall; vx_rmse <= 0.06 m/s (0.07 at >= 10 kg); the head touches the box >= 90 % of the
 // window (the time a `remove` event has taken the box away does not count: MetricsRecorder).
 #include <cmath>
+#include <vector>
 
 #include "ClosedLoop.h"
 
@@ -196,33 +197,37 @@ INSTANTIATE_TEST_SUITE_P(
 // - push_fast_0.45_6kg: 35 N of box friction plus the joint drag at 0.45 m/s is more than the MPC's
 //   friction pyramid lets it command (as push_7kg in test_pushing): vx_rmse 0.108, vx_mean 0.34, no fall.
 // mixed_friction (ground 0.3, box 0.6) no longer falls with the traction estimate: test_friction.cpp.
-INSTANTIATE_TEST_SUITE_P(
-    DISABLED_KnownLimits, Scenarios,
-    ::testing::Values(
-        Case{"friction_transition", "friction_transition", nullptr},
-        Case{"friction_transition_patch_at_2m", "friction_transition",
-             [](Scenario* s) { s->terrain.patches[0].x_min = 2.0; }},
-        Case{"friction_transition_patch_at_3_5m", "friction_transition",
-             [](Scenario* s) { s->terrain.patches[0].x_min = 3.5; }},
-        Case{"friction_transition_3kg_patch_at_3_5m", "friction_transition",
-             [](Scenario* s) {
-               s->object.mass = 3.0;
-               s->terrain.patches[0].x_min = 3.5;
-             }},
-        Case{"friction_transition_3_5kg", "friction_transition", [](Scenario* s) { s->object.mass = 3.5; }},
-        Case{"friction_transition_6kg", "friction_transition", [](Scenario* s) { s->object.mass = 6.0; }},
-        Case{"friction_transition_0.4_to_0.9", "friction_transition",
-             [](Scenario* s) {
-               s->terrain.friction = 0.4;
-               s->terrain.patches[0].friction = 0.9;
-             }},
-        Case{"push_fast_0.45_6kg", "push_fast",
-             [](Scenario* s) {
-               setCommandSpeed(s, 0.45);
-               s->object.mass = 6.0;
-               s->duration = s->window_end = 12.0;
-             }}),
-    caseName);
+// The shipped friction transition and its 5-6 kg variations: beyond the traction at the command (above),
+// what holds for them is the BeyondTraction suite below.
+static std::vector<Case> beyondTractionCases() {
+  return {Case{"friction_transition", "friction_transition", nullptr},
+          Case{"friction_transition_patch_at_2m", "friction_transition",
+               [](Scenario* s) { s->terrain.patches[0].x_min = 2.0; }},
+          Case{"friction_transition_patch_at_3_5m", "friction_transition",
+               [](Scenario* s) { s->terrain.patches[0].x_min = 3.5; }},
+          Case{"friction_transition_6kg", "friction_transition", [](Scenario* s) { s->object.mass = 6.0; }},
+          Case{"friction_transition_0.4_to_0.9", "friction_transition", [](Scenario* s) {
+                 s->terrain.friction = 0.4;
+                 s->terrain.patches[0].friction = 0.9;
+               }}};
+}
+
+static std::vector<Case> knownLimitCases() {
+  std::vector<Case> cases = beyondTractionCases();
+  cases.push_back(Case{"friction_transition_3kg_patch_at_3_5m", "friction_transition", [](Scenario* s) {
+                         s->object.mass = 3.0;
+                         s->terrain.patches[0].x_min = 3.5;
+                       }});
+  cases.push_back(Case{"friction_transition_3_5kg", "friction_transition", [](Scenario* s) { s->object.mass = 3.5; }});
+  cases.push_back(Case{"push_fast_0.45_6kg", "push_fast", [](Scenario* s) {
+                         setCommandSpeed(s, 0.45);
+                         s->object.mass = 6.0;
+                         s->duration = s->window_end = 12.0;
+                       }});
+  return cases;
+}
+
+INSTANTIATE_TEST_SUITE_P(DISABLED_KnownLimits, Scenarios, ::testing::ValuesIn(knownLimitCases()), caseName);
 
 // The shipped friction transition (Fig. 4, 5 kg) and its 5-6 kg variations are beyond the traction at the
 // command (the known limits above: no vx_rmse is asserted for them). What does hold, and is asserted: no
@@ -271,21 +276,7 @@ TEST_P(BeyondTraction, AdaptiveCreepsAcrossWithoutFalling) {
   EXPECT_GE(creep, kCreepMin) << "stalled in place";
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    FrictionTransition, BeyondTraction,
-    ::testing::Values(
-        Case{"friction_transition", "friction_transition", nullptr},
-        Case{"friction_transition_patch_at_2m", "friction_transition",
-             [](Scenario* s) { s->terrain.patches[0].x_min = 2.0; }},
-        Case{"friction_transition_patch_at_3_5m", "friction_transition",
-             [](Scenario* s) { s->terrain.patches[0].x_min = 3.5; }},
-        Case{"friction_transition_6kg", "friction_transition", [](Scenario* s) { s->object.mass = 6.0; }},
-        Case{"friction_transition_0.4_to_0.9", "friction_transition",
-             [](Scenario* s) {
-               s->terrain.friction = 0.4;
-               s->terrain.patches[0].friction = 0.9;
-             }}),
-    caseName);
+INSTANTIATE_TEST_SUITE_P(FrictionTransition, BeyondTraction, ::testing::ValuesIn(beyondTractionCases()), caseName);
 
 // The shipped push up to just before the box's front face reaches the grass: the command is tracked.
 TEST(FrictionTransition, ShippedTracksBeforeTheTransition) {
