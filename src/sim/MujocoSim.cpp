@@ -636,35 +636,30 @@ struct MujocoSim::Impl {
     return sum;
   }
 
-  // The contact forces on each foot (world frame), as objectPushForce: MuJoCo's force acts on geom2.
-  PerLeg<Vec3> footContactForces(const RobotSlot& r) const {
-    PerLeg<Vec3> out{};
+  // The ground's force on each foot over the last step: its normal component (MuJoCo's contact-frame f[0])
+  // and, when `world` is given, the whole force in world axes (as objectPushForce: MuJoCo's force acts on
+  // geom2). One pass over the contacts for both.
+  void footContactForces(const RobotSlot& r, PerLeg<double>* normal, PerLeg<Vec3>* world) const {
     for (int leg = 0; leg < kNumLegs; ++leg) {
-      out[leg].setZero();
+      (*normal)[leg] = 0.0;
+      if (world) (*world)[leg].setZero();
       for (int c = 0; c < d->ncon; ++c) {
         const mjContact& con = d->contact[c];
         if (con.geom1 != r.foot_geom[leg] && con.geom2 != r.foot_geom[leg]) continue;
         mjtNum f[6];
         mj_contactForce(m, d, c, f);
-        Vec3 world = Vec3::Zero();
-        for (int k = 0; k < 3; ++k) world += f[k] * Vec3(con.frame[3 * k], con.frame[3 * k + 1], con.frame[3 * k + 2]);
-        out[leg] += con.geom2 == r.foot_geom[leg] ? world : Vec3(-world);
+        (*normal)[leg] += f[0];
+        if (!world) continue;
+        Vec3 w = Vec3::Zero();
+        for (int k = 0; k < 3; ++k) w += f[k] * Vec3(con.frame[3 * k], con.frame[3 * k + 1], con.frame[3 * k + 2]);
+        (*world)[leg] += con.geom2 == r.foot_geom[leg] ? w : Vec3(-w);
       }
     }
-    return out;
   }
 
   PerLeg<double> contactNormalForces(const RobotSlot& r) const {
     PerLeg<double> out{};
-    for (int leg = 0; leg < kNumLegs; ++leg) {
-      for (int c = 0; c < d->ncon; ++c) {
-        const mjContact& con = d->contact[c];
-        if (con.geom1 != r.foot_geom[leg] && con.geom2 != r.foot_geom[leg]) continue;
-        mjtNum f[6];
-        mj_contactForce(m, d, c, f);
-        out[leg] += f[0];
-      }
-    }
+    footContactForces(r, &out, nullptr);
     return out;
   }
 
@@ -740,8 +735,7 @@ struct MujocoSim::Impl {
     // integration: the step just taken. Kept before step1WithGroundFriction replaces the contacts.
     for (RobotSlot& r : robots) {
       r.accel_body = r.imu_in_trunk * sensorVec3(r.accel_adr);
-      r.foot_force = contactNormalForces(r);
-      r.foot_contact_force = footContactForces(r);
+      footContactForces(r, &r.foot_force, &r.foot_contact_force);
       r.object_push_force = objectPushForce(r);
     }
     step1WithGroundFriction(m, d, ground_friction);
