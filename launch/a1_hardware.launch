@@ -62,10 +62,14 @@
 
   <!-- The robot's namespace, as sim.launch's: "" (default) keeps the global names (/a1/imu, /mpc/plan, frames odom,
        base, ...); ns:=NAME puts every node, topic and param under /NAME/ and prefixes the frames with NAME/
-       (tf_prefix). /use_sim_time stays global. -->
+       (tf_prefix). /use_sim_time and /clock stay global. -->
   <arg name="ns" default=""/>
 
-  <param name="/use_sim_time" value="false"/>
+  <!-- ROS time: link:=sim is a simulator, whose bridge publishes /clock with the sim's time every period and stamps
+       with it (as Gazebo, and sim.launch); link:=sdk is a real robot, stamped on the wall clock (its tick + an offset
+       fixed at its first state). The bridge refuses the other combination. Every wait, timeout and period
+       measurement of the graph is on the wall (steady) clock, so a stalled sim, which stops ROS time, is still seen. -->
+  <param name="/use_sim_time" value="$(eval arg('link') == 'sim')"/>
   <group ns="$(eval arg('ns') if arg('ns') else '/')">  <!-- roslaunch refuses ns="": "/" is the root -->
   <param name="tf_prefix" value="$(arg ns)" if="$(eval arg('ns') != '')"/>
   <!-- link:=sdk: robot_ip is read here, so roslaunch refuses to start without it ("requires the 'robot_ip' arg to be set"). -->
@@ -78,6 +82,8 @@
     <param name="sim_config" value="$(arg sim_config)"/>
     <param name="gait" value="$(arg gait)"/>
     <param name="controller_overrides" value="$(arg scenario_path)"/>
+    <!-- The nodes' diagnostics on the wall clock (NodeDiagnostics): they still report while a stalled sim stops ROS time. -->
+    <param name="realtime" value="true"/>
   </group>
   <!-- The controller's settings (controller/...) and the robot's parameters (a1/...) on the parameter
        server: the controller nodes read them there (GraphConfig.h), so `rosparam set` before start applies. -->

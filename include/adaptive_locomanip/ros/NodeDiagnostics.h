@@ -1,9 +1,12 @@
 #pragma once
 // A node's diagnostics: a diagnostic_updater on /diagnostics (the updater's own absolute topic; status
 // names start with the node's resolved name, so robots in namespaces stay apart), the rate of the input
-// that drives the node's tick (a FrequencyStatus around the expected rate) and the node's own tasks. It
-// publishes every ~diagnostic_period (diagnostic_updater's param, default 1 s) of ROS time, from a timer:
-// never from the tick.
+// that drives the node's tick (a FrequencyStatus around the expected rate, measured in ROS time: per second of
+// the robot's clock) and the node's own tasks. It publishes every ~diagnostic_period (diagnostic_updater's
+// param, default 1 s) from a timer, never from the tick: of ROS time in lockstep (the sim's, which may run
+// faster or slower than the wall clock), of the wall clock in the real-time graph (<robot ns>/graph/realtime
+// true, a1_hardware.launch): there a stalled sim stops ROS time, and the statuses still come, the input rate's
+// "No events recorded" (ERROR) within kRateWindow periods. Nothing is published while ROS time is still 0.
 #include <memory>
 #include <string>
 
@@ -52,7 +55,8 @@ class NodeDiagnostics {
   ClockedUpdater updater_;
   double min_rate_, max_rate_;  // both the expected rate: FrequencyStatus reads them through pointers
   diagnostic_updater::FrequencyStatus input_rate_;
-  ros::Timer timer_;
+  ros::Timer timer_;           // lockstep: ROS time
+  ros::WallTimer wall_timer_;  // real time: the wall clock
 };
 
 // The core's verdict into a diagnostic status (level and message).

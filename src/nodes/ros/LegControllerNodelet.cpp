@@ -21,6 +21,7 @@
 #include "adaptive_locomanip/ros/Conversions.h"
 #include "adaptive_locomanip/ros/GraphNodelet.h"
 #include "adaptive_locomanip/ros/NodeDiagnostics.h"
+#include "adaptive_locomanip/ros/StampSeconds.h"
 #include "adaptive_locomanip/ros/TickSync.h"
 
 namespace adaptive_locomanip {
@@ -134,6 +135,7 @@ class LegControllerNodelet : public GraphNodelet {
   void onPlan(const MpcPlanStamped& msg) {
     if (static_cast<QpStatus>(msg.status) != QpStatus::Success) return;
     fromMsg(msg, &incoming_);
+    incoming_.t0 = stamp_seconds_.seconds(msg.header.stamp);  // on the ticks' epoch: ages exact at any stamp
     plans_->push(incoming_);
   }
 
@@ -155,7 +157,7 @@ class LegControllerNodelet : public GraphNodelet {
     }
     last_tick_ = now;
     const bool new_plan = plans_->update();
-    const double t = joints->header.stamp.toSec();
+    const double t = stamp_seconds_.seconds(joints->header.stamp);
     const PlanSample plan = plans_->evaluate(t, config_.settings.max_plan_age);
     if (plan.status == PlanStatus::None) return;  // not ready: nothing sent yet
 
@@ -171,7 +173,7 @@ class LegControllerNodelet : public GraphNodelet {
       if (!standing_) ++stale_episodes_;
       ++stale_ticks_;
       NODELET_WARN_THROTTLE(1.0, "no MPC plan younger than max_plan_age %.3f s at t=%.3f (newest %.3f s old): %s",
-                            config_.settings.max_plan_age, t, plan.age, est.fallen ? "damping" : "joint-PD stand");
+                            config_.settings.max_plan_age, joints->header.stamp.toSec(), plan.age, est.fallen ? "damping" : "joint-PD stand");
       if (est.fallen) {
         safe_->damping(&cmd);
       } else {
@@ -228,6 +230,7 @@ class LegControllerNodelet : public GraphNodelet {
   // Real time.
   std::unique_ptr<PlanBuffer> plans_;
   MpcPlan incoming_;  // the plan subscriber's conversion buffer
+  StampSeconds stamp_seconds_;  // plan and tick stamps -> seconds on one epoch (plan subscriber and tick threads)
   TickSync<sensor_msgs::JointState, BodyEstimate, GaitSchedule, DesiredState> rt_sync_{
       [this](const sensor_msgs::JointStateConstPtr& j, const BodyEstimateConstPtr& b, const GaitScheduleConstPtr& g,
              const DesiredStateConstPtr& d, bool r) { onRealtimeTick(j, b, g, d, r); }};

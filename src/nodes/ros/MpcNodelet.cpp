@@ -19,6 +19,7 @@
 #include "adaptive_locomanip/ros/GraphNodelet.h"
 #include "adaptive_locomanip/ros/NodeDiagnostics.h"
 #include "adaptive_locomanip/ros/Reconfigure.h"
+#include "adaptive_locomanip/ros/StampSeconds.h"
 #include "adaptive_locomanip/ros/TickSync.h"
 
 namespace adaptive_locomanip {
@@ -136,7 +137,7 @@ class MpcNodelet : public GraphNodelet {
     if (realtime_) {
       if (repeat) return;
       diagnostics_->tickInput();
-      obs_.t = body->header.stamp.toSec();
+      obs_.t = stamp_seconds_.seconds(body->header.stamp);  // exact differences at wall-clock stamps too
       obs_.estimation = fromMsg(*body);
       obs_.desired = fromMsg(*desired);
       obs_.gait = fromMsg(*gait);
@@ -181,11 +182,13 @@ class MpcNodelet : public GraphNodelet {
       rt_stats_.failures = plan.failures;
       rt_stats_.solve_ms.add(plan.solve_ms);
     }
+    auto msg = boost::make_shared<MpcPlanStamped>(toMsg(plan, frames_));
+    msg->header.stamp = stamp_seconds_.stamp(plan.t0);  // the observation's own stamp, to the ns
     if (plan.status != QpStatus::Success) {
       NODELET_WARN_THROTTLE(1.0, "MPC solve failed at t=%.3f (%s): the leg controller keeps the previous plan",
-                            plan.t0, qpStatusName(plan.status));
+                            msg->header.stamp.toSec(), qpStatusName(plan.status));
     }
-    plan_pub_.publish(boost::make_shared<MpcPlanStamped>(toMsg(plan, frames_)));
+    plan_pub_.publish(msg);
   }
 
   ControllerConfig config_;
@@ -198,6 +201,7 @@ class MpcNodelet : public GraphNodelet {
   MpcStats rt_stats_;  // real time, guarded by stats_mutex_
   SolveWindow window_;
   bool realtime_ = false;
+  StampSeconds stamp_seconds_;  // real time: observation stamps -> obs.t -> the plan's stamp (the MPC thread's too)
   bool scheduling_reported_ = false;
   std::unique_ptr<MpcStage> stage_;      // lockstep
   std::unique_ptr<MpcThread> thread_;    // real time

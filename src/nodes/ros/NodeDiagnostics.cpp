@@ -2,6 +2,8 @@
 
 #include <ros/names.h>
 
+#include "adaptive_locomanip/ros/GraphConfig.h"
+
 namespace adaptive_locomanip {
 namespace ros_nodes {
 
@@ -17,7 +19,15 @@ NodeDiagnostics::NodeDiagnostics(ros::NodeHandle& nh, ros::NodeHandle& private_n
   const std::string ns = ros::names::parentNamespace(private_nh.getNamespace());
   updater_.setHardwareID(ns == "/" ? "a1" : ns);
   updater_.add(input_rate_);
-  timer_ = nh.createTimer(ros::Duration(updater_.getPeriod()), [this](const ros::TimerEvent&) { updater_.force_update(); });
+  bool realtime = false;
+  private_nh.param(graphParam(private_nh, "realtime"), realtime, false);
+  if (realtime) {
+    wall_timer_ = nh.createWallTimer(ros::WallDuration(updater_.getPeriod()), [this](const ros::WallTimerEvent&) {
+      if (!ros::Time::now().isZero()) updater_.force_update();  // a zero stamp: diagnostic_aggregator warns
+    });
+  } else {
+    timer_ = nh.createTimer(ros::Duration(updater_.getPeriod()), [this](const ros::TimerEvent&) { updater_.force_update(); });
+  }
 }
 
 void summarize(diagnostic_updater::DiagnosticStatusWrapper& status, const Health& health) {

@@ -2,12 +2,15 @@
 // (steady_clock, absolute deadlines: clock_nanosleep TIMER_ABSTIME; SCHED_FIFO and mlockall where allowed) that, every period, takes the newest LowCmd, passes it through gate()
 // (the safety layer, hardware/BridgeCore.h: mode machine, watchdogs, joint/torque/power limits, from
 // config/hardware.yaml), hands it to the robot link (RobotIo), lets one period pass (advance) and publishes
-// the state it reads back (imu, joint_state, foot_forces, stamped with the robot's clock). It never waits
-// for the controller. Modes by the service ~set_mode (SetMode), the e-stop topic damps at once; the mode
+// the state it reads back (imu, joint_state, foot_forces). It never waits for the controller. Stamps are ROS
+// time: with link sim the sim's time, which this loop also publishes on /clock every period (/use_sim_time
+// true, as Gazebo and sim_node); with link sdk the wall clock: the robot's tick plus an offset fixed at its
+// first state (hardware/StampOffset.h), /use_sim_time false. The loop itself, its watchdogs' wall clock
+// (link sdk), its waits and statistics run on steady_clock: a stalled sim stops ROS time, not them. Modes by the service ~set_mode (SetMode), the e-stop topic damps at once; the mode
 // and the last safety action are published (latched) on bridge_mode and logged.
 //   ~link sim: a MuJoCo A1 (terrain and object from /graph/scenario when it is set, else flat ground),
-//              stepped once per period; also publishes ground truth, the object pose and its contact with
-//              the head (metrics, rviz).
+//              stepped once per period; also publishes /clock, ground truth, the object pose and its contact
+//              with the head (metrics, rviz).
 //              With a scenario, a watchdog's damping in walk (the controller lost: no LowCmd for
 //              command_timeout) is recorded for ~fault_hold s (FaultHold's record: graph/sim_fault, metrics.json's
 //              fault_* keys) and then the run ends with "error: controller lost: ..." on sim_status.
@@ -19,15 +22,18 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <limits>
 #include <memory>
 #include <mutex>
+#include <string>
 #include <thread>
 
 #include <geometry_msgs/PoseStamped.h>
 #include <pluginlib/class_list_macros.hpp>
 #include <ros/callback_queue.h>
+#include <rosgraph_msgs/Clock.h>
 #include <std_msgs/Empty.h>
 #include <std_msgs/String.h>
 
@@ -39,6 +45,7 @@
 #include "adaptive_locomanip/common/ThreadPriority.h"
 #include "adaptive_locomanip/hardware/BridgeCore.h"
 #include "adaptive_locomanip/hardware/HardwareSettings.h"
+#include "adaptive_locomanip/hardware/StampOffset.h"
 #include "adaptive_locomanip/hardware/UnitreeSdkLink.h"
 #include "adaptive_locomanip/ros/Conversions.h"
 #include "adaptive_locomanip/ros/FaultRecord.h"
@@ -61,8 +68,8 @@ constexpr double kHistogramResolution = 0.01;  // 1 %: 0.01 ms at the 1 ms perio
 constexpr double kHistogramMaxMs = 1e4;  // the exact maximum is kept beyond it
 constexpr double kReportEvery = 5.0;  // s (wall) between the loop's log lines
 constexpr long kStatsEvery = 100;     // periods between bridge_stats messages
-// Messages in the hand-off ring before the loop spills into its own queue: the sim's three ground-truth messages
-// per period make this ~1.4 s of backlog at 1 kHz.
+// Messages in the hand-off ring before the loop spills into its own queue: the sim's /clock and three ground-truth
+// messages per period make this ~1 s of backlog at 1 kHz.
 constexpr std::size_t kHandOffCapacity = 4096;
 // The hand-off thread's SCHED_FIFO priority when the loop has one: the lowest, above every normal thread (at
 // normal scheduling it fell 1024 messages behind at load 7, /tmp/soak_rtstall_5) and below every loop.
@@ -111,6 +118,12 @@ class UnitreeBridgeNodelet : public GraphNodelet {
     priority_ = requireInt(pnh, "realtime_priority", 0, 99);
     period_ = controller_.settings.dt;
     fault_hold_ = requireDouble(pnh, "fault_hold", 0.0, 60.0);
+    // The stamps are ROS time only with the clock the link implies (a1_hardware.launch sets it).
+    if ((link_ == "sim") != ros::Time::isSimTime()) {
+      throw ParamError("param /use_sim_time: must be " + std::string(link_ == "sim" ? "true" : "false") + " for link " +
+                       link_ + (link_ == "sim" ? " (the bridge publishes /clock with the sim's time)"
+                                               : " (a real robot's stamps are on the wall clock)"));
+    }
     if (link_ == "sim") {
       initSim(nh);
     } else if (link_ == "sdk") {
@@ -127,6 +140,7 @@ class UnitreeBridgeNodelet : public GraphNodelet {
       }
       robot_ = sdk_.get();
       state_ = robot_->read();
+      stamps_.observe(state_.time, hostNowNs());  // the link's reading before the robot speaks
 #else
       throw ParamError("link sdk (robot_ip " + ip + "): this build has no unitree_legged_sdk (it was built without "
                        "UNITREE_SDK_DIR); rebuild with UNITREE_SDK_DIR=/path/to/unitree_legged_sdk-3.3.x, or run "
@@ -147,6 +161,8 @@ class UnitreeBridgeNodelet : public GraphNodelet {
     joint_pub_ = nh.advertise<sensor_msgs::JointState>(topic(pnh, "joint_state"), kQueueSize);
     feet_pub_ = nh.advertise<FootForces>(topic(pnh, "foot_forces"), kQueueSize);
     if (sim_) {
+      // Global, as sim_node's: one clock for every robot namespace.
+      clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", kQueueSize);
       truth_pub_ = nh.advertise<nav_msgs::Odometry>(topic(pnh, "ground_truth"), kQueueSize);
       object_pub_ = nh.advertise<geometry_msgs::PoseStamped>(topic(pnh, "object_pose"), kQueueSize);
       contact_pub_ = nh.advertise<ObjectContact>(topic(pnh, "object_contact"), kQueueSize);
@@ -275,6 +291,32 @@ class UnitreeBridgeNodelet : public GraphNodelet {
     published_reason_time_ = st.last_reason_time;
   }
 
+  // link sdk: reads the robot until its first state comes (StampOffset::observe), at most startup_timeout (wall).
+  bool waitForRobot() {
+    const bool got = waitFor([this] {
+      state_ = robot_->read();
+      return stamps_.observe(state_.time, hostNowNs());
+    }, startup_timeout_);
+    if (!got) {
+      if (!ros::ok() || stop_) return false;
+      NODELET_ERROR("no state from the robot within startup_timeout %.1f s (wall)", startup_timeout_);
+      finish("error: no state from the robot");
+      return false;
+    }
+    NODELET_INFO("robot's first state at tick %.6f s: stamps are its tick + %.9f s (ROS time, fixed for the run)",
+                 state_.time, stamps_.offsetNs() * 1e-9);
+    return true;
+  }
+
+  // link sdk: the wall clock's lead over the stamps of the newest state (drift since the anchor and the change
+  // of transport delay), for the loop's log lines.
+  std::string stampLag() const {
+    if (sim_) return "";
+    char buf[96];
+    std::snprintf(buf, sizeof(buf), "; ROS time - stamp %.3f ms", stamps_.lagNs(state_.time, hostNowNs()) * 1e-6);
+    return buf;
+  }
+
   template <class Done>
   bool waitFor(Done done, double timeout) {
     const Clock::time_point deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout));
@@ -285,15 +327,31 @@ class UnitreeBridgeNodelet : public GraphNodelet {
     return done();
   }
 
+  // ROS time of the robot time `robot_s`: the sim's time itself (it is /clock), or the SDK state's tick plus the
+  // offset fixed at the robot's first state (run() waits for it before the first publish).
+  ros::Time stampOf(double robot_s) const {
+    if (sim_) return ros::Time(robot_s);
+    ros::Time t;
+    t.fromNSec(static_cast<std::uint64_t>(stamps_.stampNs(robot_s)));
+    return t;
+  }
+
+  // The host's clock for the SDK link's stamps: ROS time, which is the wall clock there (/use_sim_time false).
+  static std::int64_t hostNowNs() { return static_cast<std::int64_t>(ros::Time::now().toNSec()); }
+
   void publishState() {
-    const ros::Time stamp(robot_->time());
     auto imu = boost::make_shared<sensor_msgs::Imu>();
     auto joints = boost::make_shared<sensor_msgs::JointState>();
     auto feet = boost::make_shared<FootForces>();
     state_ = robot_->read();
+    const ros::Time stamp = stampOf(state_.time);  // the state's own time (the SDK link: this read's tick)
     toMsgs(state_, frames_, imu.get(), joints.get(), feet.get());
     imu->header.stamp = joints->header.stamp = feet->header.stamp = stamp;
     if (sim_) {
+      // Through the hand-off: every ROS process of the graph subscribes /clock over TCP (roscpp's locks).
+      auto clock = boost::make_shared<rosgraph_msgs::Clock>();
+      clock->clock = stamp;
+      handoff_->push(clock_pub_, clock);
       const TruthMsgs truth = toTruthMsgs(sim_->groundTruth(), stamp, frames_);
       handoff_->push(truth_pub_, truth.odom);
       handoff_->push(object_pub_, truth.object);
@@ -309,7 +367,7 @@ class UnitreeBridgeNodelet : public GraphNodelet {
   // counts the periods the gate damped for want of a command).
   void publishStats(long periods, long damped) {
     auto s = boost::make_shared<ControlLoopStats>();
-    s->header.stamp = ros::Time(robot_->time());
+    s->header.stamp = stampOf(robot_->time());
     s->ticks = periods;
     s->period_p99_ms = period_ms_.percentile(0.99);
     s->period_max_ms = period_ms_.max();
@@ -337,6 +395,8 @@ class UnitreeBridgeNodelet : public GraphNodelet {
     if (priority_ > 0 && !lockProcessMemory(&why)) {
       NODELET_WARN("bridge loop's process memory stays pageable (mlockall refused: %s)", why.c_str());
     }
+    // link sdk: nothing is published before the robot's first state, which fixes the stamps' offset.
+    if (!sim_ && !waitForRobot()) return;
     auto connected = [this] { return low_cmd_sub_.getNumPublishers() > 0 && (metrics_ready_ || !wait_for_metrics_); };
     if (!waitFor(connected, startup_timeout_)) {
       NODELET_ERROR("no controller connected within startup_timeout %.1f s (wall)", startup_timeout_);
@@ -400,8 +460,8 @@ class UnitreeBridgeNodelet : public GraphNodelet {
       if (ticks_ > 0 && k + 1 >= ticks_) break;
       if (now - report > std::chrono::seconds(static_cast<int>(kReportEvery))) {
         NODELET_INFO("bridge loop: %ld periods, p99 %.3f ms, max %.3f ms, %ld deadlines dropped, %ld ticks not in "
-                     "walk; worst %s", k, period_ms_.percentile(0.99), period_ms_.max(), dropped, damped,
-                     trace_.describeWorst().c_str());
+                     "walk; worst %s%s", k, period_ms_.percentile(0.99), period_ms_.max(), dropped, damped,
+                     trace_.describeWorst().c_str(), stampLag().c_str());
         report = now;
       }
       trace_.mark("report");
@@ -416,10 +476,10 @@ class UnitreeBridgeNodelet : public GraphNodelet {
       trace_.woke(next);
     }
     NODELET_INFO("bridge loop done: period p99 %.3f ms, max %.3f ms over %ld periods (work p99 %.3f ms, max %.3f; "
-                 "woken late p99 %.3f ms, max %.3f); %ld deadlines dropped, %ld ticks damped",
+                 "woken late p99 %.3f ms, max %.3f); %ld deadlines dropped, %ld ticks damped%s",
                  period_ms_.percentile(0.99), period_ms_.max(), static_cast<long>(period_ms_.count()),
                  work_ms_.percentile(0.99), work_ms_.max(), wake_late_ms_.percentile(0.99), wake_late_ms_.max(), dropped,
-                 damped);
+                 damped, stampLag().c_str());
     NODELET_INFO("bridge loop's worst %s; %ld messages spilled past a full hand-off ring%s",
                  trace_.describeWorst().c_str(), handoff_->spilled(),
                  handoff_->priorityRefused() ? " (its thread's SCHED_FIFO refused)" : "");
@@ -486,7 +546,8 @@ class UnitreeBridgeNodelet : public GraphNodelet {
   BridgeMode published_mode_ = BridgeMode::Passive;
   double published_reason_time_ = -1.0;
   ros::Publisher imu_pub_, joint_pub_, feet_pub_, truth_pub_, object_pub_, contact_pub_, status_pub_, stats_pub_,
-      mode_pub_;
+      mode_pub_, clock_pub_;
+  StampOffset stamps_;  // link sdk: the robot's tick -> ROS time (the loop thread's, after init)
   ros::NodeHandle cb_nh_;
   ros::CallbackQueue queue_;
   ros::Subscriber low_cmd_sub_, metrics_ready_sub_, estop_sub_;
