@@ -349,6 +349,45 @@ class A1Sim(unittest.TestCase):
         self.assertIn("this build has no unitree_legged_sdk", result.stdout)
         self.assertNotIn("controller up", result.stdout)
 
+    def test_sim_link_stamps_are_ros_time(self):
+        # Issue 11: link:=sim is a simulator: /use_sim_time true, the bridge publishes /clock with the sim's time
+        # every period, and the estimator's joint_states (robot_state_publisher's input) are stamped in that ROS
+        # time: within STAMP_VS_CLOCK_MAX_S of the newest /clock when they arrive (the hand-off's thread publishes
+        # /clock within a period or two; the old robot-clock stamps had no /clock at all, ~1.8e9 s from ROS time).
+        from rosgraph_msgs.msg import Clock  # here, not at the top: this method is the file's only user
+        from sensor_msgs.msg import JointState
+        scenario = os.path.join(os.path.dirname(os.path.abspath(__file__)), "scenarios", "push_5kg_8s.yaml")
+        out_dir = os.path.join(OUT, "stamps")
+        os.makedirs(OUT, exist_ok=True)
+        rospy.init_node("a1_sim_test", anonymous=True)
+        clock, worst, counted = [], [0.0], [0]
+
+        def on_joints(m):
+            if clock:
+                worst[0] = max(worst[0], abs(m.header.stamp.to_sec() - clock[-1]))
+                counted[0] += 1
+        subs = [rospy.Subscriber("/clock", Clock, lambda m: clock.append(m.clock.to_sec()), queue_size=100000),
+                rospy.Subscriber("/joint_states", JointState, on_joints, queue_size=1000)]
+        self.addCleanup(lambda: [sub.unregister() for sub in subs])
+        result = launch(["link:=sim", "scenario:=" + scenario, "out:=" + out_dir], LAUNCH_TIMEOUT_S)
+        with open(os.path.join(OUT, "stamps.launch.log"), "w") as f:
+            f.write(result.stdout)
+        print("stamps: /clock %d messages, %.3f..%.3f s; joint_states %d, worst |stamp - /clock| %.4f s"
+              % (len(clock), clock[0] if clock else float("nan"), clock[-1] if clock else float("nan"), counted[0],
+                 worst[0]))
+        self.assertTrue(rospy.get_param("/use_sim_time"))
+        self.assertTrue(clock, "no /clock")
+        self.assertTrue(all(b >= a for a, b in zip(clock, clock[1:])), "/clock went back")
+        self.assertGreaterEqual(clock[-1] - clock[0], CLOCK_ADVANCE_MIN_S)
+        self.assertGreater(counted[0], 0, "no joint_states after the first /clock")
+        self.assertLessEqual(worst[0], STAMP_VS_CLOCK_MAX_S)
+
+
+# test_sim_link_stamps_are_ros_time: the brief's bound; /clock must cover most of the 8 s run (the test's
+# subscriptions may miss its first second while the launch starts).
+STAMP_VS_CLOCK_MAX_S = 0.5
+CLOCK_ADVANCE_MIN_S = 5.0
+
 
 if __name__ == "__main__":
     rostest.rosrun("adaptive_locomanip", "a1_sim", A1Sim, sys.argv)
