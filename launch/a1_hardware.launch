@@ -6,7 +6,9 @@
                  no command goes to a robot by accident) and a build made with UNITREE_SDK_DIR; refuses otherwise.
        link:=sim: a MuJoCo A1 stepped at 1 kHz of wall clock behind the same interface. With scenario:=, its
                  terrain and object, its command played on cmd_vel (scenario_playback_node), DIR/metrics.json
-                 (default results/<scenario>/, with control_period_p99_ms) and the end at `duration`. -->
+                 (default results/<scenario>/, with control_period_p99_ms) and the end at `duration`.
+     Stamps are ROS time: link:=sim publishes /clock (/use_sim_time true), link:=sdk stamps the robot's tick + an offset
+     fixed at its first state (wall clock, /use_sim_time false); README, "Stamps". -->
 <launch>
   <arg name="link" default="sdk"/>  <!-- sdk | sim -->
   <!-- The A1's address (e.g. 192.168.123.10 on its own network); only link:=sdk reads it, and it has no default. -->

@@ -5,7 +5,7 @@
 // stamps stay exactly the robot's (plan ages, the estimator's ticks, the state watchdog), and stamps are on the
 // host's clock, comparable with other drivers' stamps (a camera on the same computer) to within the offset's
 // error (the first state's transport delay, a fixed bias) and the drift of the two clocks since the anchor:
-// ppm-level (crystal tolerance), i.e. tens of microseconds per minute, watched by lagNs (README, "Stamps").
+// a few to tens of ppm (two quartz crystals; 1 ppm = 60 us per minute), watched by lagNs (README, "Stamps").
 // The offset is not re-estimated: a stamp that jumps or runs at another rate than the robot's counter would
 // change the ages the controllers measure. Integer nanoseconds throughout: a double at 1.8e9 s resolves 0.24 us.
 #include <cstdint>

@@ -6,8 +6,9 @@
 // time: with link sim the sim's time, which this loop also publishes on /clock every period (/use_sim_time
 // true, as Gazebo and sim_node); with link sdk the wall clock: the robot's tick plus an offset fixed at its
 // first state (hardware/StampOffset.h), /use_sim_time false. The loop itself, its watchdogs' wall clock
-// (link sdk), its waits and statistics run on steady_clock: a stalled sim stops ROS time, not them. Modes by the service ~set_mode (SetMode), the e-stop topic damps at once; the mode
-// and the last safety action are published (latched) on bridge_mode and logged.
+// (link sdk), its waits and statistics run on steady_clock: a stalled sim stops ROS time, not them. Modes by
+// the service ~set_mode (SetMode), the e-stop topic damps at once; the mode and the last safety action are
+// published (latched) on bridge_mode and logged.
 //   ~link sim: a MuJoCo A1 (terrain and object from /graph/scenario when it is set, else flat ground),
 //              stepped once per period; also publishes /clock, ground truth, the object pose and its contact
 //              with the head (metrics, rviz).
