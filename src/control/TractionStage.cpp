@@ -50,7 +50,7 @@ double TractionStage::loadRatio(const PerLeg<Vec3>& force_world, const PerLeg<bo
   }
   if (sum.z() < kMinNormalForce) return 0.0;
   if (pyramid == FrictionPyramid::Inscribed) return tangential / sum.z();
-  return pyramidRatio(FrictionPyramid::Square, sum);
+  return pyramidRatio(pyramid, sum);
 }
 
 const TractionEstimate& TractionStage::update(const EstimationStage& estimation, const MpcStageOutput& applied) {

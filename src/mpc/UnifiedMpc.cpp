@@ -23,6 +23,14 @@ constexpr double kNewForceMultiplier = 1e-3;
 // walkable ground is that steep (75 deg).
 constexpr double kMinNormalZ = 0.25;
 
+// The octagon (UnifiedMpc.h): its faces are at this fraction of mu from the axis, cos(22.5 deg); its rays'
+// corner square reaches sqrt2 times that.
+const double kSqrt2 = std::sqrt(2.0);
+const double kOctagonFace = std::cos(M_PI / 8.0);
+const double kOctagonRay = kSqrt2 * kOctagonFace;
+// Row i of the octagon's cut of ray i's corner, coefficient of ray (i + j) mod 4: sqrt2 cos(90 j deg) - 1.
+const double kOctagonCut[UnifiedMpc::kRays] = {kSqrt2 - 1.0, -1.0, -kSqrt2 - 1.0, -1.0};
+
 bool finite(const PerLeg<Vec3>& v) {
   for (const Vec3& x : v) {
     if (!x.allFinite()) return false;
@@ -45,7 +53,16 @@ bool groundFrame(const Vec3& normal, Mat3* R) {
 double pyramidRatio(FrictionPyramid pyramid, const Vec3& f_G) {
   if (!(f_G.z() > 0.0)) return 0.0;
   const double tx = std::abs(f_G.x()), ty = std::abs(f_G.y());
-  return (pyramid == FrictionPyramid::Inscribed ? tx + ty : std::max(tx, ty)) / f_G.z();
+  switch (pyramid) {
+    case FrictionPyramid::Inscribed:
+      return (tx + ty) / f_G.z();
+    case FrictionPyramid::Octagon:
+      // The face at 22.5 deg from the larger axis: (big cos 22.5 + small sin 22.5) / cos 22.5.
+      return (std::max(tx, ty) + (kSqrt2 - 1.0) * std::min(tx, ty)) / f_G.z();
+    case FrictionPyramid::Square:
+      break;
+  }
+  return std::max(tx, ty) / f_G.z();
 }
 
 void MpcWeights::validate(const std::string& prefix) const {
@@ -75,8 +92,11 @@ MpcSettings MpcSettings::load(const YAML::Node& node, const std::string& prefix)
     s.pyramid = FrictionPyramid::Square;
   } else if (pyramid == "inscribed") {
     s.pyramid = FrictionPyramid::Inscribed;
+  } else if (pyramid == "octagon") {
+    s.pyramid = FrictionPyramid::Octagon;
   } else {
-    throw ConfigError(yaml::join(prefix, "friction_pyramid"), "must be square or inscribed, got '" + pyramid + "'");
+    throw ConfigError(yaml::join(prefix, "friction_pyramid"),
+                      "must be square, inscribed or octagon, got '" + pyramid + "'");
   }
   s.fz_min = yaml::getDouble(node, prefix, "fz_min", 0.0, yaml::kInf);
   s.fz_max = yaml::getDouble(node, prefix, "fz_max", 0.0, yaml::kInf);
@@ -91,6 +111,7 @@ UnifiedMpc::UnifiedMpc(const MpcSettings& settings, const SrbModelParams& model,
   const int nx = numStates();
   const int h = settings_.horizon;
   const int max_forces = kNumLegs * h;
+  rows_per_force_ = rowsPerForce(settings_.pyramid);
   setRays(settings_.mu);
   rays_ = rays_local_;
   slots_.resize(max_forces + 1);
@@ -111,7 +132,7 @@ UnifiedMpc::UnifiedMpc(const MpcSettings& settings, const SrbModelParams& model,
   var_index_.assign(h, PerLeg<int>{});
   prev_weights_.assign(h, PerLeg<Eigen::Vector4d>{});
   prev_z_.assign(h, PerLeg<Eigen::Vector4d>{});
-  prev_y_.assign(h, PerLeg<double>{});
+  prev_y_.assign(h, PerLeg<Eigen::Matrix<double, kMaxRowsPerForce, 1>>{});
   prev_contact_.assign(h, PerLeg<bool>{});
   last_input_.x_des.resize(h);
   last_input_.contact.resize(h);
@@ -148,19 +169,31 @@ UnifiedMpc::QpSlot& UnifiedMpc::slotFor(int num_forces) {
   QpSlot& slot = slots_[num_forces];
   QpProblem& p = slot.problem;
   const int n = kRays * num_forces;
-  if (p.g.size() == n && p.lbA.size() == num_forces) return slot;
+  const int rows = rows_per_force_;
+  const int m = rows * num_forces;
+  if (p.g.size() == n && p.lbA.size() == m) return slot;
   slot.x.setZero(n);
   slot.duals.z_lower.setZero(n);
   slot.duals.z_upper.setZero(n);
-  slot.duals.y.setZero(num_forces);
+  slot.duals.y.setZero(m);
   p.H.setZero(n, n);
   p.g.setZero(n);
   p.lb.setZero(n);
   p.ub.setConstant(n, kNoBound);
-  p.A.setZero(num_forces, n);
-  for (int f = 0; f < num_forces; ++f) p.A.block<1, kRays>(f, kRays * f).setOnes();  // fz = sum(lambda)
-  p.lbA.setConstant(num_forces, settings_.fz_min);
-  p.ubA.setConstant(num_forces, settings_.fz_max);
+  p.A.setZero(m, n);
+  p.lbA.resize(m);
+  p.ubA.resize(m);
+  for (int f = 0; f < num_forces; ++f) {
+    const int r = rows * f;
+    p.A.block<1, kRays>(r, kRays * f).setOnes();  // fz = sum(lambda)
+    p.lbA[r] = settings_.fz_min;
+    p.ubA[r] = settings_.fz_max;
+    for (int i = 0; i + 1 < rows; ++i) {  // the octagon's cut of ray i's corner
+      for (int j = 0; j < kRays; ++j) p.A(r + 1 + i, kRays * f + (i + j) % kRays) = kOctagonCut[j];
+      p.lbA[r + 1 + i] = -kNoBound;
+      p.ubA[r + 1 + i] = 0.0;
+    }
+  }
   return slot;
 }
 
@@ -288,15 +321,25 @@ QpProblem UnifiedMpc::referenceProblem() const {
   p.g = 2.0 * weighted_g.transpose() * residual;
   p.lb.resize(n);
   p.ub.resize(n);
-  p.A.setZero(4 * nf, n);
-  p.lbA.setConstant(4 * nf, -kNoBound);
-  p.ubA.setZero(4 * nf);
+  const int faces = referenceRowsPerForce(settings_.pyramid);
+  p.A.setZero(faces * nf, n);
+  p.lbA.setConstant(faces * nf, -kNoBound);
+  p.ubA.setZero(faces * nf);
   const double mu = rays_mu_;
   for (int f = 0; f < nf; ++f) {
     const int c = 3 * f;
     p.lb.segment<3>(c) << -kNoBound, -kNoBound, settings_.fz_min;
     p.ub.segment<3>(c) << kNoBound, kNoBound, settings_.fz_max;
-    const int r = 4 * f;
+    const int r = faces * f;
+    if (settings_.pyramid == FrictionPyramid::Octagon) {
+      for (int k = 0; k < faces; ++k) {  // n_k . (fx, fy) - mu cos(22.5 deg) fz <= 0, n_k at 22.5 + 45 k deg
+        const double a = M_PI / 8.0 + k * M_PI / 4.0;
+        p.A(r + k, c + 0) = std::cos(a);
+        p.A(r + k, c + 1) = std::sin(a);
+        p.A(r + k, c + 2) = -mu * kOctagonFace;
+      }
+      continue;
+    }
     if (settings_.pyramid == FrictionPyramid::Inscribed) {
       const double sx[4] = {1.0, 1.0, -1.0, -1.0}, sy[4] = {1.0, -1.0, -1.0, 1.0};
       for (int k = 0; k < 4; ++k) {  // +-fx +-fy - mu fz <= 0
@@ -325,7 +368,12 @@ void UnifiedMpc::referenceForces(const VecX& f, std::vector<PerLeg<Vec3>>* force
 
 void UnifiedMpc::setRays(double mu) {
   rays_mu_ = mu;
-  if (settings_.pyramid == FrictionPyramid::Inscribed) {
+  if (settings_.pyramid == FrictionPyramid::Octagon) {
+    for (int i = 0; i < kRays; ++i) {
+      const double a = M_PI / 8.0 + i * M_PI / 2.0;
+      rays_local_.col(i) << kOctagonRay * mu * std::cos(a), kOctagonRay * mu * std::sin(a), 1.0;
+    }
+  } else if (settings_.pyramid == FrictionPyramid::Inscribed) {
     rays_local_ << mu, 0.0, -mu, 0.0,  //
         0.0, mu, 0.0, -mu,              //
         1.0, 1.0, 1.0, 1.0;
@@ -425,11 +473,11 @@ MpcOutput UnifiedMpc::solve(const MpcInput& in) {
       if (have_prev_ && j < h && prev_contact_[j][leg]) {
         slot.x.segment<kRays>(col) = prev_weights_[j][leg];
         slot.duals.z_lower.segment<kRays>(col) = prev_z_[j][leg];
-        slot.duals.y[row] = prev_y_[j][leg];
+        slot.duals.y.segment(rows_per_force_ * row, rows_per_force_) = prev_y_[j][leg].head(rows_per_force_);
       } else {
         slot.x.segment<kRays>(col).setConstant(fz_stand / kRays);
         slot.duals.z_lower.segment<kRays>(col).setConstant(kNewForceMultiplier);
-        slot.duals.y[row] = 0.0;
+        slot.duals.y.segment(rows_per_force_ * row, rows_per_force_).setZero();
       }
     }
   }
@@ -450,7 +498,7 @@ MpcOutput UnifiedMpc::solve(const MpcInput& in) {
 
   const VecX& u = solver_->solution();
   const QpDuals& duals = solver_->duals();
-  have_prev_duals_ = duals.z_lower.size() == nvar && duals.y.size() == nforces;
+  have_prev_duals_ = duals.z_lower.size() == nvar && duals.y.size() == rows_per_force_ * nforces;
   for (int k = 0; k < h; ++k) {
     for (int leg = 0; leg < kNumLegs; ++leg) {
       const int col = var_index_[k][leg];
@@ -459,7 +507,7 @@ MpcOutput UnifiedMpc::solve(const MpcInput& in) {
         prev_weights_[k][leg] = u.segment<kRays>(col);
         if (have_prev_duals_) {
           prev_z_[k][leg] = duals.z_lower.segment<kRays>(col);
-          prev_y_[k][leg] = duals.y[col / kRays];
+          prev_y_[k][leg].head(rows_per_force_) = duals.y.segment(rows_per_force_ * (col / kRays), rows_per_force_);
         }
       }
     }

@@ -387,10 +387,18 @@ TEST(TractionStageTest, LoadRatioIsTheSummedForcesRatio) {
   const PerLeg<Vec3> diagonal{Vec3(6.0, -6.0, 50.0), Vec3(0.0, 0.0, 50.0), Vec3::Zero(), Vec3::Zero()};
   EXPECT_NEAR(TractionStage::commandedRatio(diagonal, stance, up, square), 0.12, 1e-12);
   EXPECT_NEAR(TractionStage::commandedRatio(diagonal, stance, up, inscribed), 0.24, 1e-12);
+  // Octagon: each foot's max + (sqrt2 - 1) min of |fx|, |fy| (foot 1: (4 + 0.414 3) / 50 = 0.105), the load that
+  // of the sum (6, 3, 100), as the square's: the feet's octagons of one mu sum to the octagon of their fz.
+  const auto octagon = FrictionPyramid::Octagon;
+  const double tan22 = std::sqrt(2.0) - 1.0;  // tan 22.5 deg
+  EXPECT_NEAR(TractionStage::commandedRatio(f, stance, up, octagon), 0.2, 1e-12);
+  EXPECT_NEAR(TractionStage::loadRatio(f, stance, up, octagon), (6.0 + 3.0 * tan22) / 100.0, 1e-12);
+  // On the diagonal the octagon's measure is the cone's, |f_t| / n.f = 6 sqrt2 / 50.
+  EXPECT_NEAR(TractionStage::commandedRatio(diagonal, stance, up, octagon), 6.0 * std::sqrt(2.0) / 50.0, 1e-12);
   const double a = 15.0 * M_PI / 180.0;
   const Vec3 n(-std::sin(a), 0.0, std::cos(a));
   const PerLeg<Vec3> normal_only{60.0 * n, 60.0 * n, Vec3::Zero(), Vec3::Zero()};
-  for (const auto pyramid : {square, inscribed}) {
+  for (const auto pyramid : {square, inscribed, octagon}) {
     EXPECT_NEAR(TractionStage::loadRatio(normal_only, stance, n, pyramid), 0.0, 1e-12);
     EXPECT_DOUBLE_EQ(TractionStage::loadRatio(f, PerLeg<bool>{}, up, pyramid), 0.0);
   }

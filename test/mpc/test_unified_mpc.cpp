@@ -90,7 +90,14 @@ const PerLeg<bool> kAllStance = {true, true, true, true};
 // The pyramid's edge rays in the terrain frame, as columns, from their definition (UnifiedMpc.h).
 Eigen::Matrix<double, 3, 4> edgeRays(const MpcSettings& s) {
   Eigen::Matrix<double, 3, 4> rays;
-  if (s.pyramid == FrictionPyramid::Inscribed) {
+  if (s.pyramid == FrictionPyramid::Octagon) {
+    // The square of the octagon's faces at 67.5 + 90 i deg (distance mu cos 22.5): corners at 22.5 + 90 i
+    // deg, sqrt2 mu cos 22.5 out.
+    for (int i = 0; i < 4; ++i) {
+      const double a = (22.5 + 90.0 * i) * M_PI / 180.0, r = std::sqrt(2.0) * std::cos(M_PI / 8.0) * s.mu;
+      rays.col(i) << r * std::cos(a), r * std::sin(a), 1.0;
+    }
+  } else if (s.pyramid == FrictionPyramid::Inscribed) {
     rays << s.mu, 0, -s.mu, 0,  //
         0, s.mu, 0, -s.mu,      //
         1, 1, 1, 1;
@@ -149,10 +156,22 @@ QpProblem denseReferenceQp(const MpcSettings& s, const MpcInput& in) {
   p.g = T.transpose() * gf;
   p.lb = VecX::Zero(4 * nf);
   p.ub = VecX::Constant(4 * nf, 1e20);
-  p.A = MatX::Zero(nf, 4 * nf);
-  for (int f = 0; f < nf; ++f) p.A.block<1, 4>(f, 4 * f).setOnes();  // n.f = sum of the ray weights
-  p.lbA = VecX::Constant(nf, s.fz_min);
-  p.ubA = VecX::Constant(nf, s.fz_max);
+  // Per force: n.f = sum of the ray weights; for the octagon then its four faces that the rays' square does
+  // not make, n_i . (t1.f, t2.f) <= mu cos(22.5 deg) n.f with n_i along ray i, over mu cos(22.5 deg).
+  const int rows = UnifiedMpc::rowsPerForce(s.pyramid);
+  p.A = MatX::Zero(rows * nf, 4 * nf);
+  p.lbA = VecX::Constant(rows * nf, -1e20);
+  p.ubA = VecX::Zero(rows * nf);
+  for (int f = 0; f < nf; ++f) {
+    p.A.block<1, 4>(rows * f, 4 * f).setOnes();
+    p.lbA[rows * f] = s.fz_min;
+    p.ubA[rows * f] = s.fz_max;
+    const double face = s.mu * std::cos(M_PI / 8.0);
+    for (int i = 0; i + 1 < rows; ++i) {
+      const Eigen::Vector2d n = rays.col(i).head<2>().normalized();
+      p.A.block<1, 4>(rows * f + 1 + i, 4 * f) = (n.transpose() * rays.topRows<2>() - face * rays.row(2)) / face;
+    }
+  }
   return p;
 }
 
@@ -187,7 +206,149 @@ TEST(MpcSettingsTest, LoadsAndRejects) {
   EXPECT_FALSE(MpcSettings::load(withValue("manipulation_states", "false"), "mpc").manipulation_states);
   EXPECT_TRUE(MpcSettings::load(withValue("friction_pyramid", "inscribed"), "mpc").pyramid ==
               FrictionPyramid::Inscribed);
+  EXPECT_TRUE(MpcSettings::load(withValue("friction_pyramid", "octagon"), "mpc").pyramid == FrictionPyramid::Octagon);
+  EXPECT_TRUE(MpcSettings::load(withValue("friction_pyramid", "square"), "mpc").pyramid == FrictionPyramid::Square);
   EXPECT_THROW(MpcSettings::load(withValue("friction_pyramid", "round"), "mpc"), ConfigError);
+}
+
+// The pyramids' measures of hand-derived forces (UnifiedMpc.h): the octagon's is max + (sqrt2 - 1) min of
+// |t1.f|, |t2.f| over n.f, mu on its vertices (0, 45 deg: on the cone) and on its faces' middles
+// (22.5 deg, mu cos 22.5 out), sqrt2 mu on the square's corner.
+TEST(FrictionPyramidTest, RatiosOfHandDerivedForces) {
+  const auto square = FrictionPyramid::Square, inscribed = FrictionPyramid::Inscribed;
+  const auto octagon = FrictionPyramid::Octagon;
+  const Vec3 f(0.3, -0.4, 1.0);
+  EXPECT_NEAR(pyramidRatio(square, f), 0.4, 1e-15);
+  EXPECT_NEAR(pyramidRatio(inscribed, f), 0.7, 1e-15);
+  EXPECT_NEAR(pyramidRatio(octagon, f), 0.4 + (std::sqrt(2.0) - 1.0) * 0.3, 1e-15);
+  const double mu = 0.5, c = std::cos(M_PI / 8.0);
+  for (int k = 0; k < 8; ++k) {
+    const double a = k * M_PI / 4.0, b = a + M_PI / 8.0;
+    EXPECT_NEAR(pyramidRatio(octagon, Vec3(mu * std::cos(a), mu * std::sin(a), 1.0)), mu, 1e-15) << "vertex " << k;
+    EXPECT_NEAR(pyramidRatio(octagon, Vec3(mu * c * std::cos(b), mu * c * std::sin(b), 1.0)), mu, 1e-15)
+        << "face " << k;
+  }
+  EXPECT_NEAR(pyramidRatio(octagon, Vec3(mu, -mu, 2.0)), mu / std::sqrt(2.0), 1e-15);  // the square's corner at fz 2
+  EXPECT_NEAR(pyramidRatio(octagon, Vec3(-mu, mu, 1.0)), std::sqrt(2.0) * mu, 1e-15);
+  EXPECT_EQ(pyramidRatio(octagon, Vec3(1.0, 1.0, 0.0)), 0.0);
+  EXPECT_EQ(pyramidRatio(octagon, Vec3(1.0, 1.0, -1.0)), 0.0);
+}
+
+// What one stance force's variables can make in the production QP: the first force (FR at step 0) of a
+// standing solve, its rays (through horizonForces) and its rows.
+struct OneForceSet {
+  Eigen::Matrix<double, 3, 4> T;
+  MatX A;
+  VecX lbA, ubA;
+};
+
+OneForceSet productionForceSet(const MpcSettings& s) {
+  UnifiedMpc mpc = makeMpc(s);
+  EXPECT_EQ(mpc.solve(constantVelocityInput(s, 0.0, kAllStance)).status, QpStatus::Success);
+  const QpProblem& p = mpc.lastProblem();
+  const int col = mpc.variableIndex(0, FR);
+  EXPECT_EQ(col, 0);
+  OneForceSet set;
+  std::vector<PerLeg<Vec3>> forces(s.horizon);
+  for (int i = 0; i < UnifiedMpc::kRays; ++i) {
+    VecX u = VecX::Zero(p.g.size());
+    u[col + i] = 1.0;
+    mpc.horizonForces(u, &forces);
+    set.T.col(i) = forces[0][FR];
+  }
+  const int rows = UnifiedMpc::rowsPerForce(s.pyramid);
+  set.A = p.A.block(0, col, rows, UnifiedMpc::kRays);
+  set.lbA = p.lbA.head(rows);
+  set.ubA = p.ubA.head(rows);
+  return set;
+}
+
+// The distance from f to what `set` can make: min |T u - f| over u >= 0, lbA <= A u <= ubA (Ipopt's defaults,
+// tol 1e-10).
+double distanceTo(const OneForceSet& set, const Vec3& f) {
+  QpProblem q;
+  q.H = 2.0 * set.T.transpose() * set.T;
+  q.g = -2.0 * set.T.transpose() * f;
+  q.lb = VecX::Zero(UnifiedMpc::kRays);
+  q.ub = VecX::Constant(UnifiedMpc::kRays, 1e20);
+  q.A = set.A;
+  q.lbA = set.lbA;
+  q.ubA = set.ubA;
+  IpoptQpSettings tight = IpoptQpSettings::ipoptDefaults();
+  tight.tol = 1e-10;
+  IpoptQpSolver solver(tight);
+  EXPECT_EQ(solver.init(q), QpStatus::Success);
+  return (set.T * solver.solution() - f).norm();
+}
+
+// The octagon's production rows against hand-derived forces (mu 0.5, fz 100 N, flat ground): every vertex of
+// the cone at 0, 45, ..., 315 deg is feasible, the one at 0 deg with the hand-derived ray weights
+// fz (1/sqrt2, 0, 0, 1 - 1/sqrt2) and its cut row met with equality; a force 0.1 % outside a face's middle
+// is infeasible by its distance to that face, 0.1 % inside feasible; the square's diagonal corner is
+// infeasible (18.52 N from the vertex's edge ray, hand-derived) while the square pyramid holds it; and over
+// random forces the rows hold exactly those whose octagon measure (pyramidRatio) is at most mu.
+TEST(FrictionPyramidTest, OctagonRowsHoldTheConeVerticesAndNothingOutside) {
+  MpcSettings s = mpcSettings();
+  s.pyramid = FrictionPyramid::Octagon;
+  const double mu = s.mu, fz = 100.0, c = std::cos(M_PI / 8.0);
+  ASSERT_DOUBLE_EQ(mu, 0.5);
+  const OneForceSet set = productionForceSet(s);
+  ASSERT_EQ(set.A.rows(), 5);
+
+  const double r2 = std::sqrt(2.0);
+  const Eigen::Vector4d lambda = fz * Eigen::Vector4d(1.0 / r2, 0.0, 0.0, 1.0 - 1.0 / r2);
+  EXPECT_LT((set.T * lambda - Vec3(mu * fz, 0.0, fz)).norm(), 1e-12 * fz);
+  const VecX rows = set.A * lambda;
+  EXPECT_NEAR(rows[0], fz, 1e-12 * fz);  // n.f
+  EXPECT_NEAR(rows[1], 0.0, 1e-12 * fz);  // ray 0's cut: the face at 22.5 deg through the vertex
+  // The other cuts, hand-derived: -(1/sqrt2) - (sqrt2 + 1)(1 - 1/sqrt2) = -sqrt2; -(1 - 1/sqrt2) - (sqrt2 + 1)/sqrt2
+  // = -2; (sqrt2 - 1)(1 - 1/sqrt2) - 1/sqrt2 = sqrt2 - 2 (times fz).
+  EXPECT_NEAR(rows[2], -r2 * fz, 1e-12 * fz);
+  EXPECT_NEAR(rows[3], -2.0 * fz, 1e-12 * fz);
+  EXPECT_NEAR(rows[4], (r2 - 2.0) * fz, 1e-12 * fz);
+
+  const double feasible = 1e-4;  // N: Ipopt's tolerance on a feasible force, far below the distances below
+  for (int k = 0; k < 8; ++k) {
+    const double a = k * M_PI / 4.0, b = a + M_PI / 8.0;
+    EXPECT_LT(distanceTo(set, fz * Vec3(mu * std::cos(a), mu * std::sin(a), 1.0)), feasible) << "vertex " << k;
+    // Outside the face at b by 0.1 % of mu cos 22.5 fz (0.0462 N) in the ground plane: the face's plane
+    // (n_b, -mu cos 22.5) is that over sqrt(1 + (mu cos 22.5)^2) away, 0.04194 N.
+    const Vec3 face_mid(mu * c * std::cos(b), mu * c * std::sin(b), 0.0);
+    const double off = 1e-3 * mu * c * fz / std::sqrt(1.0 + mu * c * mu * c);
+    EXPECT_NEAR(distanceTo(set, fz * (1.001 * face_mid + Vec3::UnitZ())), off, 1e-3) << "face " << k;
+    EXPECT_LT(distanceTo(set, fz * (0.999 * face_mid + Vec3::UnitZ())), feasible) << "face " << k;
+    if (k % 2 == 1) {
+      // The square's corner (mu, mu, 1) fz (rotated): nearest the octagon's edge ray v = (mu/sqrt2, mu/sqrt2, 1)
+      // by symmetry, fz sqrt(|p|^2 - (p.v)^2 / |v|^2) = 18.524 N (p = (mu, mu, 1)).
+      const Vec3 corner = fz * Vec3(r2 * mu * std::cos(a), r2 * mu * std::sin(a), 1.0);
+      EXPECT_NEAR(distanceTo(set, corner), 18.524, 1e-3) << "corner " << k;
+    }
+  }
+  MpcSettings sq = s;
+  sq.pyramid = FrictionPyramid::Square;
+  EXPECT_LT(distanceTo(productionForceSet(sq), fz * Vec3(mu, mu, 1.0)), feasible);
+
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> angle(-M_PI, M_PI), scale(0.9, 1.1);
+  int inside = 0, outside = 0;
+  for (int i = 0; i < 200; ++i) {
+    const double a = angle(rng);
+    Vec3 f(std::cos(a), std::sin(a), 0.0);
+    f.head<2>() *= scale(rng) * mu / pyramidRatio(FrictionPyramid::Octagon, Vec3(f.x(), f.y(), 1.0));
+    f.z() = 1.0;
+    const double ratio = pyramidRatio(FrictionPyramid::Octagon, f);
+    if (std::abs(ratio - mu) < 0.01 * mu) continue;
+    const double d = distanceTo(set, fz * f);
+    if (ratio < mu) {
+      ++inside;
+      EXPECT_LT(d, feasible) << "ratio " << ratio;
+    } else {
+      ++outside;
+      EXPECT_GT(d, 100.0 * feasible) << "ratio " << ratio;
+    }
+  }
+  EXPECT_GT(inside, 50);
+  EXPECT_GT(outside, 50);
 }
 
 TEST(UnifiedMpcTest, StandingSupportsWeightEvenly) {
@@ -206,7 +367,9 @@ TEST(UnifiedMpcTest, StandingSupportsWeightEvenly) {
 }
 
 TEST(UnifiedMpcTest, TrotRespectsContactBoundsAndFriction) {
-  const MpcSettings s = mpcSettings();
+  for (const auto pyramid : {FrictionPyramid::Square, FrictionPyramid::Octagon}) {
+  MpcSettings s = mpcSettings();
+  s.pyramid = pyramid;
   IpoptQpSolver* solver = nullptr;
   UnifiedMpc mpc = makeMpc(s, &solver);
   MpcInput in = constantVelocityInput(s, 0.4, kAllStance);
@@ -241,9 +404,13 @@ TEST(UnifiedMpcTest, TrotRespectsContactBoundsAndFriction) {
       EXPECT_LE(std::abs(f.x()), s.mu * f.z() + tol);
       EXPECT_LE(std::abs(f.y()), s.mu * f.z() + tol);
       EXPECT_LE(pyramidRatio(s.pyramid, f), s.mu + tol);
+      if (pyramid == FrictionPyramid::Octagon) {
+        EXPECT_LE(f.head<2>().norm(), s.mu * f.z() + tol);  // the cone
+      }
     }
   }
   for (int leg : {FR, RL}) EXPECT_EQ(out.force_world[leg], forces[0][leg]);
+  }
 }
 
 TEST(UnifiedMpcTest, UnifiedWithZeroForceEqualsBaseline) {
@@ -464,8 +631,10 @@ TEST(UnifiedMpcTest, NoStanceLegs) {
 }
 
 TEST(UnifiedMpcTest, CondensedPredictionMatchesStepwiseRollout) {
+  for (const auto pyramid : {FrictionPyramid::Square, FrictionPyramid::Octagon})
   for (bool manipulation : {true, false}) {
-    const MpcSettings s = mpcSettings(manipulation);
+    MpcSettings s = mpcSettings(manipulation);
+    s.pyramid = pyramid;
     UnifiedMpc mpc = makeMpc(s);
     MpcInput in = constantVelocityInput(s, 0.3, kAllStance);
     in.contact = trotTable(s.horizon);
@@ -522,15 +691,23 @@ TEST(UnifiedMpcTest, CondensedPredictionMatchesStepwiseRollout) {
     const VecX g = T.transpose() * gf;
     EXPECT_LT((mpc.lastProblem().H - H).norm(), 1e-9 * H.norm());
     EXPECT_LT((mpc.lastProblem().g - g).norm(), 1e-9 * g.norm());
-    // Constraints: u >= 0 and fz_min <= sum(u of a force) <= fz_max, nothing else.
+    // Constraints: u >= 0 and fz_min <= sum(u of a force) <= fz_max, and for the octagon four rows per force
+    // after its fz row (their coefficients: QpMatchesDenseReference), nothing else.
     const QpProblem& p = mpc.lastProblem();
     EXPECT_TRUE(p.lb.isZero(0.0));
     EXPECT_GE(p.ub.minCoeff(), 1e19);
-    ASSERT_EQ(p.A.rows(), nvar / UnifiedMpc::kRays);
-    for (int f = 0; f < p.A.rows(); ++f) {
-      EXPECT_EQ(p.A.row(f), T.row(3 * f + 2)) << f;
-      EXPECT_DOUBLE_EQ(p.lbA[f], s.fz_min);
-      EXPECT_DOUBLE_EQ(p.ubA[f], s.fz_max);
+    const int rows = pyramid == FrictionPyramid::Octagon ? 5 : 1;
+    ASSERT_EQ(p.A.rows(), rows * nvar / UnifiedMpc::kRays);
+    for (int f = 0; f < nvar / UnifiedMpc::kRays; ++f) {
+      EXPECT_EQ(p.A.row(rows * f), T.row(3 * f + 2)) << f;
+      EXPECT_DOUBLE_EQ(p.lbA[rows * f], s.fz_min);
+      EXPECT_DOUBLE_EQ(p.ubA[rows * f], s.fz_max);
+      for (int r = rows * f + 1; r < rows * (f + 1); ++r) {
+        EXPECT_EQ((p.A.row(r).array() != 0.0).count(), 4) << "a cut row covers its own force's rays only";
+        EXPECT_TRUE((p.A.row(r).segment<4>(4 * f).array() != 0.0).all()) << r;
+        EXPECT_LE(p.lbA[r], -1e19);
+        EXPECT_EQ(p.ubA[r], 0.0);
+      }
     }
   }
 }
@@ -557,7 +734,7 @@ TEST(UnifiedMpcTest, RaysGiveTheForcesOfTheTextbookFormulation) {
   // pyramids.
   const Vec3 tilted = (Eigen::AngleAxisd(5.0 * M_PI / 180.0, Vec3::UnitX()) *
                        Eigen::AngleAxisd(-15.0 * M_PI / 180.0, Vec3::UnitY()) * Vec3::UnitZ());
-  for (const auto pyramid : {FrictionPyramid::Inscribed, FrictionPyramid::Square})
+  for (const auto pyramid : {FrictionPyramid::Inscribed, FrictionPyramid::Square, FrictionPyramid::Octagon})
   for (const auto& [pushing, normal] : {std::pair<bool, Vec3>{false, Vec3::UnitZ()}, {true, Vec3::UnitZ()},
                                         {true, tilted}}) {
     MpcSettings s = mpcSettings();
@@ -578,7 +755,7 @@ TEST(UnifiedMpcTest, RaysGiveTheForcesOfTheTextbookFormulation) {
 
     const QpProblem ref = mpc.referenceProblem();
     ASSERT_EQ(ref.g.size(), 3 * out.num_variables / UnifiedMpc::kRays);
-    ASSERT_EQ(ref.A.rows(), 4 * out.num_variables / UnifiedMpc::kRays);
+    ASSERT_EQ(ref.A.rows(), (pyramid == FrictionPyramid::Octagon ? 8 : 4) * out.num_variables / UnifiedMpc::kRays);
     IpoptQpSolver reference(IpoptQpSettings::ipoptDefaults());
     ASSERT_EQ(reference.init(ref), QpStatus::Success);
     mpc.referenceForces(reference.solution(), &f_ref);
@@ -599,8 +776,11 @@ TEST(UnifiedMpcTest, RaysGiveTheForcesOfTheTextbookFormulation) {
 
 TEST(UnifiedMpcTest, PrimalDualWarmStartReachesTheColdOptimum) {
   // A sequence of solves along a trajectory (warm-started from the shifted previous primal-dual
-  // solution) gives, at each step, the forces of a cold solve of the same problem.
-  const MpcSettings s = mpcSettings();
+  // solution) gives, at each step, the forces of a cold solve of the same problem; the octagon's multipliers
+  // of its rows are shifted with the fz row's.
+  for (const auto pyramid : {FrictionPyramid::Square, FrictionPyramid::Octagon}) {
+  MpcSettings s = mpcSettings();
+  s.pyramid = pyramid;
   UnifiedMpc warm = makeMpc(s);
   MpcInput in = constantVelocityInput(s, 0.3, kAllStance);
   for (int step = 0; step < 6; ++step) {
@@ -609,7 +789,9 @@ TEST(UnifiedMpcTest, PrimalDualWarmStartReachesTheColdOptimum) {
     in.x0[0] = 0.012 * step;
     in.x0[6] = 0.25 + 0.01 * step;
     in.x0[3] = 0.02 * std::sin(step);
-    in.F_b = Vec3(5.0 * step, 0, 0);
+    // The octagon's case pushes along the diagonal, up to 99 N at step 5 against mu m g = 61 N: its cut rows
+    // hold the forces there.
+    in.F_b = pyramid == FrictionPyramid::Octagon ? Vec3(14.0 * step, 14.0 * step, 0) : Vec3(5.0 * step, 0, 0);
     const MpcOutput a = warm.solve(in);
     UnifiedMpc cold_mpc = makeMpc(s);
     const MpcOutput b = cold_mpc.solve(in);
@@ -619,6 +801,16 @@ TEST(UnifiedMpcTest, PrimalDualWarmStartReachesTheColdOptimum) {
       EXPECT_LT((a.force_world[leg] - b.force_world[leg]).norm(), 1e-3 * (1.0 + b.force_world[leg].norm()))
           << "step " << step << " leg " << leg;
     }
+    if (pyramid == FrictionPyramid::Octagon && step == 5) {
+      std::vector<PerLeg<Vec3>> horizon(s.horizon);
+      warm.lastSolutionForces(&horizon);
+      double ratio = 0.0;
+      for (const PerLeg<Vec3>& row : horizon) {
+        for (const Vec3& f : row) ratio = std::max(ratio, pyramidRatio(pyramid, f));
+      }
+      EXPECT_GT(ratio, 0.99 * s.mu) << "no force of the horizon on the octagon";
+    }
+  }
   }
 }
 
@@ -641,6 +833,14 @@ TEST(UnifiedMpcTest, QpMatchesDenseReference) {
   MpcSettings inscribed = mpcSettings();
   inscribed.pyramid = FrictionPyramid::Inscribed;
   variants.push_back(inscribed);
+  for (const auto pyramid : {FrictionPyramid::Square, FrictionPyramid::Octagon}) {
+    MpcSettings v = mpcSettings();
+    v.pyramid = pyramid;
+    variants.push_back(v);
+    v = other;
+    v.pyramid = pyramid;
+    variants.push_back(v);
+  }
   std::mt19937 rng(7);
   for (std::size_t v = 0; v < variants.size(); ++v) {
     const MpcSettings& s = variants[v];
@@ -683,7 +883,10 @@ TEST(UnifiedMpcTest, QpMatchesDenseReference) {
       EXPECT_LE((p.H - ref.H).norm(), 1e-9 * ref.H.norm()) << what;
       EXPECT_TRUE(p.H == p.H.transpose()) << what;
       EXPECT_LE((p.g - ref.g).norm(), 1e-9 * ref.g.norm()) << what;
-      EXPECT_TRUE(p.A == ref.A) << what;
+      ASSERT_EQ(p.A.rows(), ref.A.rows()) << what;
+      ASSERT_EQ(p.A.cols(), ref.A.cols()) << what;
+      EXPECT_TRUE((p.A.array() == 0.0).matrix() == (ref.A.array() == 0.0).matrix()) << what;  // Ipopt's structure
+      EXPECT_LE((p.A - ref.A).cwiseAbs().maxCoeff(), 1e-12) << what;
       EXPECT_TRUE(p.lb == ref.lb) << what;
       EXPECT_TRUE(p.ub == ref.ub) << what;
       EXPECT_TRUE(p.lbA == ref.lbA) << what;

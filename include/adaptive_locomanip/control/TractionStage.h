@@ -30,10 +30,12 @@ class TractionStage {
   // among the forces on the stance legs; 0 when none pushes on the ground.
   static double commandedRatio(const PerLeg<Vec3>& force_world, const PerLeg<bool>& contact, const Vec3& normal,
                                FrictionPyramid pyramid);
-  // The whole robot's load: Square, the ratio of the sum of those forces (per terrain axis, opposite
-  // tangential forces cancel); Inscribed, the stance feet's tangential measures |t1.f| + |t2.f| summed over
-  // their normal forces summed (what a foot pushes sideways uses up its friction even where another foot
-  // pushes the other way). 0 when they do not push on the ground.
+  // The whole robot's load: Square and Octagon, the pyramid's ratio of the sum of those forces (opposite
+  // tangential forces cancel; the feet's pyramids of one mu sum to that pyramid of their summed normal
+  // force, so this is the smallest mu under which the stance feet can make the sum); Inscribed, the stance
+  // feet's tangential measures |t1.f| + |t2.f| summed over their normal forces summed (what a foot pushes
+  // sideways uses up its friction even where another foot pushes the other way). 0 when they do not push
+  // on the ground.
   static double loadRatio(const PerLeg<Vec3>& force_world, const PerLeg<bool>& contact, const Vec3& normal,
                           FrictionPyramid pyramid);
 

@@ -30,10 +30,15 @@ struct MpcWeights {
 //              forces up to sqrt(2) mu n.f along a diagonal, beyond that cone;
 //   Inscribed  |t1.f| + |t2.f| <= mu n.f: inside the cone of mu in every direction (touching it on the
 //              axes); a foot's lateral force uses up friction its push along t1 then lacks.
-enum class FrictionPyramid { Square, Inscribed };
+//   Octagon    n_k . (t1.f, t2.f) <= mu cos(22.5 deg) n.f for the eight outward normals n_k at 22.5 + 45 k deg:
+//              its vertices lie on the cone of mu at 0, 45, ..., 315 deg, so the full mu is there along t1,
+//              t2 and the diagonals and no force outside the cone is allowed (between the vertices it
+//              reaches down to cos(22.5 deg) mu = 0.924 mu).
+enum class FrictionPyramid { Square, Inscribed, Octagon };
 
 // The tangential/normal ratio of a terrain-frame force f_G in the pyramid's own measure (the smallest mu
-// whose pyramid holds f_G); 0 for n.f <= 0.
+// whose pyramid holds f_G): max(|t1.f|, |t2.f|), |t1.f| + |t2.f|, or for the octagon
+// max + (sqrt2 - 1) min of the two (its face at 22.5 deg from the larger axis), over n.f; 0 for n.f <= 0.
 double pyramidRatio(FrictionPyramid pyramid, const Vec3& f_G);
 
 struct MpcSettings {
@@ -42,7 +47,7 @@ struct MpcSettings {
   SrbState Q = SrbState::Zero();    // state weights, paper order
   double R = 1e-5;                  // force weight (same on every component)
   double mu = 0.4;                  // friction coefficient assumed by the MPC
-  FrictionPyramid pyramid = FrictionPyramid::Square;  // config: mpc.friction_pyramid (square | inscribed)
+  FrictionPyramid pyramid = FrictionPyramid::Square;  // config: mpc.friction_pyramid (square | inscribed | octagon)
   double fz_min = 5.0;              // N, stance leg normal force bounds (along the ground normal)
   double fz_max = 250.0;
   bool manipulation_states = true;  // true: 16 states (unified); false: 13 states (baseline)
@@ -82,11 +87,24 @@ bool groundFrame(const Vec3& normal, Mat3* R);
 //   Square:    f = G sum_i lambda_i (s_i mu, t_i mu, 1),  (s, t) = (+,+), (+,-), (-,-), (-,+),   lambda >= 0,
 //              which is exactly |t1.f| <= mu n.f, |t2.f| <= mu n.f;
 //   Inscribed: f = G sum_i lambda_i (s_i mu, t_i mu, 1),  (s, t) = (+,0), (0,+), (-,0), (0,-),   lambda >= 0,
-//              which is exactly |t1.f| + |t2.f| <= mu n.f; one general row per force keeps
-// fz_min <= n.f = sum lambda <= fz_max. The cost is the paper's, in f: sum_k |x_k - x_des,k|^2_Q + R |f|^2.
+//              which is exactly |t1.f| + |t2.f| <= mu n.f;
+//   Octagon:   f = G sum_i lambda_i (rho mu cos a_i, rho mu sin a_i, 1),  a_i = 22.5 + 90 i deg,
+//              rho = sqrt2 cos(22.5 deg), lambda >= 0: the square whose faces are the octagon's four at
+//              67.5 + 90 i deg; its corners (the rays) are cut by the other four faces, whose normals are
+//              the rays' own directions: per force four general rows, for ray i (indices mod 4)
+//                (sqrt2 - 1) lambda_i - lambda_{i+1} - (sqrt2 + 1) lambda_{i+2} - lambda_{i+3} <= 0
+//              (n_i . (t1.f, t2.f) <= mu cos(22.5 deg) n.f divided by mu cos(22.5 deg): free of mu);
+// one general row per force keeps fz_min <= n.f = sum lambda <= fz_max. A force's rows are contiguous
+// (rowsPerForce(): the fz row, then the octagon's four), forces in variable order. The cost is the
+// paper's, in f: sum_k |x_k - x_des,k|^2_Q + R |f|^2.
 class UnifiedMpc {
  public:
   static constexpr int kRays = 4;  // QP variables per stance force
+  static constexpr int kMaxRowsPerForce = 5;  // general rows per stance force: fz, and the octagon's 4 faces
+  // General rows of the QP per stance force for this pyramid: 1, or 5 for the octagon.
+  static int rowsPerForce(FrictionPyramid pyramid) { return pyramid == FrictionPyramid::Octagon ? 5 : 1; }
+  // Rows of referenceProblem() per stance force for this pyramid: the pyramid's faces (4, or 8).
+  static int referenceRowsPerForce(FrictionPyramid pyramid) { return pyramid == FrictionPyramid::Octagon ? 8 : 4; }
 
   UnifiedMpc(const MpcSettings& settings, const SrbModelParams& model, std::unique_ptr<QpSolver> solver);
   // Builds and solves the QP. On a failed solve, status says so and force_world is all zero:
@@ -110,7 +128,8 @@ class UnifiedMpc {
   void lastSolutionForces(std::vector<PerLeg<Vec3>>* forces) const;
   // The last solve()'s MPC problem in the textbook formulation (Di Carlo 2018): the stance forces
   // themselves, in the terrain frame (f_G = G' f; on flat ground the world forces of condensedB()), as
-  // variables, fz_min <= n.f <= fz_max as bounds, the pyramid as four rows per force. The reference the
+  // variables, fz_min <= n.f <= fz_max as bounds, the pyramid's faces as rows (referenceRowsPerForce()):
+  //   n_k . (t1.f, t2.f) - c mu n.f <= 0 (square, inscribed: c = 1; octagon: c = cos(22.5 deg)). The reference the
   // production formulation is checked against (benchmark, tests); built on demand, it allocates.
   QpProblem referenceProblem() const;
   // horizonForces() for a solution of referenceProblem().
@@ -184,10 +203,11 @@ class UnifiedMpc {
   VecX x0_aug_, x_des_stack_;
   VecX x_free_;                 // the prediction without forces, Aqp [x0; F_b/m]
   std::vector<PerLeg<int>> var_index_;  // per step and leg: first ray column, -1 in swing
-  // Last successful solution per step (ray weights, their bound multipliers, the fz row's multiplier),
-  // for the shifted primal-dual warm start.
+  // Last successful solution per step (ray weights, their bound multipliers, the force's rows' multipliers:
+  // the first rows_per_force_), for the shifted primal-dual warm start.
   std::vector<PerLeg<Eigen::Vector4d>> prev_weights_, prev_z_;
-  std::vector<PerLeg<double>> prev_y_;
+  std::vector<PerLeg<Eigen::Matrix<double, kMaxRowsPerForce, 1>>> prev_y_;
+  int rows_per_force_ = 1;
   bool have_prev_duals_ = false;
   std::vector<PerLeg<bool>> prev_contact_;
   bool have_prev_ = false;
