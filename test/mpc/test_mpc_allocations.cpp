@@ -63,9 +63,11 @@ MpcInput trotInput(int horizon, int phase) {
 
 TEST(UnifiedMpcAllocations, SolveAllocatesNothingAfterWarmUp) {
   const YAML::Node root = yaml::loadFile("config/controller.yaml");
+  for (const auto pyramid : {FrictionPyramid::Square, FrictionPyramid::Octagon})
   for (bool manipulation : {true, false}) {
     MpcSettings s = MpcSettings::load(yaml::child(root, "", "mpc"), "mpc");
     s.manipulation_states = manipulation;
+    s.pyramid = pyramid;  // the octagon's rows and their multipliers too
     SrbModelParams model;
     model.mass = 12.45;
     model.inertia_body = Eigen::Vector3d(0.0168, 0.0565, 0.064).asDiagonal();
@@ -81,6 +83,7 @@ TEST(UnifiedMpcAllocations, SolveAllocatesNothingAfterWarmUp) {
       for (const MpcInput& in : inputs) mpc.solve(in);
     }
     g_counting = false;
-    EXPECT_EQ(g_allocations, 0) << "manipulation_states " << manipulation;
+    EXPECT_EQ(g_allocations, 0) << "manipulation_states " << manipulation << " octagon "
+                                << (pyramid == FrictionPyramid::Octagon);
   }
 }

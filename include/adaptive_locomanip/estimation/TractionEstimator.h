@@ -36,8 +36,9 @@
 // commanded forces also carry the joints' losses, so feet that hold at a commanded ratio above the
 // contact's friction are no contradiction (up 15 deg with a 5 kg box the feet hold a contact ratio of
 // 0.46 on friction 0.8 while the MPC's forces sum to a ratio of 0.61: 29 N of joint losses on top;
-// docs/ARCHITECTURE.md "Slopes"). The ratios are in the MPC's pyramid's measure (TractionStage: with the
-// inscribed pyramid |t1.f| + |t2.f| over n.f, so a foot's lateral force counts); the load ratio is that
+// docs/ARCHITECTURE.md "Slopes"). The ratios are in the MPC's pyramid's measure (TractionStage, pyramidRatio:
+// with the octagon max + (sqrt2 - 1) min of |t1.f|, |t2.f| over n.f, 1 to 1.082 times the cone's |f_t| / n.f; with
+// the inscribed pyramid |t1.f| + |t2.f| over n.f, so a foot's lateral force counts); the load ratio is that
 // of the commanded stance forces together (TractionStage::loadRatio); the
 // ceiling is clamp(load / load_fill, nominal, mu_max), the load the mean of the last episode's. So on
 // ground where the pushes leave room under the nominal pyramid nothing changes (on mu 0.6 ground, a
