@@ -79,7 +79,7 @@ TEST_P(RobotMatrix, PushesFiveKilograms) {
   // (Cheetah-Software's) its front feet, pushed on both of its edges at once (1.41 mpc.mu fz on the diagonal,
   // 0.71 fz against the ground's 0.6) by joints that lose nothing of the command, crept on the ground's cone
   // and the leg odometry drifted: pos_err_rmse 0.147 / 0.149 at 1 / 3 ms (seed 1, main 3b4f4a1). The octagon
-  // keeps every force inside the cone of mpc.mu: 0.092 / 0.085 (runner, seed 1, wip/pyramid4).
+  // keeps every force inside the cone of mpc.mu: 0.092 / 0.085 (this test, seed 1, wip/pyramid4 9affb5e).
   EXPECT_LE(m.pos_err_rmse, kPushPosErrRmseMax);
 }
 
