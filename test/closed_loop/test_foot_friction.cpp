@@ -1,6 +1,7 @@
 // Why stance feet slide on some robot models (docs/ARCHITECTURE.md, "Known limits on the robot matrix"): per
 // foot, the force the MPC commanded against the contact force the sim applied, both as a ratio of tangential
-// to normal force (the MPC's square pyramid bounds max(|fx|, |fy|) / fz; the sim's cone bounds
+// to normal force (max(|fx|, |fy|) / fz, what the square pyramid bounds; the octagon keeps |f_t| / fz under
+// mpc.mu; the sim's cone bounds
 // hypot(fx, fy) / fz by the ground's mu), the foot's true sliding speed, its leg odometry's error against the
 // true trunk velocity, and that error as the estimator weighs it (trust t = contact trust x the sliding-feet
 // detector's factor; the filter inflates a foot's noise by 1 + (1 - t) swing_noise_scale and blends in t of
