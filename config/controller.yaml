@@ -47,15 +47,15 @@ mpc:
   Q: [20.0, 20.0, 50.0,  30.0, 30.0, 50.0,  2.0, 2.0, 2.0,  1.0, 1.0, 2.0,  0.0]
   R: 1.0e-5
   mu: 0.5                   # friction coefficient assumed by the MPC (Cheetah 0.4, DRCL 0.2; 0.4 cannot push 7 kg)
-  # octagon: n_k . (fx, fy) <= mu cos(22.5 deg) fz for the eight normals n_k at 22.5 + 45 k deg, its vertices on
-  # the cone of mu at 0, 45, ..., 315 deg: the full mu along x, y and the diagonals, no force outside the cone.
-  # square: |fx|, |fy| <= mu fz each, Cheetah-Software's convex MPC (convexMPC/SolverMPC.cpp), reaching 1.41 mu fz
-  # on a diagonal: the corner models without joint losses crept their front feet on the 0.6 ground with it
-  # (soft push_5kg pos_err_rmse 0.147 / 0.149 at 1 / 3 ms, octagon 0.092 / 0.085); inscribed: |fx| + |fy| <=
-  # mu fz (wip/friction2), inside the cone but half of mu on a diagonal, which costs the trot's roll balance and
-  # heavy pushes. Both controllers use the octagon; square (as published) and inscribed are ablations
-  # (config/results.yaml; docs/ARCHITECTURE.md "The friction pyramid").
-  friction_pyramid: octagon
+  # square: |fx|, |fy| <= mu fz each, Cheetah-Software's convex MPC (convexMPC/SolverMPC.cpp), reaching
+  # 1.41 mu fz on a diagonal; inscribed: |fx| + |fy| <= mu fz, inside the cone of mu in every direction
+  # (wip/friction2); octagon: n_k . (fx, fy) <= mu cos(22.5 deg) fz for the eight normals at 22.5 + 45 k deg,
+  # its vertices on the cone at 0, 45, ..., 315 deg (wip/pyramid4). Inscribed regresses the trot's roll balance
+  # and heavy pushes; the octagon fixes the soft corner's push (pos_err_rmse 0.147 / 0.149 -> 0.092 / 0.085)
+  # but not the cmd_vel corner (0.5, -0.3, 0.8) (lateral_vel_rmse 0.121 > 0.1, test_command_limits) and costs
+  # ~45 % per QP (docs/ARCHITECTURE.md "The friction pyramid"), so both controllers use Cheetah's; inscribed
+  # and octagon are ablations (config/results.yaml).
+  friction_pyramid: square
   fz_min: 5.0               # N
   fz_max: 250.0             # N
 

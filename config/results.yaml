@@ -33,16 +33,15 @@ ablations:
     - {label: "paper's Y_f = 1 (theta in N)", controller: adaptive,
        overrides: {adaptive: {Y_f: 1.0, theta_hat_max: 150.0}}}
     - {label: "baseline, reference clamp 0.05 m", controller: baseline, overrides: {control: {max_position_error: 0.05}}}
-    - {label: "baseline, reference clamp 0.1 m (Cheetah-Software's, as configured)", controller: baseline,
+    - {label: "baseline, reference clamp 0.1 m (Cheetah-Software as published, square friction pyramid)", controller: baseline,
        overrides: {control: {max_position_error: 0.1}}}
     - {label: "baseline, reference clamp 0.2 m", controller: baseline, overrides: {control: {max_position_error: 0.2}}}
-    # Both controllers use the octagonal friction pyramid (vertices on the cone of mu); Cheetah-Software's square
-    # one (|fx|, |fy| <= mu fz each: the baseline as published) and the one inscribed in the cone, for both
-    # (docs/ARCHITECTURE.md "The friction pyramid"):
-    - {label: "adaptive, square friction pyramid (abs fx, abs fy <= mu fz each)", controller: adaptive,
-       overrides: {mpc: {friction_pyramid: square}}}
-    - {label: "baseline as Cheetah-Software published it: square friction pyramid, reference clamp 0.1 m",
-       controller: baseline, overrides: {mpc: {friction_pyramid: square}}}
+    # Both controllers use Cheetah-Software's square friction pyramid (|fx|, |fy| <= mu fz each); the one
+    # inscribed in the cone and the octagon, for both (docs/ARCHITECTURE.md "The friction pyramid"):
     - {label: "adaptive, inscribed friction pyramid (abs fx + abs fy <= mu fz)", controller: adaptive,
        overrides: {mpc: {friction_pyramid: inscribed}}}
     - {label: "baseline, inscribed friction pyramid", controller: baseline, overrides: {mpc: {friction_pyramid: inscribed}}}
+    # The octagon (vertices on the cone of mu at 0, 45, ... deg), for both:
+    - {label: "adaptive, octagonal friction pyramid (vertices on the cone)", controller: adaptive,
+       overrides: {mpc: {friction_pyramid: octagon}}}
+    - {label: "baseline, octagonal friction pyramid", controller: baseline, overrides: {mpc: {friction_pyramid: octagon}}}

@@ -185,7 +185,7 @@ TEST(MpcSettingsTest, LoadsAndRejects) {
   EXPECT_DOUBLE_EQ(s.Q[12], 0.0);
   EXPECT_DOUBLE_EQ(s.R, 1e-5);
   EXPECT_DOUBLE_EQ(s.mu, 0.5);
-  EXPECT_TRUE(s.pyramid == FrictionPyramid::Octagon);  // vertices on the cone (Cheetah-Software's: square)
+  EXPECT_TRUE(s.pyramid == FrictionPyramid::Square);  // Cheetah-Software's
   EXPECT_TRUE(s.manipulation_states);
   const YAML::Node good = yaml::child(controllerYaml(), "", "mpc");
   auto withValue = [&](const std::string& key, const std::string& value) {
