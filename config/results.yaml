@@ -37,7 +37,11 @@ ablations:
        overrides: {control: {max_position_error: 0.1}}}
     - {label: "baseline, reference clamp 0.2 m", controller: baseline, overrides: {control: {max_position_error: 0.2}}}
     # Both controllers use Cheetah-Software's square friction pyramid (|fx|, |fy| <= mu fz each); the one
-    # inscribed in the cone, for both (docs/ARCHITECTURE.md "The friction pyramid"):
+    # inscribed in the cone and the octagon, for both (docs/ARCHITECTURE.md "The friction pyramid"):
     - {label: "adaptive, inscribed friction pyramid (abs fx + abs fy <= mu fz)", controller: adaptive,
        overrides: {mpc: {friction_pyramid: inscribed}}}
     - {label: "baseline, inscribed friction pyramid", controller: baseline, overrides: {mpc: {friction_pyramid: inscribed}}}
+    # The octagon (vertices on the cone of mu at 0, 45, ... deg), for both:
+    - {label: "adaptive, octagonal friction pyramid (vertices on the cone)", controller: adaptive,
+       overrides: {mpc: {friction_pyramid: octagon}}}
+    - {label: "baseline, octagonal friction pyramid", controller: baseline, overrides: {mpc: {friction_pyramid: octagon}}}

@@ -89,7 +89,9 @@ TEST_P(RobotMatrix, PushesFiveKilograms) {
     // perfect detector (the sim's truth, open loop) leaves +0.007 m/s of odometry bias (the rear feet read +0.005 /
     // +0.007 fast while they hold; the 18 mm feet's rolling against the controller's 20 mm is part of it). Lower
     // detector speeds and a firm-feet creep channel were tried (0.110-0.327, not robust), the inscribed pyramid
-    // stops the creep (drift 0.020) but not pushing at mpc.mu. Held at 0.2.
+    // stops the creep (drift 0.020) but not pushing at mpc.mu. The octagonal pyramid (mpc.friction_pyramid:
+    // octagon, vertices on the cone) passes here, 0.0915 / 0.0851 (this test, seed 1, wip/pyramid4), but fails
+    // test_command_limits' corner (0.5, -0.3, 0.8) (lateral_vel_rmse 0.121 > 0.1), so it is not shipped. Held at 0.2.
     EXPECT_LE(m.pos_err_rmse, 0.2);
     return;
   }
