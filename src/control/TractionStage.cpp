@@ -15,11 +15,13 @@ TractionStage::TractionStage(const RobotParams& params, const ControllerSettings
       dt_(settings.dt),
       pyramid_(settings.mpc.pyramid),
       estimator_(settings.traction, settings.mpc.mu, params.srb_mass * params.gravity),
-      slide_(FootSlideSettings{settings.traction.slip_speed, settings.traction.foot_slide_time}) {}
+      slide_(FootSlideSettings{settings.traction.slip_speed, settings.traction.foot_slide_time}),
+      weight_(settings.weight, params.srb_mass * params.gravity) {}
 
 void TractionStage::reset() {
   estimator_.reset();
   slide_.reset();
+  weight_.reset();
 }
 
 double TractionStage::commandedRatio(const PerLeg<Vec3>& force_world, const PerLeg<bool>& contact,
@@ -55,6 +57,13 @@ double TractionStage::loadRatio(const PerLeg<Vec3>& force_world, const PerLeg<bo
 
 const TractionEstimate& TractionStage::update(const EstimationStage& estimation, const MpcStageOutput& applied) {
   if (!enabled_ || estimation.output().fallen) return estimator_.estimate();
+  // The weight estimate as MpcStage keeps it: the vertical forces applied over the last tick.
+  if (!applied.safe_stand) {
+    double vertical = 0.0;
+    for (const Vec3& f : applied.force_world) vertical += f.z();
+    weight_.update(vertical, dt_);
+  }
+  estimator_.setWeight(weight_.weight());
   const StateEstimator& est = estimation.estimator();
   const Vec3& normal = estimation.terrain().normal();
   const double ratio = commandedRatio(applied.force_world, applied.contact, normal, pyramid_);

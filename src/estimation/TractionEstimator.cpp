@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <stdexcept>
 
 #include "adaptive_locomanip/common/ConfigError.h"
@@ -35,7 +34,7 @@ TractionSettings TractionSettings::load(const YAML::Node& node, const std::strin
 }
 
 TractionEstimator::TractionEstimator(const TractionSettings& settings, double mu_nominal, double weight)
-    : settings_(settings), mu_nominal_(mu_nominal), weight_(weight) {
+    : settings_(settings), mu_nominal_(mu_nominal), nominal_weight_(weight), weight_(weight) {
   if (!(mu_nominal > 0.0) || !(weight > 0.0)) {
     throw std::invalid_argument("TractionEstimator: nominal mu and weight must be > 0");
   }
@@ -47,6 +46,7 @@ TractionEstimator::TractionEstimator(const TractionSettings& settings, double mu
 void TractionEstimator::reset() {
   out_ = TractionEstimate{};
   out_.mu = mu_nominal_;
+  weight_ = nominal_weight_;
   out_.force_limit = forceLimit(out_.mu);
   trusted_for_.fill(0.0);
   feet_.fill(false);
@@ -68,8 +68,11 @@ double TractionEstimator::ceiling() const {
   return std::clamp(load_ / settings_.load_fill, mu_nominal_, top);
 }
 
-double TractionEstimator::forceLimit(double mu) const {
-  return mu < mu_nominal_ ? mu * weight_ : std::numeric_limits<double>::infinity();
+double TractionEstimator::forceLimit(double mu) const { return mu * weight_; }
+
+void TractionEstimator::setWeight(double weight) {
+  if (!(weight > 0.0) || !std::isfinite(weight)) throw std::invalid_argument("TractionEstimator: weight must be > 0");
+  weight_ = weight;
 }
 
 void TractionEstimator::finishEpisode() {

@@ -86,8 +86,8 @@ struct TractionSettings {
 
 struct TractionEstimate {
   double mu = 0.0;           // friction coefficient for the MPC's pyramid (commanded-force units)
-  double force_limit = 0.0;  // N, the largest manipulation force per horizontal axis traction allows
-                             // (infinite while mu is the nominal one)
+  double force_limit = 0.0;  // N, the largest manipulation force per horizontal axis traction allows:
+                             // mu times the robot's weight (setWeight()), what the MPC's pyramid can push
   double slip = 0.0;         // m/s, the slip of the last finished episode
   double drift = 0.0;        // m/s, |d| now (horizontal; 0 while no foot counts)
   Vec3 accel_bias = Vec3::Zero();  // m/s^2, the accelerometer bias the reference has learnt (trunk frame)
@@ -98,7 +98,7 @@ struct TractionEstimate {
 class TractionEstimator {
  public:
   // mu_nominal: the MPC's configured mu (start value; settings.mu_max is the ceiling); weight: the robot's
-  // nominal m g, N.
+  // nominal m g, N, the weight force_limit uses until setWeight().
   TractionEstimator(const TractionSettings& settings, double mu_nominal, double weight);
   void reset();
   // One tick of dt. accel_world: the trunk's acceleration from the IMU, gravity removed, world frame;
@@ -116,6 +116,9 @@ class TractionEstimator {
                                  const PerLeg<double>& trust, const PerLeg<bool>& stance, double ratio, double dt,
                                  double load_ratio = 0.0, bool forces_applied = true,
                                  const Mat3& body_to_world = Mat3::Identity());
+  // The robot's weight (N, > 0; the weight estimate, in commanded-force units) that force_limit is mu times,
+  // from the next update() on; throws std::invalid_argument otherwise.
+  void setWeight(double weight);
   // The ceiling mu_hat moves to while no slip is seen.
   double ceiling() const;
   const TractionEstimate& estimate() const { return out_; }
@@ -123,12 +126,14 @@ class TractionEstimator {
 
  private:
   void finishEpisode();
-  // mu m g below the nominal mu; unbounded at or above it (the manipulation force keeps its own bound).
+  // mu times the weight: in steady pushing the MPC's horizontal forces sum to F_b, and per axis its square
+  // pyramid lets them sum to at most mu times the normal forces, whose mean is the weight.
   double forceLimit(double mu) const;
 
   TractionSettings settings_;
   double mu_nominal_;
-  double weight_;
+  double nominal_weight_;         // N, m g of config/a1.yaml
+  double weight_;                 // N, setWeight()'s (the nominal until then and after reset())
   TractionEstimate out_;
   PerLeg<double> trusted_for_{};  // s since each foot was first trusted in its current stance
   PerLeg<bool> feet_{};           // the feet counted in the current episode
