@@ -80,6 +80,15 @@ CORNERS = [
     ("payload_side_heavy", "trunk and links +20 % and a 2 kg payload 3 cm to the left and 3 cm up "
      "(16.9 kg, the heaviest corner, with a roll moment the MPC does not model)",
      {"trunk_mass_scale": 1.2, "link_mass_scale": 1.2, "payload_mass": 2.0, "payload_y": 0.03, "payload_z": 0.03}),
+    # Not a corner: a random point of the space (issue 10's outside-style sweep, 2026-12-22) kept as a
+    # regression case. Light links, little joint damping, 18 mm feet, a 0.76 kg payload ahead, right and up:
+    # pushing 5-5.5 kg, F_b wound past what the MPC's pyramid can push with the robot's weight estimate and the
+    # box was tipped by the first push (docs/ARCHITECTURE.md, "Known limits on the robot matrix").
+    ("light_legs", "links -20 %, little joint damping and friction loss, 18 mm feet, a 0.76 kg payload "
+     "(a random point of the space, not a corner: the box tipped by the first push)",
+     {"damping": 0.1012, "frictionloss": 0.1447, "armature": 0.0088, "trunk_mass_scale": 0.9895,
+      "link_mass_scale": 0.8022, "foot_radius": 0.018, "payload_mass": 0.7594, "payload_x": 0.0155,
+      "payload_y": -0.012, "payload_z": 0.0248}),
 ]
 CORNER_BY_NAME = {n: (d, v) for n, d, v in CORNERS}
 
