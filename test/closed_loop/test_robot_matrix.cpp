@@ -96,6 +96,37 @@ TEST_P(RobotMatrix, PushesFiveKilograms) {
   EXPECT_LE(m.pos_err_rmse, kPushPosErrRmseMax);
 }
 
+// Regression case (docs/ARCHITECTURE.md, "Known limits on the robot matrix"): on the light-legged random A1
+// of issue 10's sweep (test/models/corners/light_legs.xml) the push of 5 kg at seed 8 and of 5.5 kg at seed 1
+// had the box tipped by the first push: measured on this test's runs with main 3b4f4a1's controller (runner,
+// noise on, 1 ms): vx_rmse 0.249 / 0.260, the box 1.53 / 1.28 m in 20 s (this test asks 4.32). F_b wound past
+// what the MPC's pyramid can push with the robot's weight estimate (mu_hat W_hat, 54 N there against the
+// shipped A1's 65 N), the MPC traded the trunk's height for push, and F_b wound on to force_max. With F_b
+// bounded by mu_hat W_hat (TractionEstimator::force_limit): vx_rmse 0.0087 / 0.0117, the box 5.47 / 5.43 m,
+// contact 1.0; pos_err_rmse 0.100 / 0.137 (not asserted: nearly all of it the estimator's drift, +0.12-0.16 m
+// over the run, as on `soft`'s 18 mm feet; the matrix's push_5kg on this model, seed 1, reads 0.109 / 0.107).
+struct LightLegsPush {
+  const char* name;
+  int seed;
+  double mass;  // kg
+};
+
+class LightLegs : public ::testing::TestWithParam<LightLegsPush> {};
+
+TEST_P(LightLegs, PushesWithoutTippingTheBox) {
+  Scenario s = onModel("push_5kg", MatrixCase{"test/models/corners/light_legs.xml", 0.001});
+  s.sim["seed"] = GetParam().seed;
+  s.object.mass = GetParam().mass;
+  const Metrics m = runScenario(s, "adaptive");
+  expectTracks(m);
+  EXPECT_GE(m.object_contact_fraction, 0.9);
+  EXPECT_GT(m.object_displacement_m, 0.8 * s.command.back().cmd.vx * (s.duration - 2.0));
+}
+
+INSTANTIATE_TEST_SUITE_P(TippedOnMain, LightLegs, 
+                         ::testing::Values(LightLegsPush{"seed8_5kg", 8, 5.0}, LightLegsPush{"seed1_5_5kg", 1, 5.5}),
+                         [](const ::testing::TestParamInfo<LightLegsPush>& info) { return info.param.name; });
+
 namespace {
 std::vector<MatrixCase> matrixCases() {
   const char* models[] = {"mjcf/a1.xml",
@@ -108,7 +139,8 @@ std::vector<MatrixCase> matrixCases() {
                           "test/models/corners/payload_side_heavy.xml",
                           "test/models/corners/heavy_frictionless.xml",
                           "test/models/corners/light_damped.xml",
-                          "test/models/corners/undamped_big_feet.xml"};
+                          "test/models/corners/undamped_big_feet.xml",
+                          "test/models/corners/light_legs.xml"};
   std::vector<MatrixCase> cases;
   for (double latency : {0.001, 0.003}) {
     for (const char* m : models) cases.push_back(MatrixCase{m, latency});
