@@ -68,7 +68,7 @@ double TractionEstimator::ceiling() const {
   return std::clamp(load_ / settings_.load_fill, mu_nominal_, top);
 }
 
-double TractionEstimator::forceLimit(double mu) const { return mu * weight_; }
+double TractionEstimator::forceLimit(double mu) const { return mu * weight_ / settings_.load_fill; }
 
 void TractionEstimator::setWeight(double weight) {
   if (!(weight > 0.0) || !std::isfinite(weight)) throw std::invalid_argument("TractionEstimator: weight must be > 0");

@@ -87,7 +87,7 @@ struct TractionSettings {
 struct TractionEstimate {
   double mu = 0.0;           // friction coefficient for the MPC's pyramid (commanded-force units)
   double force_limit = 0.0;  // N, the largest manipulation force per horizontal axis traction allows:
-                             // mu times the robot's weight (setWeight()), what the MPC's pyramid can push
+                             // mu times the robot's weight (setWeight()) over load_fill
   double slip = 0.0;         // m/s, the slip of the last finished episode
   double drift = 0.0;        // m/s, |d| now (horizontal; 0 while no foot counts)
   Vec3 accel_bias = Vec3::Zero();  // m/s^2, the accelerometer bias the reference has learnt (trunk frame)
@@ -126,8 +126,10 @@ class TractionEstimator {
 
  private:
   void finishEpisode();
-  // mu times the weight: in steady pushing the MPC's horizontal forces sum to F_b, and per axis its square
-  // pyramid lets them sum to at most mu times the normal forces, whose mean is the weight.
+  // mu times the weight, over load_fill: in steady pushing the MPC's horizontal forces sum to F_b, and per
+  // axis its square pyramid lets them sum to at most mu times the normal forces, whose mean is the weight.
+  // F_b may ask for load_fill's room beyond that: the MPC's forces then fill the pyramid, the load asks for
+  // a wider one (ceiling()) and the bound follows it up; F_b cannot run further ahead of the pyramid.
   double forceLimit(double mu) const;
 
   TractionSettings settings_;
