@@ -12,6 +12,7 @@ AdaptiveStage::AdaptiveStage(const ControllerSettings& settings)
       dt_(settings.dt),
       max_position_error_(settings.max_position_error),
       max_accel_(settings.trajectory.max_accel),
+      nominal_mu_(settings.mpc.mu),
       adaptive_(settings.adaptive) {}
 
 void AdaptiveStage::reset() {
@@ -90,7 +91,12 @@ const AdaptiveOutput& AdaptiveStage::update(const BodyState& body, const Desired
   steer_offset_ += Rz * Vec3(0.0, lateral_rate * dt_, 0.0);
   Vec3 x_d = Rt * (desired.position + steer_offset_) + reference_offset_;
   const Vec3 x_dot_d = Rt * desired.velocity + velocity_offset_ + Vec3(0.0, lateral_rate, 0.0);
-  for (int i = 0; i < 2; ++i) {
+  // Only on ground the traction estimate finds slippery (mu_hat below mpc.mu): there the lost distance is
+  // the ground's; where the bound holds F_b back at mpc.mu or above (the MPC's own pyramid), the robot
+  // catches up once the push eases (re-anchored there too, the vendor model's push lagged to pos_err_rmse
+  // 0.215 at 3 ms).
+  const bool slippery = traction && traction->mu < nominal_mu_;
+  for (int i = 0; i < 2 && slippery; ++i) {
     if (limit[i] >= force_max || std::abs(last.F_b_unclamped[i]) <= limit[i]) continue;
     const double clamped = x[i] - std::clamp(x[i] - x_d[i], -max_position_error_, max_position_error_);
     reference_offset_[i] += clamped - x_d[i];

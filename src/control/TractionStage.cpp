@@ -14,7 +14,9 @@ TractionStage::TractionStage(const RobotParams& params, const ControllerSettings
     : enabled_(settings.adaptive_enabled && settings.traction.enabled),
       dt_(settings.dt),
       pyramid_(settings.mpc.pyramid),
-      estimator_(settings.traction, settings.mpc.mu, params.srb_mass * params.gravity),
+      // The margin is what the adaptive law leaves to its PD term inside its dead zone (K_D Phi).
+      estimator_(settings.traction, settings.mpc.mu, params.srb_mass * params.gravity,
+                 settings.adaptive.K_D * settings.adaptive.boundary_layer),
       slide_(FootSlideSettings{settings.traction.slip_speed, settings.traction.foot_slide_time}),
       weight_(settings.weight, params.srb_mass * params.gravity) {}
 

@@ -33,8 +33,16 @@ TractionSettings TractionSettings::load(const YAML::Node& node, const std::strin
   return s;
 }
 
-TractionEstimator::TractionEstimator(const TractionSettings& settings, double mu_nominal, double weight)
-    : settings_(settings), mu_nominal_(mu_nominal), nominal_weight_(weight), weight_(weight) {
+TractionEstimator::TractionEstimator(const TractionSettings& settings, double mu_nominal, double weight,
+                                     double force_margin)
+    : settings_(settings),
+      mu_nominal_(mu_nominal),
+      nominal_weight_(weight),
+      weight_(weight),
+      force_margin_(force_margin) {
+  if (!(force_margin >= 0.0) || !std::isfinite(force_margin)) {
+    throw std::invalid_argument("TractionEstimator: force margin must be >= 0");
+  }
   if (!(mu_nominal > 0.0) || !(weight > 0.0)) {
     throw std::invalid_argument("TractionEstimator: nominal mu and weight must be > 0");
   }
@@ -68,7 +76,9 @@ double TractionEstimator::ceiling() const {
   return std::clamp(load_ / settings_.load_fill, mu_nominal_, top);
 }
 
-double TractionEstimator::forceLimit(double mu) const { return mu * weight_ / settings_.load_fill; }
+double TractionEstimator::forceLimit(double mu) const {
+  return mu * weight_ + (mu >= mu_nominal_ ? force_margin_ : 0.0);
+}
 
 void TractionEstimator::setWeight(double weight) {
   if (!(weight > 0.0) || !std::isfinite(weight)) throw std::invalid_argument("TractionEstimator: weight must be > 0");

@@ -26,7 +26,6 @@ namespace {
 constexpr double kDt = 1e-3;
 constexpr double kNominalMu = 0.5;
 constexpr double kWeight = 122.0;  // N
-constexpr double kLoadFill = 0.9;  // TractionSettings' default, which handSettings() keeps
 constexpr int kTrustedTicks = 120;
 constexpr int kGapTicks = 80;
 constexpr int kCountedTicks = 91;
@@ -93,30 +92,45 @@ std::function<Vec3(int)> slide(const Vec3& v) {
 }  // namespace
 
 // Feet that hold: odometry and accelerometer agree, nothing is seen, mu stays nominal and F_b is bounded by
-// what the nominal pyramid pushes with the weight, over load_fill (TractionSettings' 0.9 here): 0.5 x 122 / 0.9
-// = 67.8 N.
+// what the nominal pyramid pushes with the weight: 0.5 x 122 = 61 N (no margin given here).
 TEST(TractionEstimatorTest, FeetThatHoldSeeNoSlip) {
   Trot trot;
   trot.still(20);
   EXPECT_LT(trot.est.estimate().slip, 1e-9);
   EXPECT_EQ(trot.est.estimate().slips, 0);
   EXPECT_DOUBLE_EQ(trot.est.estimate().mu, kNominalMu);
-  EXPECT_NEAR(trot.est.estimate().force_limit, kNominalMu * kWeight / kLoadFill, 1e-9);
+  EXPECT_NEAR(trot.est.estimate().force_limit, kNominalMu * kWeight, 1e-9);
 }
 
-// The bound follows the weight it is given (the weight estimate): 0.5 x 100 N / 0.9 after setWeight(100), from
-// the next update on; reset() returns to the nominal weight; a weight that is not positive and finite is refused.
+// The bound follows the weight it is given (the weight estimate): 0.5 x 100 N after setWeight(100), from the
+// next update on; reset() returns to the nominal weight; a weight that is not positive and finite is refused.
 TEST(TractionEstimatorTest, ForceLimitIsMuTimesTheGivenWeight) {
   Trot trot;
   trot.still(1);
   trot.est.setWeight(100.0);
   trot.still(1);
-  EXPECT_NEAR(trot.est.estimate().force_limit, kNominalMu * 100.0 / kLoadFill, 1e-9);
+  EXPECT_NEAR(trot.est.estimate().force_limit, kNominalMu * 100.0, 1e-9);
   trot.est.reset();
-  EXPECT_NEAR(trot.est.estimate().force_limit, kNominalMu * kWeight / kLoadFill, 1e-9);
+  EXPECT_NEAR(trot.est.estimate().force_limit, kNominalMu * kWeight, 1e-9);
   EXPECT_THROW(trot.est.setWeight(0.0), std::invalid_argument);
   EXPECT_THROW(trot.est.setWeight(std::numeric_limits<double>::infinity()), std::invalid_argument);
   EXPECT_THROW(trot.est.setWeight(std::nan("")), std::invalid_argument);
+}
+
+// The margin (TractionStage gives adaptive.K_D x boundary_layer) is added on good ground only: 0.5 x 122 + 14
+// at the nominal mu; after a slide to mu 0.36 (below the nominal) the bound is 0.36 x 122 alone. A negative
+// margin is refused.
+TEST(TractionEstimatorTest, MarginOnlyAtOrAboveTheNominalMu) {
+  TractionEstimator est(handSettings(), kNominalMu, kWeight, 14.0);
+  EXPECT_NEAR(est.estimate().force_limit, kNominalMu * kWeight + 14.0, 1e-9);
+  Trot trot;
+  trot.est = est;
+  trot.still(3);
+  EXPECT_NEAR(trot.est.estimate().force_limit, kNominalMu * kWeight + 14.0, 1e-9);
+  trot.episode(slide(Vec3(0.2, 0.0, 0.0)));
+  EXPECT_NEAR(trot.est.estimate().mu, 0.36, 1e-12);
+  EXPECT_NEAR(trot.est.estimate().force_limit, 0.36 * kWeight, 1e-9);
+  EXPECT_THROW(TractionEstimator(handSettings(), kNominalMu, kWeight, -1.0), std::invalid_argument);
 }
 
 // Accelerating at 0.5 m/s^2: the accelerometer's integral (exact for a constant acceleration) follows
@@ -133,7 +147,7 @@ TEST(TractionEstimatorTest, AccelerationIsNotSlip) {
 }
 
 // A pair of feet that slides at 0.2 m/s: slip 0.95626 x 0.2 = 0.1913 > 0.06. The MPC had commanded a ratio
-// of 0.4, so mu = 0.9 x 0.4 = 0.36 and the manipulation force allowed is 0.36 x 122 / 0.9 = 48.8 N. The next
+// of 0.4, so mu = 0.9 x 0.4 = 0.36 and the manipulation force allowed is 0.36 x 122 = 43.92 N. The next
 // pair holds: the reference had taken 0.2 (1 - q^91) = 0.0174 m/s of the slide, which that episode sees
 // as less than 0.0174 (below the threshold).
 TEST(TractionEstimatorTest, SlideLowersMuToBelowTheCommandedRatio) {
@@ -146,7 +160,7 @@ TEST(TractionEstimatorTest, SlideLowersMuToBelowTheCommandedRatio) {
   EXPECT_TRUE(e.slipping);
   EXPECT_EQ(e.slips, 1);
   EXPECT_NEAR(e.mu, 0.36, 1e-12);
-  EXPECT_NEAR(e.force_limit, 0.36 * kWeight / kLoadFill, 1e-9);
+  EXPECT_NEAR(e.force_limit, 0.36 * kWeight, 1e-9);
   trot.still(1);
   EXPECT_LT(e.slip, 0.0174);
   EXPECT_FALSE(e.slipping);
@@ -154,7 +168,7 @@ TEST(TractionEstimatorTest, SlideLowersMuToBelowTheCommandedRatio) {
 
 // After the slip, mu is held until the next episode has ended clean (80 gap ticks after it remain in
 // its 200), then rises by rise_rate dt = 5e-5 per tick: 0.36 + 80 x 5e-5 = 0.364, +0.05 per second, back
-// to the nominal 0.5 (and F_b's bound to 0.5 x 122 N / 0.9) within 0.136 / 0.05 = 2.7 s more.
+// to the nominal 0.5 (and F_b's bound to 0.5 x 122 N) within 0.136 / 0.05 = 2.7 s more.
 TEST(TractionEstimatorTest, MuRisesSlowlyWhenNoSlipIsSeen) {
   Trot trot;
   trot.still(3);
@@ -166,13 +180,13 @@ TEST(TractionEstimatorTest, MuRisesSlowlyWhenNoSlipIsSeen) {
   EXPECT_NEAR(trot.est.estimate().mu, 0.414, 1e-9);
   trot.still(15);  // 3 s more
   EXPECT_DOUBLE_EQ(trot.est.estimate().mu, kNominalMu);
-  EXPECT_NEAR(trot.est.estimate().force_limit, kNominalMu * kWeight / kLoadFill, 1e-9);
+  EXPECT_NEAR(trot.est.estimate().force_limit, kNominalMu * kWeight, 1e-9);
 }
 
 // The ceiling above the nominal mu follows the load (the summed commanded forces' ratio, traction.load_fill
 // 0.9): a load of 0.4 leaves room under 0.5 and nothing changes; 0.54 asks for 0.6, reached at
 // load_rise_rate (0.25/s, 0.4 s); 0.9 asks for 1.0, held at mu_max 0.7. A slide there lowers mu to 0.9 x the
-// commanded ratio as below the nominal (0.65: 0.585; F_b's bound mu x 122 N / 0.9 follows mu up and down); once
+// commanded ratio as below the nominal (0.65: 0.585; F_b's bound mu x 122 N follows mu up and down); once
 // the load falls (0.3) mu returns to the nominal at rise_rate (0.085 / 0.05 = 1.7 s), not below it.
 TEST(TractionEstimatorTest, CeilingAboveTheNominalFollowsTheLoad) {
   TractionSettings s = handSettings();
@@ -186,7 +200,7 @@ TEST(TractionEstimatorTest, CeilingAboveTheNominalFollowsTheLoad) {
   trot.load = 0.54;
   trot.still(5);  // 1 s
   EXPECT_NEAR(trot.est.estimate().mu, 0.6, 1e-12);
-  EXPECT_NEAR(trot.est.estimate().force_limit, 0.6 * kWeight / s.load_fill, 1e-9);
+  EXPECT_NEAR(trot.est.estimate().force_limit, 0.6 * kWeight, 1e-9);
   trot.load = 0.9;
   trot.still(5);
   EXPECT_DOUBLE_EQ(trot.est.estimate().mu, 0.7);
@@ -194,7 +208,7 @@ TEST(TractionEstimatorTest, CeilingAboveTheNominalFollowsTheLoad) {
   trot.episode(slide(Vec3(0.2, 0.0, 0.0)));
   EXPECT_TRUE(trot.est.estimate().slipping);
   EXPECT_NEAR(trot.est.estimate().mu, 0.585, 1e-12);
-  EXPECT_NEAR(trot.est.estimate().force_limit, 0.585 * kWeight / s.load_fill, 1e-9);
+  EXPECT_NEAR(trot.est.estimate().force_limit, 0.585 * kWeight, 1e-9);
   trot.load = 0.3;
   trot.still(15);  // 3 s
   EXPECT_DOUBLE_EQ(trot.est.estimate().mu, kNominalMu);
@@ -420,7 +434,7 @@ TEST(TractionStageTest, LoadRatioIsTheSummedForcesRatio) {
 // The stage's bound on F_b is mu_hat times its own weight estimate of the applied vertical forces (the MPC
 // stage's filter on the same forces): a standing A1 (ideal sim) whose legs apply 0.8 m0 g for 10 s (ten
 // weight.time_constant's) reads 0.8 m0 g within e^-10 of the 0.2 m0 g step, so the bound is 0.5 x 0.8 m0 g
-// over traction.load_fill;
+// plus the margin K_D Phi (adaptive.K_D x boundary_layer, 200 x 0.07 = 14 N);
 // while the legs stand on joint PD (safe_stand) the applied forces are none and the estimate holds.
 TEST(TractionStageTest, ForceLimitIsMuTimesTheWeightOfTheAppliedForces) {
   const RobotParams params = RobotParams::load(ScenarioRunner::defaultRobotParamsPath());
@@ -434,8 +448,9 @@ TEST(TractionStageTest, ForceLimitIsMuTimesTheWeightOfTheAppliedForces) {
   TractionStage stage(params, settings);
   stage.reset();
   const double m0g = params.srb_mass * params.gravity;
-  const double fill = settings.traction.load_fill;
-  EXPECT_NEAR(stage.output().force_limit, settings.mpc.mu * m0g / fill, 1e-9);
+  const double margin = settings.adaptive.K_D * settings.adaptive.boundary_layer;
+  EXPECT_NEAR(margin, 14.0, 1e-9);
+  EXPECT_NEAR(stage.output().force_limit, settings.mpc.mu * m0g + margin, 1e-9);
   MpcStageOutput applied;
   for (int leg = 0; leg < kNumLegs; ++leg) {
     applied.contact[leg] = true;
@@ -444,8 +459,9 @@ TEST(TractionStageTest, ForceLimitIsMuTimesTheWeightOfTheAppliedForces) {
   const int ticks = static_cast<int>(std::lround(10.0 / settings.dt));
   for (int k = 0; k < ticks; ++k) stage.update(estimation, applied);
   EXPECT_NEAR(stage.weight().weight(), 0.8 * m0g, 0.2 * m0g * std::exp(-10.0) + 1e-9);
-  EXPECT_NEAR(stage.output().force_limit, stage.output().mu * stage.weight().weight() / fill, 1e-9);
-  EXPECT_NEAR(stage.output().force_limit, settings.mpc.mu * 0.8 * m0g / fill, 0.01);
+  EXPECT_NEAR(stage.output().mu, settings.mpc.mu, 1e-12);
+  EXPECT_NEAR(stage.output().force_limit, stage.output().mu * stage.weight().weight() + margin, 1e-9);
+  EXPECT_NEAR(stage.output().force_limit, settings.mpc.mu * 0.8 * m0g + margin, 0.01);
   const double held = stage.weight().weight();
   applied.safe_stand = true;
   for (int k = 0; k < 100; ++k) stage.update(estimation, applied);

@@ -14,9 +14,9 @@ class AdaptiveStage {
   explicit AdaptiveStage(const ControllerSettings& settings);
   void reset();
   // Holds the last output once the robot has fallen. `traction` (optional; nullptr: none) bounds the
-  // horizontal components of F_b by its force_limit; while that bound holds F_b back, the desired
-  // position the law tracks is kept within control.max_position_error of the robot (as the MPC's anchor):
-  // a robot that cannot push harder is not also asked to catch up afterwards.
+  // horizontal components of F_b by its force_limit; while that bound holds F_b back on slippery ground
+  // (mu_hat below mpc.mu), the desired position the law tracks is kept within control.max_position_error of
+  // the robot (as the MPC's anchor): a robot that cannot push harder is not also asked to catch up afterwards.
   //
   // legs_stood: the legs stood on joint PD at the previous tick and applied no force of the MPC
   // (MpcStageOutput::safe_stand: failed solves in lockstep, a stale plan in real time; the graph carries it
@@ -48,6 +48,7 @@ class AdaptiveStage {
   double dt_;
   double max_position_error_;
   double max_accel_;                      // control.max_accel, the law's desired velocity's return after a stand
+  double nominal_mu_;                     // mpc.mu: below it the traction estimate calls the ground slippery
   Vec3 reference_offset_ = Vec3::Zero();  // heading frame: the law's desired position minus the command's
   Vec3 velocity_offset_ = Vec3::Zero();   // heading frame: the law's desired velocity minus the command's
   Vec3 steer_offset_ = Vec3::Zero();      // world: the steering's sideways shift of that position (steer())

@@ -87,7 +87,8 @@ struct TractionSettings {
 struct TractionEstimate {
   double mu = 0.0;           // friction coefficient for the MPC's pyramid (commanded-force units)
   double force_limit = 0.0;  // N, the largest manipulation force per horizontal axis traction allows:
-                             // mu times the robot's weight (setWeight()) over load_fill
+                             // mu times the robot's weight (setWeight()), plus the margin at or above the
+                             // nominal mu
   double slip = 0.0;         // m/s, the slip of the last finished episode
   double drift = 0.0;        // m/s, |d| now (horizontal; 0 while no foot counts)
   Vec3 accel_bias = Vec3::Zero();  // m/s^2, the accelerometer bias the reference has learnt (trunk frame)
@@ -98,8 +99,9 @@ struct TractionEstimate {
 class TractionEstimator {
  public:
   // mu_nominal: the MPC's configured mu (start value; settings.mu_max is the ceiling); weight: the robot's
-  // nominal m g, N, the weight force_limit uses until setWeight().
-  TractionEstimator(const TractionSettings& settings, double mu_nominal, double weight);
+  // nominal m g, N, the weight force_limit uses until setWeight(); force_margin: N (>= 0) that force_limit
+  // adds at or above the nominal mu (forceLimit()).
+  TractionEstimator(const TractionSettings& settings, double mu_nominal, double weight, double force_margin = 0.0);
   void reset();
   // One tick of dt. accel_world: the trunk's acceleration from the IMU, gravity removed, world frame;
   // leg_velocity: per leg, the trunk velocity its kinematics give if its foot is still (world frame);
@@ -126,16 +128,18 @@ class TractionEstimator {
 
  private:
   void finishEpisode();
-  // mu times the weight, over load_fill: in steady pushing the MPC's horizontal forces sum to F_b, and per
-  // axis its square pyramid lets them sum to at most mu times the normal forces, whose mean is the weight.
-  // F_b may ask for load_fill's room beyond that: the MPC's forces then fill the pyramid, the load asks for
-  // a wider one (ceiling()) and the bound follows it up; F_b cannot run further ahead of the pyramid.
+  // mu times the weight: in steady pushing the MPC's horizontal forces sum to F_b, and per axis its square
+  // pyramid lets them sum to at most mu times the normal forces, whose mean is the weight. At or above the
+  // nominal mu (good ground) plus force_margin: F_b may ask that much beyond the pyramid, so that the MPC's
+  // forces fill it, the load asks for a wider one (ceiling()) and a robot held back can catch up; not more
+  // (beyond it the MPC trades the trunk's height for push and F_b winds up).
   double forceLimit(double mu) const;
 
   TractionSettings settings_;
   double mu_nominal_;
   double nominal_weight_;         // N, m g of config/a1.yaml
   double weight_;                 // N, setWeight()'s (the nominal until then and after reset())
+  double force_margin_;           // N, added to force_limit at or above the nominal mu
   TractionEstimate out_;
   PerLeg<double> trusted_for_{};  // s since each foot was first trusted in its current stance
   PerLeg<bool> feet_{};           // the feet counted in the current episode
