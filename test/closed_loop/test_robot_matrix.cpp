@@ -102,9 +102,10 @@ TEST_P(RobotMatrix, PushesFiveKilograms) {
 // noise on, 1 ms): vx_rmse 0.249 / 0.260, the box 1.53 / 1.28 m in 20 s (this test asks 4.32). F_b wound past
 // what the MPC's pyramid can push with the robot's weight estimate (mu_hat W_hat, 54 N there against the
 // shipped A1's 65 N), the MPC traded the trunk's height for push, and F_b wound on to force_max. With F_b
-// bounded by mu_hat W_hat (TractionEstimator::force_limit): vx_rmse 0.0087 / 0.0117, the box 5.47 / 5.43 m,
-// contact 1.0; pos_err_rmse 0.100 / 0.137 (not asserted: nearly all of it the estimator's drift, +0.12-0.16 m
-// over the run, as on `soft`'s 18 mm feet; the matrix's push_5kg on this model, seed 1, reads 0.109 / 0.107).
+// bounded by mu_hat W_hat + K_D Phi (TractionEstimator::force_limit; measured by this test):
+// vx_rmse 0.0119 / 0.0136, the box 5.50 / 5.44 m, contact 1.0; pos_err_rmse 0.079 / 0.125 (not asserted:
+// nearly all of it the estimator's drift, +0.12-0.16 m over the run, as on `soft`'s 18 mm feet; the matrix's
+// push_5kg on this model, seed 1, reads 0.088 / 0.079 at 1 / 3 ms).
 struct LightLegsPush {
   const char* name;
   int seed;
