@@ -21,7 +21,7 @@ bool legs_stood                              # the legs stood on joint PD at the
 # mpc.mu and the fields below stay the estimator's start values.
 bool traction_enabled
 float64 traction_mu                          # friction coefficient for the MPC's pyramid
-float64 traction_force_limit                 # N per horizontal axis on F_b: traction_mu x the weight estimate / load_fill
+float64 traction_force_limit                 # N per horizontal axis on F_b: traction_mu x the weight estimate (+ K_D Phi at >= mpc.mu)
 float64 slip                                 # m/s, the last finished stance episode's slip
 float64 slip_drift                           # m/s, the running episode's odometry-accelerometer disagreement
 bool slipping                                # the last finished episode slipped

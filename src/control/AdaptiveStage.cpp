@@ -92,9 +92,8 @@ const AdaptiveOutput& AdaptiveStage::update(const BodyState& body, const Desired
   Vec3 x_d = Rt * (desired.position + steer_offset_) + reference_offset_;
   const Vec3 x_dot_d = Rt * desired.velocity + velocity_offset_ + Vec3(0.0, lateral_rate, 0.0);
   // Only on ground the traction estimate finds slippery (mu_hat below mpc.mu): there the lost distance is
-  // the ground's; where the bound holds F_b back at mpc.mu or above (the MPC's own pyramid), the robot
-  // catches up once the push eases (re-anchored there too, the vendor model's push lagged to pos_err_rmse
-  // 0.215 at 3 ms).
+  // the ground's. At mpc.mu or above the bound (the MPC's own pyramid plus a margin) is passed only in
+  // transients, and the robot is asked to catch up afterwards, as before that bound existed.
   const bool slippery = traction && traction->mu < nominal_mu_;
   for (int i = 0; i < 2 && slippery; ++i) {
     if (limit[i] >= force_max || std::abs(last.F_b_unclamped[i]) <= limit[i]) continue;

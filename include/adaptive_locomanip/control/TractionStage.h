@@ -3,11 +3,11 @@
 // the estimator's leg odometry and accelerometer and the forces the MPC commanded to the stance feet for
 // this tick. Part of the adaptive controller; the baseline keeps the MPC's configured mu.
 //
-// The bound on F_b (TractionEstimate::force_limit) is mu_hat times the robot's weight estimate over
-// traction.load_fill: this stage runs its own WeightEstimator (settings.weight) on the same applied forces
-// as the MPC stage's (the vertical forces the legs applied, none while they stood), so it reads the weight
-// the MPC plans with without waiting for the MPC (in the ROS graph this stage runs in state_estimator_node,
-// the MPC in mpc_node).
+// The bound on F_b (TractionEstimate::force_limit) is mu_hat times the robot's weight estimate, plus
+// adaptive.K_D x boundary_layer at or above mpc.mu: this stage runs its own WeightEstimator (settings.weight)
+// on the same applied forces as the MPC stage's (the vertical forces the legs applied, none while they
+// stood), so it reads the weight the MPC plans with without waiting for the MPC (in the ROS graph this stage
+// runs in state_estimator_node, the MPC in mpc_node). The margin is taken from the gains at construction.
 #include "adaptive_locomanip/control/ControllerSettings.h"
 #include "adaptive_locomanip/control/EstimationStage.h"
 #include "adaptive_locomanip/control/StageTypes.h"
