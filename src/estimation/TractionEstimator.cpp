@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <stdexcept>
 
 #include "adaptive_locomanip/common/ConfigError.h"
@@ -34,8 +33,16 @@ TractionSettings TractionSettings::load(const YAML::Node& node, const std::strin
   return s;
 }
 
-TractionEstimator::TractionEstimator(const TractionSettings& settings, double mu_nominal, double weight)
-    : settings_(settings), mu_nominal_(mu_nominal), weight_(weight) {
+TractionEstimator::TractionEstimator(const TractionSettings& settings, double mu_nominal, double weight,
+                                     double force_margin)
+    : settings_(settings),
+      mu_nominal_(mu_nominal),
+      nominal_weight_(weight),
+      weight_(weight),
+      force_margin_(force_margin) {
+  if (!(force_margin >= 0.0) || !std::isfinite(force_margin)) {
+    throw std::invalid_argument("TractionEstimator: force margin must be >= 0");
+  }
   if (!(mu_nominal > 0.0) || !(weight > 0.0)) {
     throw std::invalid_argument("TractionEstimator: nominal mu and weight must be > 0");
   }
@@ -47,6 +54,7 @@ TractionEstimator::TractionEstimator(const TractionSettings& settings, double mu
 void TractionEstimator::reset() {
   out_ = TractionEstimate{};
   out_.mu = mu_nominal_;
+  weight_ = nominal_weight_;
   out_.force_limit = forceLimit(out_.mu);
   trusted_for_.fill(0.0);
   feet_.fill(false);
@@ -69,7 +77,12 @@ double TractionEstimator::ceiling() const {
 }
 
 double TractionEstimator::forceLimit(double mu) const {
-  return mu < mu_nominal_ ? mu * weight_ : std::numeric_limits<double>::infinity();
+  return mu * weight_ + (mu >= mu_nominal_ ? force_margin_ : 0.0);
+}
+
+void TractionEstimator::setWeight(double weight) {
+  if (!(weight > 0.0) || !std::isfinite(weight)) throw std::invalid_argument("TractionEstimator: weight must be > 0");
+  weight_ = weight;
 }
 
 void TractionEstimator::finishEpisode() {
