@@ -119,28 +119,28 @@ adaptive:                   # paper Sec. IV: lambda = 2, K_D = 200, Gamma_m = Ga
   heading_steer_gain: 4.0   # m/s per rad
   # Only while pushing: the push force is the law's F_b (learnt Y_f theta_hat plus the PD share -K_D s, which
   # inside the dead zone carries up to K_D boundary_layer = 14 N of a light box that theta_hat never learns)
-  # along the commanded direction of travel, low-passed over steer_force_time_constant. Measured (runner,
-  # noise on, sweep /tmp/probe4 at 3b4f4a1, max of that low-pass after 2 s): without an object 5.8 N on the
-  # nominal A1 (trot 0.3 and 0.5 m/s, turn, trot_turn, trot_turns_60s, sidestep), 9.5 N on three random
-  # perturbed A1s (scripts/perturb_models.py), 10.3 N at the cmd_vel limits' corner (0.5, 0.3, 0.8), -13.9..1.7
-  # walking backwards at (-0.5, -0.3, -0.8) (its learnt +16 N along +x is against the motion, no push); with a
-  # box 12.4-26.5 N (2-4 kg, flat mu 0.3-0.6 or up 5-15 deg at box friction 0.2). The learnt force alone read
-  # 4-17 N for those boxes and so never steered them: a 3.7 kg box up 5 deg (perturbed A1, seed 12) rotated
-  # off the head, contact 0.80, and 3.2 kg up 11.3 deg 0.86. Two cases still read a push without a box: the
-  # fast corner (0.5, -0.3, 0.8) (24.9 N, periodic with the turn; the learnt force alone reached 21 N there
-  # too) and the robot-matrix corners heavy_frictionless (20.7 N) and soft (17.6 N), whose own drag F_b
-  # carries; steered on every tick, those trots measured the same vx_rmse / lateral_vel_rmse (runner: 0.002
-  # -> 0.003 / 0.014 -> 0.012 and 0.004 -> 0.004 / 0.015 -> 0.012 at 0.5 m/s).
-  steer_min_push_force: 12.0  # N: above the 9.5 N without an object, below the lightest box's 12.4 N
+  # along the commanded direction of travel (a force against the motion is no push), low-passed over
+  # steer_force_time_constant. Measured (runner, noise on, /tmp/probe4 sweep at 3b4f4a1, the largest value of
+  # that 5 s low-pass after 2 s): without an object 2.3 N on the nominal A1 (trot 0.3 and 0.5 m/s, turn,
+  # trot_turn, trot_turns_60s, sidestep), 7.8 N on three random perturbed A1s (scripts/perturb_models.py),
+  # 7.7 / 0.8 / 10.5 N at the cmd_vel limits' corners (0.5, 0.3, 0.8) / (-0.5, -0.3, -0.8) / (0.5, -0.3, 0.8);
+  # with a box 12.0 N and more (2-4 kg, flat at box mu 0.3-0.6 or up 5-15 deg at box friction 0.2). The learnt
+  # force alone read 4-17 N for those boxes and never steered them: 3.7 kg up 5 deg on a perturbed A1 rotated
+  # off the head (contact 0.80), 3.2 kg up 11.3 deg 0.86 (test_scenarios LightBoxOnPerturbedA1: 1.0 now).
+  # The robot-matrix corners heavy_frictionless (17.3 N) and soft (14.5 N) read their own drag as a push and
+  # are steered without a box; steered on every tick their 0.5 m/s trots measured the same (vx_rmse 0.002 ->
+  # 0.003 and 0.004 -> 0.004, lateral_vel_rmse 0.014 -> 0.012 and 0.015 -> 0.012).
+  steer_min_push_force: 12.0  # N: above the 10.5 N without an object, at the lightest box's 12.0 N
   # Once engaged the steer holds until the push force falls below steer_release_push_force: a 3.2 kg box
   # (18.8 N of friction) turned at -0.18 rad/s had its learnt push force hover about 20 N (15-37 N), the steer
   # switched off mid-turn and the box rotated off the head (contact 0.70, runner, seed 5; 1.0 with the
-  # release). 10 N: above what the nominal A1 reads without an object (5.8 N), so a trot after the box is
-  # taken away stops steering (F_b turns negative as the robot surges ahead of its reference).
+  # release). 10 N: above what the nominal A1 (2.3 N) and the random perturbed A1s (7.8 N) read without an
+  # object, so a trot after the box is taken away stops steering.
   steer_release_push_force: 10.0  # N
   # 5 s: a force that turns with the heading at the yaw-rate limit (safety.max_abs_yaw_rate 0.8 rad/s) is
   # attenuated 4x (omega tau = 4): at the cmd_vel limits' corner (0.5, -0.3, 0.8) F_b along the command swings
-  # -6..25 N with the turn's 7.9 s period without any object; steered by a 1 s low-pass it ran 5.7 % fast.
+  # -6..25 N with the turn's 7.9 s period without any object; steered by a 1 s low-pass it ran 5.7 % fast
+  # (runner; 0.592 of 0.583, not steered, at 5 s).
   # A box's steady push is reached in seconds (12 N of an 18 N push 5.5 s after contact).
   steer_force_time_constant: 5.0  # s
 
