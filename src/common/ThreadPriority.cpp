@@ -7,8 +7,12 @@
 #include <time.h>
 #include <unistd.h>
 
+#include <dirent.h>
+
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
+#include <fstream>
 
 namespace adaptive_locomanip {
 
@@ -19,6 +23,65 @@ bool setRealtimePriority(int priority, std::string* why) {
   if (err == 0) return true;
   if (why) *why = std::strerror(err);
   return false;
+}
+
+bool isRealtimePolicy(int policy) {
+#ifdef SCHED_DEADLINE
+  if (policy == SCHED_DEADLINE) return true;
+#endif
+  return policy == SCHED_FIFO || policy == SCHED_RR;
+}
+
+std::vector<ThreadScheduling> listThreads(const std::string& task_dir) {
+  std::vector<ThreadScheduling> threads;
+  DIR* dir = opendir(task_dir.c_str());
+  if (dir == nullptr) return threads;
+  while (const dirent* entry = readdir(dir)) {
+    char* end = nullptr;
+    const long tid = std::strtol(entry->d_name, &end, 10);
+    if (end == entry->d_name || *end != '\0' || tid <= 0) continue;  // ".", ".."
+    ThreadScheduling t;
+    t.tid = static_cast<pid_t>(tid);
+    // Linux: a thread id names the thread itself here (not its process).
+    const int policy = sched_getscheduler(t.tid);
+    sched_param param{};
+    if (policy < 0 || sched_getparam(t.tid, &param) != 0) continue;  // exited meanwhile
+#ifdef SCHED_RESET_ON_FORK
+    t.policy = policy & ~SCHED_RESET_ON_FORK;
+#else
+    t.policy = policy;
+#endif
+    t.priority = param.sched_priority;
+    threads.push_back(t);
+  }
+  closedir(dir);
+  return threads;
+}
+
+std::string threadName(pid_t tid) {
+  std::ifstream comm("/proc/self/task/" + std::to_string(tid) + "/comm");
+  std::string name;
+  if (!std::getline(comm, name) || name.empty()) return "?";
+  return name;
+}
+
+ThreadRaise raiseNormalThreads(int priority) {
+  ThreadRaise r;
+  sched_param param{};
+  param.sched_priority = priority;
+  for (const ThreadScheduling& t : listThreads()) {
+    if (isRealtimePolicy(t.policy)) {
+      ++r.realtime;
+      continue;
+    }
+    if (sched_setscheduler(t.tid, SCHED_FIFO, &param) == 0) {
+      ++r.raised;
+      r.names += (r.names.empty() ? "" : " ") + threadName(t.tid) + "(" + std::to_string(t.tid) + ")";
+    } else if (errno != ESRCH) {  // ESRCH: it exited meanwhile
+      if (r.refused++ == 0) r.why = std::strerror(errno);
+    }
+  }
+  return r;
 }
 
 bool lockProcessMemory(std::string* why) {

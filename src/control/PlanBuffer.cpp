@@ -14,10 +14,18 @@ void MpcPlan::resize(int rows) {
 namespace {
 // Robot times are ROS stamps (integer nanoseconds): an age within this of the limit has reached it.
 constexpr double kStampTolerance = 1e-9;  // s
+
+// A sample with no force (PlanSample's Eigen vectors are not initialised by default): the leg loop publishes
+// a stale or missing plan's forces with its stand (ground_forces, safe_stand), where 1.7e-55 N was once logged.
+PlanSample forceless() {
+  PlanSample s;
+  s.force_world.fill(Vec3::Zero());
+  return s;
+}
 }  // namespace
 
 PlanSample evaluatePlan(const MpcPlan& plan, double t, double max_age) {
-  PlanSample s;
+  PlanSample s = forceless();
   s.age = t - plan.t0;
   const double since = std::max(0.0, s.age);
   if (plan.rows() == 0 || plan.dt <= 0.0 || s.age >= max_age - kStampTolerance || since >= plan.rows() * plan.dt) {
@@ -52,7 +60,7 @@ bool PlanBuffer::update() {
 }
 
 PlanSample PlanBuffer::evaluate(double t, double max_age) const {
-  if (!have_active_) return PlanSample{};
+  if (!have_active_) return forceless();
   return evaluatePlan(active_, t, max_age);
 }
 

@@ -11,7 +11,9 @@
 //     (to and from the sim's own lockstep thread). Results are the same: nodes synchronise on stamps.
 //     ~spin_wait (s wall, default 0): poll the queue that long before sleeping on it.
 //     ~realtime_priority (default 0: none): SCHED_FIFO for the callback thread once the nodelets are
-//     loaded, where the system allows it (a1_hardware.launch: the real-time controller chain).
+//     loaded, where the system allows it (a1_hardware.launch: the real-time controller chain); then every
+//     other thread of the process not already real time (roscpp's, the nodelets' spinners and workers) at
+//     SCHED_FIFO 1, looked for again every second (threads started since).
 //     ~stall_trace (s wall, default 0: off): a StallWatch on the callback thread; every time it runs no
 //     callback for that long, one warning (at most one a second, the others counted) says what it was
 //     doing: waiting for input, or inside a callback and on what (a lock and its owner thread, I/O, not
@@ -142,8 +144,8 @@ int runWithNodeletLoader(const std::vector<Entry>& entries) {
   return adaptive_locomanip::ros_nodes::graphInitFailed() ? 1 : 0;
 }
 
-// After the nodelets are loaded (their own threads keep normal scheduling): the callback thread at
-// SCHED_FIFO `priority` if > 0 and the system allows it, else a warning and normal scheduling.
+// After the nodelets are loaded: the callback thread at SCHED_FIFO `priority` if > 0 and the system allows
+// it, else a warning and normal scheduling (the process' other threads: raiseOtherThreads).
 void raiseCallbackThread(int priority) {
   if (priority <= 0) return;
   std::string why;
@@ -152,6 +154,34 @@ void raiseCallbackThread(int priority) {
   } else {
     ROS_WARN("callback thread keeps normal scheduling (SCHED_FIFO %d refused: %s)", priority, why.c_str());
   }
+}
+
+// The process' other threads when the callback thread is real time: roscpp's (network poll, XMLRPC, rosout,
+// its internal queue, timers), the spinners and worker threads of the nodelets, each at the lowest real-time
+// priority: above every normal process (a thread holding a lock or queue the controller chain needs, such as
+// roscpp's publication lock its poll thread takes, is not kept off the CPU by normal load), below every loop.
+constexpr int kOtherThreadsPriority = 1;
+// s (wall) between looks for threads created since (roscpp's timer threads start with the first timer, a
+// nodelet's threads when it starts them); a look costs two system calls a thread.
+constexpr double kThreadRecheckPeriod = 1.0;
+
+// Raises the threads of this process below real time to kOtherThreadsPriority; one line when it raised any
+// (`first`: the whole count, always) and one warning, the first time, when the system refused. False once
+// refused (the caller stops looking).
+bool raiseOtherThreads(bool first) {
+  const adaptive_locomanip::ThreadRaise r = adaptive_locomanip::raiseNormalThreads(kOtherThreadsPriority);
+  if (r.refused > 0) {
+    ROS_WARN("%d threads of this process keep normal scheduling (SCHED_FIFO %d refused: %s); %d raised", r.refused,
+             kOtherThreadsPriority, r.why.c_str(), r.raised);
+    return false;
+  }
+  if (first) {
+    ROS_INFO("%d threads below real time raised to SCHED_FIFO %d (%d already real time): %s", r.raised,
+             kOtherThreadsPriority, r.realtime, r.names.c_str());
+  } else if (r.raised > 0) {
+    ROS_INFO("%d thread(s) started since raised to SCHED_FIFO %d: %s", r.raised, kOtherThreadsPriority, r.names.c_str());
+  }
+  return true;
 }
 
 constexpr int kStallWatchPriority = 90;  // above the callback thread's and the bridge loop's (80)
@@ -193,6 +223,8 @@ int runSingleThreaded(const std::vector<Entry>& entries, double spin_wait, int p
     }
   }
   raiseCallbackThread(priority);
+  bool raise_others = priority > 0 && raiseOtherThreads(true);
+  ros::WallTime next_raise = ros::WallTime::now() + ros::WallDuration(kThreadRecheckPeriod);
   std::unique_ptr<adaptive_locomanip::StallWatch> stalls;
   if (stall_trace > 0.0) {
     stalls = std::make_unique<adaptive_locomanip::StallWatch>(stall_trace, std::min(kStallWatchPoll, 0.5 * stall_trace),
@@ -212,6 +244,10 @@ int runSingleThreaded(const std::vector<Entry>& entries, double spin_wait, int p
     while (queue.isEmpty() && ros::ok() && ros::WallTime::now() < spin_until) {
     }
     if (queue.isEmpty()) queue.callAvailable(ros::WallDuration(kIdleWait));
+    if (raise_others && ros::WallTime::now() >= next_raise) {
+      raise_others = raiseOtherThreads(false);
+      next_raise = ros::WallTime::now() + ros::WallDuration(kThreadRecheckPeriod);
+    }
   }
   instances.clear();
   return adaptive_locomanip::ros_nodes::graphInitFailed() ? 1 : 0;

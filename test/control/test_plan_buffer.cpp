@@ -62,6 +62,9 @@ TEST(PlanEvaluation, AgeLimitAndEnd) {
   EXPECT_EQ(evaluatePlan(p, 1.09, 0.1).status, PlanStatus::Fresh);
   EXPECT_EQ(evaluatePlan(p, 1.11, 0.1).status, PlanStatus::Stale);
   EXPECT_EQ(evaluatePlan(p, 1.11, 0.1).row, -1);
+  // A stale sample carries no force (the leg loop's ground_forces on a stand; it once logged 1.7e-55 N).
+  for (const Vec3& f : evaluatePlan(p, 1.11, 0.1).force_world) EXPECT_EQ(f, Vec3::Zero());
+  for (const Vec3& f : PlanBuffer(10).evaluate(1.0, 0.1).force_world) EXPECT_EQ(f, Vec3::Zero());  // no plan yet
   // Past the plan's end (10 x 0.04 s) even when the allowed age is longer.
   EXPECT_EQ(evaluatePlan(p, 1.401, 1.0).status, PlanStatus::Stale);
   // A plan from an observation newer than the caller's tick: its first row.

@@ -134,8 +134,9 @@ class MetricsNodelet : public GraphNodelet {
     }
   }
 
-  // Real time: this node's callbacks run on a thread of their own at normal scheduling, off the
-  // controller chain's (real-time) callback thread; nothing is dropped (unbounded queues).
+  // Real time: this node's callbacks run on a thread of their own, off the controller chain's (real-time)
+  // callback thread (graph_manager raises it to SCHED_FIFO 1 with the process' other threads, below every
+  // loop); nothing is dropped (unbounded queues).
   void subscribeTrack(Track* tp, ros::NodeHandle& pnh) {
     Track& tr = *tp;
     const std::string& pre = tr.prefix;
