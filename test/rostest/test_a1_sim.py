@@ -4,6 +4,7 @@ real-time keys in metrics.json, graph_manager's exit status 0 after it; timing i
 asserted: the machine may be loaded); with the MPC's process stopped for 0.25 s mid-push, or killed and
 respawned, the leg loop stands within 20 ms of robot time of the MPC's last observation (issue 11), F_b holds
 while it stands, and it walks on once plans come again; ns:=r1 runs the same under /r1/; link:=sdk refuses to start without robot_ip:= and, in a build without the SDK, with it."""
+import contextlib
 import os
 import signal
 import subprocess
@@ -55,13 +56,62 @@ RESUMED_VX_MIN = 0.15
 
 
 def mpc_node_pids():
+    """The mpc_node processes of this test's ROS master (another graph on the machine has its own master)."""
     out = subprocess.run(["pgrep", "-f", "lib/adaptive_locomanip/mpc_node"], capture_output=True, text=True).stdout
-    return [int(p) for p in out.split()]
+    mine = ("ROS_MASTER_URI=" + os.environ.get("ROS_MASTER_URI", "")).encode()
+    pids = []
+    for p in out.split():
+        try:
+            with open("/proc/%s/environ" % p, "rb") as f:
+                if mine in f.read().split(b"\0"):
+                    pids.append(int(p))
+        except OSError:
+            pass  # gone meanwhile
+    return pids
+
+
+PUSH_SCENARIO = os.path.join(os.path.dirname(os.path.abspath(__file__)), "scenarios", "push_5kg_8s.yaml")
 
 
 def launch(args, timeout):
     cmd = ["roslaunch", "adaptive_locomanip", "a1_hardware.launch"] + args
     return subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=timeout)
+
+
+def run_dir(name):
+    """OUT/<name>, the out:= of one run of the push, without a previous run's metrics.json."""
+    out_dir = os.path.join(OUT, name)
+    metrics = os.path.join(out_dir, "metrics.json")
+    if os.path.exists(metrics):
+        os.remove(metrics)
+    os.makedirs(OUT, exist_ok=True)
+    return out_dir
+
+
+def bridge_periods():
+    """This test's node (started once per process), and a one-element list that follows the bridge's period count
+    (/bridge/stats)."""
+    rospy.init_node("a1_sim_test", anonymous=True)
+    periods = [0]
+    rospy.Subscriber("/bridge/stats", ControlLoopStats, lambda m: periods.__setitem__(0, m.ticks), queue_size=1)
+    return periods
+
+
+@contextlib.contextmanager
+def push_launch(name, args):
+    """a1_hardware.launch link:=sim on the push (out:=OUT/<name>) running meanwhile, its output in
+    OUT/<name>.launch.log; interrupted (SIGINT) on the way out if it is still up."""
+    cmd = ["roslaunch", "adaptive_locomanip", "a1_hardware.launch", "link:=sim"] + args + [
+        "scenario:=" + PUSH_SCENARIO, "out:=" + os.path.join(OUT, name)]
+    os.makedirs(OUT, exist_ok=True)
+    with open(os.path.join(OUT, name + ".launch.log"), "w") as log:
+        proc = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT)
+        try:
+            yield proc
+        finally:
+            if proc.poll() is None:
+                proc.send_signal(signal.SIGINT)
+                proc.wait(timeout=60)
 
 
 class StandRecord:
@@ -101,6 +151,17 @@ class A1Sim(unittest.TestCase):
         self.assertLessEqual(reaction, gc.STAND_REACTION_MAX_S + gc.STAMP_TOLERANCE_S)
         return t_stop, reaction
 
+    def run_push_to_end(self, name, args):
+        """The push through a1_hardware.launch link:=sim (out:=OUT/<name>) run to its end; asserts metrics.json
+        was written; returns roslaunch's result (its output also in OUT/<name>.launch.log)."""
+        out_dir = run_dir(name)
+        result = launch(["link:=sim"] + args + ["scenario:=" + PUSH_SCENARIO, "out:=" + out_dir], LAUNCH_TIMEOUT_S)
+        with open(os.path.join(OUT, name + ".launch.log"), "w") as f:
+            f.write(result.stdout)
+        self.assertTrue(os.path.exists(os.path.join(out_dir, "metrics.json")),
+                        "no metrics.json; launch output in %s/%s.launch.log" % (OUT, name))
+        return result
+
     def wait_for_periods(self, proc, periods, before):
         """Waits until the bridge has run STALL_AFTER_PERIODS periods (periods[0], from /bridge/stats) while
         the launch `proc` is still up; returns the deadline, for the waits that follow."""
@@ -112,21 +173,12 @@ class A1Sim(unittest.TestCase):
         return deadline
 
     def test_sim_link_pushes_in_real_time(self):
-        scenario = os.path.join(os.path.dirname(os.path.abspath(__file__)), "scenarios", "push_5kg_8s.yaml")
-        out_dir = os.path.join(OUT, "push")
-        metrics = os.path.join(out_dir, "metrics.json")
-        if os.path.exists(metrics):
-            os.remove(metrics)
-        os.makedirs(OUT, exist_ok=True)
-        result = launch(["link:=sim", "scenario:=" + scenario, "out:=" + out_dir], LAUNCH_TIMEOUT_S)
-        with open(os.path.join(OUT, "push.launch.log"), "w") as f:
-            f.write(result.stdout)
-        self.assertTrue(os.path.exists(metrics), "no metrics.json; launch output in %s/push.launch.log" % OUT)
+        result = self.run_push_to_end("push", [])
         # After the completed run graph_manager unloads its nodelets and exits 0: it aborted here (exit -6,
         # boost::lock_error) while metrics_node's input watch timer outlived that node's own callback queue.
         self.assertEqual(gc.required_exit_status(result.stdout), 0,
                          "graph_manager's exit status; launch output in %s/push.launch.log" % OUT)
-        m = gc.read_metrics(out_dir)
+        m = gc.read_metrics(os.path.join(OUT, "push"))
         # Stands without a fault (a plan 20 ms old: a solve of about 10 ms) are reported, not asserted: they
         # depend on the machine's load.
         print("real time: vx_rmse %.4f pos_err_rmse %.4f control_period_p99_ms %.3f (max %.3f) plan_age_ms_p99 %.2f "
@@ -145,35 +197,20 @@ class A1Sim(unittest.TestCase):
             self.assertIn(key, m)
 
     def test_mpc_stall_stands_then_walks_on(self):
-        scenario = os.path.join(os.path.dirname(os.path.abspath(__file__)), "scenarios", "push_5kg_8s.yaml")
-        out_dir = os.path.join(OUT, "mpc_stall")
-        metrics = os.path.join(out_dir, "metrics.json")
-        if os.path.exists(metrics):
-            os.remove(metrics)
-        os.makedirs(OUT, exist_ok=True)
-        rospy.init_node("a1_sim_test", anonymous=True)
-        periods = [0]
-        rospy.Subscriber("/bridge/stats", ControlLoopStats, lambda m: periods.__setitem__(0, m.ticks), queue_size=1)
+        out_dir = run_dir("mpc_stall")
+        periods = bridge_periods()
         record = StandRecord()
         self.addCleanup(record.close)
-        cmd = ["roslaunch", "adaptive_locomanip", "a1_hardware.launch", "link:=sim", "mpc_process:=true",
-               "scenario:=" + scenario, "out:=" + out_dir]
-        with open(os.path.join(OUT, "mpc_stall.launch.log"), "w") as log:
-            proc = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT)
-            try:
-                deadline = self.wait_for_periods(proc, periods, "the stall")
-                pids = mpc_node_pids()
-                self.assertTrue(pids, "no mpc_node process")
-                for pid in pids:
-                    os.kill(pid, signal.SIGSTOP)
-                time.sleep(STALL_S)
-                for pid in pids:
-                    os.kill(pid, signal.SIGCONT)
-                proc.wait(timeout=LAUNCH_TIMEOUT_S)
-            finally:
-                if proc.poll() is None:
-                    proc.send_signal(signal.SIGINT)
-                    proc.wait(timeout=60)
+        with push_launch("mpc_stall", ["mpc_process:=true"]) as proc:
+            self.wait_for_periods(proc, periods, "the stall")
+            pids = mpc_node_pids()
+            self.assertTrue(pids, "no mpc_node process")
+            for pid in pids:
+                os.kill(pid, signal.SIGSTOP)
+            time.sleep(STALL_S)
+            for pid in pids:
+                os.kill(pid, signal.SIGCONT)
+            proc.wait(timeout=LAUNCH_TIMEOUT_S)
         m = gc.read_metrics(out_dir)
         print("MPC stalled %.2f s: stale_plan_ticks %d, fell %s, vx_rmse %.4f, object moved %.2f m"
               % (STALL_S, m["stale_plan_ticks"], m["fell"], m["vx_rmse"], m["object_displacement_m"]))
@@ -212,39 +249,24 @@ class A1Sim(unittest.TestCase):
         # kill -9 of the MPC's own process mid-push: roslaunch respawns it (a1_hardware.launch, respawn), the
         # leg loop stands on the stale plan meanwhile (within 20 ms of the killed MPC's last observation), and
         # the new process' plans make it walk on.
-        scenario = os.path.join(os.path.dirname(os.path.abspath(__file__)), "scenarios", "push_5kg_8s.yaml")
-        out_dir = os.path.join(OUT, "mpc_killed")
-        metrics = os.path.join(out_dir, "metrics.json")
-        if os.path.exists(metrics):
-            os.remove(metrics)
-        os.makedirs(OUT, exist_ok=True)
-        rospy.init_node("a1_sim_test", anonymous=True)
-        periods = [0]
+        out_dir = run_dir("mpc_killed")
+        periods = bridge_periods()
         plans = []   # (robot time of the plan, wall time it came)
         truth = []   # (robot time, vx)
         record = StandRecord()
         self.addCleanup(record.close)
-        rospy.Subscriber("/bridge/stats", ControlLoopStats, lambda m: periods.__setitem__(0, m.ticks), queue_size=1)
         rospy.Subscriber("/mpc/plan", MpcPlanStamped, lambda m: plans.append((m.header.stamp.to_sec(), time.monotonic())),
                          queue_size=100)
         rospy.Subscriber("/ground_truth/odom", Odometry,
                          lambda m: truth.append((m.header.stamp.to_sec(), m.twist.twist.linear.x)), queue_size=2000)
-        cmd = ["roslaunch", "adaptive_locomanip", "a1_hardware.launch", "link:=sim", "mpc_process:=true",
-               "scenario:=" + scenario, "out:=" + out_dir]
-        with open(os.path.join(OUT, "mpc_killed.launch.log"), "w") as log:
-            proc = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT)
-            try:
-                self.wait_for_periods(proc, periods, "the kill")
-                pids = mpc_node_pids()
-                self.assertTrue(pids, "no mpc_node process")
-                for pid in pids:
-                    os.kill(pid, signal.SIGKILL)
-                killed_at = time.monotonic()
-                proc.wait(timeout=LAUNCH_TIMEOUT_S)
-            finally:
-                if proc.poll() is None:
-                    proc.send_signal(signal.SIGINT)
-                    proc.wait(timeout=60)
+        with push_launch("mpc_killed", ["mpc_process:=true"]) as proc:
+            self.wait_for_periods(proc, periods, "the kill")
+            pids = mpc_node_pids()
+            self.assertTrue(pids, "no mpc_node process")
+            for pid in pids:
+                os.kill(pid, signal.SIGKILL)
+            killed_at = time.monotonic()
+            proc.wait(timeout=LAUNCH_TIMEOUT_S)
         m = gc.read_metrics(out_dir)
         before = [p for p in plans if p[1] < killed_at]
         after = [p for p in plans if p[1] > killed_at + RESPAWN_GAP_MIN_S]
@@ -272,63 +294,41 @@ class A1Sim(unittest.TestCase):
     def test_estop_damps_at_once_and_latches(self):
         # The e-stop topic mid-push: the bridge damps that period, says so on /bridge/mode, and refuses walk
         # until a reset to passive (hardware/BridgeCore.h; the protections' own numbers: test_bridge_safety).
-        scenario = os.path.join(os.path.dirname(os.path.abspath(__file__)), "scenarios", "push_5kg_8s.yaml")
-        out_dir = os.path.join(OUT, "estop")
-        os.makedirs(OUT, exist_ok=True)
-        rospy.init_node("a1_sim_test", anonymous=True)
-        periods = [0]
+        periods = bridge_periods()
         modes = []
-        rospy.Subscriber("/bridge/stats", ControlLoopStats, lambda m: periods.__setitem__(0, m.ticks), queue_size=1)
         rospy.Subscriber("/bridge/mode", String, lambda m: modes.append(m.data), queue_size=10)
         # Not latched: a latched e-stop would reach every later bridge of this process as it connects.
         estop = rospy.Publisher("/a1/estop", Empty, queue_size=1)
-        cmd = ["roslaunch", "adaptive_locomanip", "a1_hardware.launch", "link:=sim", "scenario:=" + scenario,
-               "out:=" + out_dir]
-        with open(os.path.join(OUT, "estop.launch.log"), "w") as log:
-            proc = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT)
-            try:
-                deadline = self.wait_for_periods(proc, periods, "the e-stop")
-                self.assertTrue(modes and modes[-1].startswith("mode: walk"), modes)
-                while estop.get_num_connections() == 0:
-                    self.assertLess(time.monotonic(), deadline, "the bridge never subscribed to the e-stop")
-                    time.sleep(0.01)
-                estop.publish(Empty())
-                deadline = time.monotonic() + 10.0
-                while not (modes and modes[-1].startswith("mode: damping (e-stop latched)")):
-                    self.assertLess(time.monotonic(), deadline, "no damping on /bridge/mode after the e-stop: %s" % modes)
-                    time.sleep(0.01)
-                rospy.wait_for_service("/unitree_bridge_node/set_mode", timeout=10.0)
-                set_mode = rospy.ServiceProxy("/unitree_bridge_node/set_mode", SetMode)
-                walk = set_mode("walk")
-                self.assertFalse(walk.accepted)
-                self.assertIn("latched", walk.reason)
-                self.assertEqual(walk.mode, "damping")
-                self.assertTrue(set_mode("passive").accepted)
-                proc.wait(timeout=LAUNCH_TIMEOUT_S)
-            finally:
-                estop.unregister()
-                if proc.poll() is None:
-                    proc.send_signal(signal.SIGINT)
-                    proc.wait(timeout=60)
+        self.addCleanup(estop.unregister)
+        with push_launch("estop", []) as proc:
+            deadline = self.wait_for_periods(proc, periods, "the e-stop")
+            self.assertTrue(modes and modes[-1].startswith("mode: walk"), modes)
+            while estop.get_num_connections() == 0:
+                self.assertLess(time.monotonic(), deadline, "the bridge never subscribed to the e-stop")
+                time.sleep(0.01)
+            estop.publish(Empty())
+            deadline = time.monotonic() + 10.0
+            while not (modes and modes[-1].startswith("mode: damping (e-stop latched)")):
+                self.assertLess(time.monotonic(), deadline, "no damping on /bridge/mode after the e-stop: %s" % modes)
+                time.sleep(0.01)
+            rospy.wait_for_service("/unitree_bridge_node/set_mode", timeout=10.0)
+            set_mode = rospy.ServiceProxy("/unitree_bridge_node/set_mode", SetMode)
+            walk = set_mode("walk")
+            self.assertFalse(walk.accepted)
+            self.assertIn("latched", walk.reason)
+            self.assertEqual(walk.mode, "damping")
+            self.assertTrue(set_mode("passive").accepted)
+            proc.wait(timeout=LAUNCH_TIMEOUT_S)
 
     def test_sim_link_in_a_namespace(self):
         # ns:=r1 (as scenario.launch's): the graph, its topics and params under /r1/, the run as without it.
-        scenario = os.path.join(os.path.dirname(os.path.abspath(__file__)), "scenarios", "push_5kg_8s.yaml")
-        out_dir = os.path.join(OUT, "namespace")
-        metrics = os.path.join(out_dir, "metrics.json")
-        if os.path.exists(metrics):
-            os.remove(metrics)
-        os.makedirs(OUT, exist_ok=True)
         rospy.init_node("a1_sim_test", anonymous=True)
         plans = {"/r1/mpc/plan": 0, "/mpc/plan": 0}
         subs = [rospy.Subscriber(t, MpcPlanStamped, lambda m, t=t: plans.__setitem__(t, plans[t] + 1), queue_size=100)
                 for t in plans]
         self.addCleanup(lambda: [sub.unregister() for sub in subs])
-        result = launch(["link:=sim", "ns:=r1", "scenario:=" + scenario, "out:=" + out_dir], LAUNCH_TIMEOUT_S)
-        with open(os.path.join(OUT, "namespace.launch.log"), "w") as f:
-            f.write(result.stdout)
-        self.assertTrue(os.path.exists(metrics), "no metrics.json; launch output in %s/namespace.launch.log" % OUT)
-        m = gc.read_metrics(out_dir)
+        result = self.run_push_to_end("namespace", ["ns:=r1"])
+        m = gc.read_metrics(os.path.join(OUT, "namespace"))
         print("ns:=r1: completed %s, fell %s, box %.2f m, plans on /r1/mpc/plan %d, on /mpc/plan %d"
               % (m["completed"], m["fell"], m["object_displacement_m"], plans["/r1/mpc/plan"], plans["/mpc/plan"]))
         self.assertTrue(m["completed"], m.get("error"))
