@@ -176,8 +176,8 @@ bool raiseOtherThreads(bool first) {
     return false;
   }
   if (first) {
-    ROS_INFO("%d threads below real time raised to SCHED_FIFO %d (%d already real time): %s", r.raised,
-             kOtherThreadsPriority, r.realtime, r.names.c_str());
+    ROS_INFO("%d threads below real time raised to SCHED_FIFO %d (%d already real time)%s%s", r.raised,
+             kOtherThreadsPriority, r.realtime, r.names.empty() ? "" : ": ", r.names.c_str());
   } else if (r.raised > 0) {
     ROS_INFO("%d thread(s) started since raised to SCHED_FIFO %d: %s", r.raised, kOtherThreadsPriority, r.names.c_str());
   }
