@@ -118,12 +118,27 @@ void StallWatch::run() {
   const auto poll = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(poll_s_));
   long last = progress_.load(std::memory_order_relaxed);
   Clock::time_point since = Clock::now();
+  Clock::time_point polled = since;
   bool stalled = false;
   while (!stop_) {
     std::this_thread::sleep_for(poll);
     const long p = progress_.load(std::memory_order_relaxed);
     const Clock::time_point now = Clock::now();
     const double ms = std::chrono::duration<double, std::milli>(now - since).count();
+    // This thread itself not run for a threshold: a stall of the watched thread meanwhile would go unseen
+    // (it may have made its progress before this thread ran again), so that is reported on its own.
+    const double gap_ms = std::chrono::duration<double, std::milli>(now - polled).count();
+    polled = now;
+    if (gap_ms >= threshold_ms_ && !stalled) {
+      std::ostringstream os;
+      os.setf(std::ios::fixed);
+      os.precision(1);
+      os << "the watcher itself was not run for " << gap_ms << " ms (its thread"
+         << (priority_ > 0 && !priority_refused_ ? " at SCHED_FIFO " + std::to_string(priority_) : std::string())
+         << " not scheduled: the machine, or its CPU); thread " << tid_
+         << (p != last ? " made progress meanwhile" : " made none meanwhile");
+      report_(os.str());
+    }
     if (p != last) {
       if (stalled) {
         if (ms > worst_ms_.load()) worst_ms_.store(ms);

@@ -235,7 +235,6 @@ int runSingleThreaded(const std::vector<Entry>& entries, double spin_wait, int p
   while (ros::ok()) {
     if (stalls) {
       while (queue.callOne(ros::WallDuration(0)) == ros::CallbackQueue::Called) stalls->tick();
-      stalls->tick();
     } else {
       queue.callAvailable(ros::WallDuration(0));
     }
@@ -243,7 +242,16 @@ int runSingleThreaded(const std::vector<Entry>& entries, double spin_wait, int p
     const ros::WallTime spin_until = ros::WallTime::now() + ros::WallDuration(spin_wait);
     while (queue.isEmpty() && ros::ok() && ros::WallTime::now() < spin_until) {
     }
-    if (queue.isEmpty()) queue.callAvailable(ros::WallDuration(kIdleWait));
+    if (queue.isEmpty()) {
+      // With a StallWatch, what this wait calls counts as progress, and nothing else: a callback that cannot run
+      // yet (TryAgain) leaves the queue non-empty and the loop above spinning without progress, which the
+      // watch must see as a stall (it counted every pass as progress before).
+      if (!stalls) {
+        queue.callAvailable(ros::WallDuration(kIdleWait));
+      } else if (queue.callOne(ros::WallDuration(kIdleWait)) == ros::CallbackQueue::Called) {
+        stalls->tick();
+      }
+    }
     if (raise_others && ros::WallTime::now() >= next_raise) {
       raise_others = raiseOtherThreads(false);
       next_raise = ros::WallTime::now() + ros::WallDuration(kThreadRecheckPeriod);
