@@ -11,7 +11,9 @@
 //      thread of normal scheduling that is itself not run is the priority inversion a real-time loop must
 //      not have;
 //   D  uninterruptible: I/O, or the kernel's memory map lock (page faults).
-// The watched thread only increments an atomic; the samples go into a fixed buffer, so nothing allocates
+// When the watcher itself was not run for `threshold` (its CPU or the whole machine stopped), a stall of the
+// watched thread in that time could pass unseen: that is reported on its own, with whether the watched thread
+// made progress meanwhile. The watched thread only increments an atomic; the samples go into a fixed buffer, so nothing allocates
 // while a stall is traced. The report callback runs on the watcher thread once the stall is over. Linux only.
 #include <sys/types.h>
 
