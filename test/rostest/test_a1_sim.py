@@ -221,8 +221,8 @@ class A1Sim(unittest.TestCase):
         # the MPC's process needed up to 0.2 s of robot time after SIGCONT for a fresh plan), box 1.71-1.72 m, the
         # stand 20.0 ms after the MPC's last observation, F_b held at 46.9 / 54.5 / 49.4 N (pre-stall max 46.9 /
         # 71.5 / 55.8 N).
-        # 61 runs of this case alone (wip/rt4, 2026-12-22, load 5.4-18.7, with the steer's rate returning gradually):
-        # 58 passed, box 1.52-1.73 m, never lost; 2 failed at load 10.8 / 15.0 with the MPC's plans late for
+        # 67 runs of this case alone (wip/rt4, 2026-12-22, load 3.8-18.7, with the steer's rate returning gradually):
+        # 64 passed, box 1.52-1.73 m, never lost; 2 failed at load 10.8 / 15.0 with the MPC's plans late for
         # 1.0-1.5 s after SIGCONT (box 1.41 / 1.30 m), 1 at start-up (the bridge damped at t = 0.07 s, before the stall).
         # Measured in 10 runs (2026-12-22, wip/rtstall2, max_plan_age 0.1 s): 181-254 stand ticks, vx_rmse
         # 0.033-0.066 over [4, 8] s (the recovery included), box moved 1.83-1.91 m. What this caught: the traction
