@@ -24,6 +24,7 @@ void TractionStage::reset() {
   estimator_.reset();
   slide_.reset();
   weight_.reset();
+  have_applied_ = false;
 }
 
 double TractionStage::commandedRatio(const PerLeg<Vec3>& force_world, const PerLeg<bool>& contact,
@@ -59,12 +60,15 @@ double TractionStage::loadRatio(const PerLeg<Vec3>& force_world, const PerLeg<bo
 
 const TractionEstimate& TractionStage::update(const EstimationStage& estimation, const MpcStageOutput& applied) {
   if (!enabled_ || estimation.output().fallen) return estimator_.estimate();
-  // The weight estimate as MpcStage keeps it: the vertical forces applied over the last tick.
-  if (!applied.safe_stand) {
+  // The weight estimate as MpcStage keeps it: the vertical forces applied over the last tick. The first
+  // tick has no last tick (MpcStage skips it too); in the ROS graph its forces are not there at all, so
+  // counting the runner's held standing forces there would part the graph from the runner.
+  if (have_applied_ && !applied.safe_stand) {
     double vertical = 0.0;
     for (const Vec3& f : applied.force_world) vertical += f.z();
     weight_.update(vertical, dt_);
   }
+  have_applied_ = true;
   estimator_.setWeight(weight_.weight());
   const StateEstimator& est = estimation.estimator();
   const Vec3& normal = estimation.terrain().normal();

@@ -55,6 +55,7 @@ class TractionStage {
   TractionEstimator estimator_;
   FootSlideDetector slide_;
   WeightEstimator weight_;
+  bool have_applied_ = false;  // an update has run since construction or reset(): its forces are a last tick's
 };
 
 }  // namespace adaptive_locomanip
