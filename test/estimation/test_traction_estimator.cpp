@@ -464,9 +464,13 @@ TEST(TractionStageTest, ForceLimitIsMuTimesTheWeightOfTheAppliedForces) {
     applied.contact[leg] = true;
     applied.force_world[leg] = Vec3(0.0, 0.0, 0.2 * m0g);
   }
+  // The first update has no last tick: its forces do not count (as in MpcStage, and as the ROS graph has none).
+  stage.update(estimation, applied);
+  EXPECT_DOUBLE_EQ(stage.weight().weight(), m0g);
   const int ticks = static_cast<int>(std::lround(10.0 / settings.dt));
-  for (int k = 0; k < ticks; ++k) stage.update(estimation, applied);
-  EXPECT_NEAR(stage.weight().weight(), 0.8 * m0g, 0.2 * m0g * std::exp(-10.0) + 1e-9);
+  for (int k = 1; k < ticks; ++k) stage.update(estimation, applied);
+  // ticks - 1 steps of the 1 s first-order filter toward 0.8 m0g: within 0.2 m0g exp(-(ticks - 1) dt).
+  EXPECT_NEAR(stage.weight().weight(), 0.8 * m0g, 0.2 * m0g * std::exp(-(ticks - 1) * settings.dt) + 1e-9);
   EXPECT_NEAR(stage.output().mu, settings.mpc.mu, 1e-12);
   EXPECT_NEAR(stage.output().force_limit, stage.output().mu * stage.weight().weight() + margin, 1e-9);
   EXPECT_NEAR(stage.output().force_limit, settings.mpc.mu * 0.8 * m0g + margin, 0.01);
