@@ -77,8 +77,9 @@ TEST_P(RobotMatrix, PushesFiveKilograms) {
   EXPECT_GT(m.object_displacement_m, 0.8 * s.command.back().cmd.vx * (s.duration - 2.0));
   const std::string model = GetParam().model;
   if (model.find("/soft.") != std::string::npos) {
-    // Known limit (docs/ARCHITECTURE.md, "Known limits on the robot matrix"), measured here (seed 1, commit
-    // 76f7391, latency 1 / 3 ms): pos_err_rmse 0.147 / 0.149, nearly all of it the estimator's drift from the truth
+    // Known limit (docs/ARCHITECTURE.md, "Known limits on the robot matrix"). Now (make test 2026-12-22, F_b
+    // bounded by mu_hat W_hat, seed 1, latency 1 / 3 ms): pos_err_rmse 0.175 / 0.153, vx_rmse 0.019 / 0.019.
+    // Measured before that bound (commit 76f7391): 0.147 / 0.149, nearly all of it the estimator's drift from the truth
     // (runner, 1 ms: 0.153 rms, est vx bias +0.011 m/s; the controller's own error 0.011). Why
     // (test_foot_friction): the MPC's square pyramid lets a foot's tangential force reach 1.41 mpc.mu fz (0.71 fz)
     // on its diagonals; the trot's lightly loaded front feet (29-36 N of a 10 kg robot) are put on both edges
