@@ -162,6 +162,14 @@ class A1Sim(unittest.TestCase):
                         "no metrics.json; launch output in %s/%s.launch.log" % (OUT, name))
         return result
 
+    def signal_mpc_nodes(self, sig):
+        """Sends sig to this master's mpc_node processes (at least one must run); returns their pids."""
+        pids = mpc_node_pids()
+        self.assertTrue(pids, "no mpc_node process")
+        for pid in pids:
+            os.kill(pid, sig)
+        return pids
+
     def wait_for_periods(self, proc, periods, before):
         """Waits until the bridge has run STALL_AFTER_PERIODS periods (periods[0], from /bridge/stats) while
         the launch `proc` is still up; returns the deadline, for the waits that follow."""
@@ -203,10 +211,7 @@ class A1Sim(unittest.TestCase):
         self.addCleanup(record.close)
         with push_launch("mpc_stall", ["mpc_process:=true"]) as proc:
             self.wait_for_periods(proc, periods, "the stall")
-            pids = mpc_node_pids()
-            self.assertTrue(pids, "no mpc_node process")
-            for pid in pids:
-                os.kill(pid, signal.SIGSTOP)
+            pids = self.signal_mpc_nodes(signal.SIGSTOP)
             time.sleep(STALL_S)
             for pid in pids:
                 os.kill(pid, signal.SIGCONT)
@@ -264,10 +269,7 @@ class A1Sim(unittest.TestCase):
                          lambda m: truth.append((m.header.stamp.to_sec(), m.twist.twist.linear.x)), queue_size=2000)
         with push_launch("mpc_killed", ["mpc_process:=true"]) as proc:
             self.wait_for_periods(proc, periods, "the kill")
-            pids = mpc_node_pids()
-            self.assertTrue(pids, "no mpc_node process")
-            for pid in pids:
-                os.kill(pid, signal.SIGKILL)
+            self.signal_mpc_nodes(signal.SIGKILL)
             killed_at = time.monotonic()
             proc.wait(timeout=LAUNCH_TIMEOUT_S)
         m = gc.read_metrics(out_dir)
