@@ -16,12 +16,16 @@ geometry_msgs/Point[4] liftoff               # estimated foot position at its la
 bool fallen                                  # latched: tilted beyond safety.max_tilt, safe damping mode
 bool legs_stood                              # the legs stood on joint PD at the previous tick (ground_forces.safe_stand:
                                              # failed solves, a stale plan): the adaptive law holds (AdaptiveStage)
+float64 weight                               # N, the robot's weight estimate (EstimationStage: the low-passed vertical
+                                             # ground_forces applied up to the previous tick); the MPC's gravity is
+                                             # g x weight / (m0 g), F_b's traction bound traction_mu x weight
 # The traction estimate (control/TractionStage.h) from this tick's estimate and the ground forces applied at
 # the previous tick. traction_enabled false (baseline, traction.enabled false): the controller nodes run on
 # mpc.mu and the fields below stay the estimator's start values.
 bool traction_enabled
 float64 traction_mu                          # friction coefficient for the MPC's pyramid
-float64 traction_force_limit                 # N per horizontal axis on F_b: traction_mu x the weight estimate (+ K_D Phi at >= mpc.mu)
+float64 traction_force_limit                 # N per horizontal axis on F_b: traction_mu x weight (adaptive_force_node adds
+                                             # K_D Phi of its live gains at >= mpc.mu)
 float64 slip                                 # m/s, the last finished stance episode's slip
 float64 slip_drift                           # m/s, the running episode's odometry-accelerometer disagreement
 bool slipping                                # the last finished episode slipped

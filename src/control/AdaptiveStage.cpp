@@ -25,6 +25,12 @@ void AdaptiveStage::reset() {
   out_.state = adaptive_.state();
 }
 
+double AdaptiveStage::forceBound(const TractionEstimate& traction) const {
+  const AdaptiveSettings& p = adaptive_.settings();
+  const double margin = traction.mu >= nominal_mu_ ? p.K_D * p.boundary_layer : 0.0;
+  return std::min(p.force_max, traction.force_limit + margin);
+}
+
 const AdaptiveOutput& AdaptiveStage::update(const BodyState& body, const DesiredSample& desired, bool fallen,
                                             const TractionEstimate* traction, bool legs_stood) {
   if (fallen) return out_;
@@ -87,7 +93,7 @@ const AdaptiveOutput& AdaptiveStage::update(const BodyState& body, const Desired
   reference_offset_ += velocity_offset_ * dt_;
   const double force_max = adaptive_.settings().force_max;
   Vec3 limit = Vec3::Constant(force_max);
-  if (traction) limit.head<2>().setConstant(std::min(force_max, traction->force_limit));
+  if (traction) limit.head<2>().setConstant(forceBound(*traction));
   steer_offset_ += Rz * Vec3(0.0, lateral_rate * dt_, 0.0);
   Vec3 x_d = Rt * (desired.position + steer_offset_) + reference_offset_;
   const Vec3 x_dot_d = Rt * desired.velocity + velocity_offset_ + Vec3(0.0, lateral_rate, 0.0);

@@ -11,7 +11,8 @@ EstimationStage::EstimationStage(const RobotParams& params, const ControllerSett
     : params_(params),
       settings_(settings),
       estimator_(settings.estimator, params),
-      terrain_(params.foot_radius) {}
+      terrain_(params.foot_radius),
+      weight_(settings.weight, params.srb_mass * params.gravity) {}
 
 const EstimationOutput& EstimationStage::reset(const LowState& state) {
   // Height from the leg kinematics of the four standing feet (the estimator refines it).
@@ -28,6 +29,9 @@ const EstimationOutput& EstimationStage::reset(const LowState& state) {
   out_.terrain_footholds = out_.body.foot_pos_world;
   out_.liftoff = out_.body.foot_pos_world;
   out_.fallen = false;
+  weight_.reset();
+  out_.weight = weight_.weight();
+  have_tick_ = false;
   contact_.fill(true);
   trust_.fill(0.0);
   accel_calibrated_ = false;
@@ -53,7 +57,8 @@ double EstimationStage::contactTrust(int leg, const LowState& state, const GaitO
 }
 
 const EstimationOutput& EstimationStage::update(const LowState& state, const GaitOutput& gait,
-                                                const BodyState* external, const PerLeg<double>* foot_trust) {
+                                                const BodyState* external, const PerLeg<double>* foot_trust,
+                                                const MpcStageOutput* applied) {
   for (int leg = 0; leg < kNumLegs; ++leg) {
     if (contact_[leg] && !gait.contact[leg]) out_.liftoff[leg] = out_.body.foot_pos_world[leg];
     contact_[leg] = gait.contact[leg];
@@ -86,6 +91,13 @@ const EstimationOutput& EstimationStage::update(const LowState& state, const Gai
     if (gait.firm[leg]) out_.terrain_footholds[leg] = out_.body.foot_pos_world[leg];
   }
   if (!out_.fallen && tilted()) out_.fallen = true;
+  if (applied && have_tick_ && !applied->safe_stand && !out_.fallen) {
+    double vertical = 0.0;
+    for (const Vec3& f : applied->force_world) vertical += f.z();
+    weight_.update(vertical, settings_.dt);
+  }
+  have_tick_ = true;
+  out_.weight = weight_.weight();
   return out_;
 }
 

@@ -25,16 +25,16 @@ LowCmd LocomotionController::update(const LowState& state, const BodyState* exte
   const GaitOutput& gait = gait_.update();
   const DesiredSample desired = gait_.desired().sample();
   // The traction estimate of the previous tick says which stance feet slide (their odometry is not used).
+  // The MPC stage's output before this tick's solve: the forces the legs applied at the previous tick (the
+  // weight estimate's input, and the traction stage's).
   const EstimationOutput& estimation = estimation_.update(
-      state, gait, external_state, traction_.enabled() ? &traction_.footTrust() : nullptr);
-  // The MPC stage's output before this tick's solve: the forces the legs applied at the previous tick.
+      state, gait, external_state, traction_.enabled() ? &traction_.footTrust() : nullptr, &mpc_.output());
   const TractionEstimate* traction = traction_.enabled() ? &traction_.update(estimation_, mpc_.output()) : nullptr;
   // The legs stood at the previous tick (the MPC stage's safe stand): the adaptive law holds, as the
   // graph's adaptive node does on BodyEstimate.legs_stood (the estimator's copy of that tick's forces).
   const AdaptiveOutput& adaptive =
       adaptive_.update(estimation.body, desired, estimation.fallen, traction, mpc_.output().safe_stand);
-  const MpcStageOutput& mpc = mpc_.update(estimation.body, estimation_.terrain(), desired, gait, adaptive.F_b_world,
-                                          estimation.fallen, traction);
+  const MpcStageOutput& mpc = mpc_.update(estimation, estimation_.terrain(), desired, gait, adaptive.F_b_world, traction);
   if (mpc.safe_stand) return legs_.safeStand(estimation);
   return legs_.update(state, estimation, estimation_.terrain(), gait, desired, mpc.force_world);
 }

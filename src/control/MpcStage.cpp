@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "adaptive_locomanip/common/Rotation.h"
 #include "adaptive_locomanip/control/FootholdPlanner.h"
@@ -23,7 +25,7 @@ constexpr double kRowSlack = 1e-9;
 MpcStage::MpcStage(const RobotParams& params, const ControllerSettings& settings)
     : params_(params),
       settings_(settings),
-      weight_(settings.weight, params.srb_mass * params.gravity),
+      nominal_weight_(params.srb_mass * params.gravity),
       desired_(settings.trajectory) {
   SrbModelParams model;
   model.mass = params.srb_mass;
@@ -46,8 +48,6 @@ void MpcStage::setWeights(const MpcWeights& weights) {
 
 void MpcStage::reset() {
   anchor_offset_.setZero();
-  weight_.reset();
-  have_weight_time_ = false;
   last_mpc_time_ = last_good_mpc_time_ = kLongAgo;
   have_good_ = false;
   failed_in_row_ = 0;
@@ -62,22 +62,17 @@ void MpcStage::reset() {
   out_.iterations = 0;
 }
 
-const MpcStageOutput& MpcStage::update(const BodyState& body, const TerrainEstimator& terrain,
+const MpcStageOutput& MpcStage::update(const EstimationOutput& estimation, const TerrainEstimator& terrain,
                                        const DesiredSample& desired, const GaitOutput& gait, const Vec3& F_b_world,
-                                       bool fallen, const TractionEstimate* traction) {
+                                       const TractionEstimate* traction) {
   out_.fresh = false;
-  if (fallen) return out_;
-  // The vertical forces applied since the last tick (held from the last solve) feed the weight estimate;
-  // the joint-PD stand applies none of them.
-  if (have_weight_time_ && !out_.safe_stand) {
-    double vertical = 0.0;
-    for (const Vec3& f : out_.force_world) vertical += f.z();
-    weight_.update(vertical, gait.t - last_weight_time_);
+  if (estimation.fallen) return out_;
+  if (!(estimation.weight > 0.0) || !std::isfinite(estimation.weight)) {
+    throw std::invalid_argument("MpcStage: estimation.weight must be positive and finite (N), got " +
+                                std::to_string(estimation.weight));
   }
-  last_weight_time_ = gait.t;
-  have_weight_time_ = true;
   if (gait.t - last_mpc_time_ >= settings_.mpc_period - kPeriodSlack || gait.contact != out_.contact) {
-    solve(body, terrain, desired, gait, F_b_world, traction ? traction->mu : 0.0);
+    solve(estimation.body, terrain, desired, gait, F_b_world, traction ? traction->mu : 0.0, estimation.weight);
   } else if (failed_in_row_ > 0 && !out_.safe_stand) {
     applyPrevious(gait);  // between solves, the shifted solution moves on with time
   }
@@ -85,13 +80,13 @@ const MpcStageOutput& MpcStage::update(const BodyState& body, const TerrainEstim
 }
 
 void MpcStage::solve(const BodyState& body, const TerrainEstimator& terrain, const DesiredSample& desired,
-                     const GaitOutput& gait, const Vec3& F_b_world, double mu) {
+                     const GaitOutput& gait, const Vec3& F_b_world, double mu, double weight) {
   const MpcSettings& ms = mpc_->settings();
   desired_.restore(desired);
   SrbState& x0 = input_.x0;
   const double yaw = desired.yaw + wrapAngle(body.rpy.z() - desired.yaw);
   // The model's nominal mass times this gravity is the estimated weight.
-  const double gravity = params_.gravity * weight_.ratio();
+  const double gravity = params_.gravity * (weight / nominal_weight_);
   x0 << body.pos, body.rpy.x(), body.rpy.y(), yaw, body.vel, body.omega_world, gravity;
   const double pitch_ground = terrain.bodyPitch(desired.yaw);
   // The MPC's own desired position, as Cheetah-Software's ConvexMPCLocomotion keeps it

@@ -17,8 +17,8 @@ MpcPlanner::MpcPlanner(const RobotParams& params, const ControllerSettings& sett
 bool MpcPlanner::plan(const MpcObservation& obs, MpcPlan* plan) {
   const EstimationOutput& est = obs.estimation;
   const TerrainEstimator terrain = terrainFromFootholds(params_.foot_radius, est.terrain_footholds);
-  const MpcStageOutput& out = stage_.update(est.body, terrain, obs.desired, obs.gait, obs.F_b_world, est.fallen,
-                                              obs.traction_enabled ? &obs.traction : nullptr);
+  const MpcStageOutput& out =
+      stage_.update(est, terrain, obs.desired, obs.gait, obs.F_b_world, obs.traction_enabled ? &obs.traction : nullptr);
   if (!out.fresh) return false;
   ++solves_;
   if (out.status != QpStatus::Success) ++failures_;

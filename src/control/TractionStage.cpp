@@ -14,17 +14,12 @@ TractionStage::TractionStage(const RobotParams& params, const ControllerSettings
     : enabled_(settings.adaptive_enabled && settings.traction.enabled),
       dt_(settings.dt),
       pyramid_(settings.mpc.pyramid),
-      // The margin is what the adaptive law leaves to its PD term inside its dead zone (K_D Phi).
-      estimator_(settings.traction, settings.mpc.mu, params.srb_mass * params.gravity,
-                 settings.adaptive.K_D * settings.adaptive.boundary_layer),
-      slide_(FootSlideSettings{settings.traction.slip_speed, settings.traction.foot_slide_time}),
-      weight_(settings.weight, params.srb_mass * params.gravity) {}
+      estimator_(settings.traction, settings.mpc.mu, params.srb_mass * params.gravity),
+      slide_(FootSlideSettings{settings.traction.slip_speed, settings.traction.foot_slide_time}) {}
 
 void TractionStage::reset() {
   estimator_.reset();
   slide_.reset();
-  weight_.reset();
-  have_applied_ = false;
 }
 
 double TractionStage::commandedRatio(const PerLeg<Vec3>& force_world, const PerLeg<bool>& contact,
@@ -60,16 +55,7 @@ double TractionStage::loadRatio(const PerLeg<Vec3>& force_world, const PerLeg<bo
 
 const TractionEstimate& TractionStage::update(const EstimationStage& estimation, const MpcStageOutput& applied) {
   if (!enabled_ || estimation.output().fallen) return estimator_.estimate();
-  // The weight estimate as MpcStage keeps it: the vertical forces applied over the last tick. The first
-  // tick has no last tick (MpcStage skips it too); in the ROS graph its forces are not there at all, so
-  // counting the runner's held standing forces there would part the graph from the runner.
-  if (have_applied_ && !applied.safe_stand) {
-    double vertical = 0.0;
-    for (const Vec3& f : applied.force_world) vertical += f.z();
-    weight_.update(vertical, dt_);
-  }
-  have_applied_ = true;
-  estimator_.setWeight(weight_.weight());
+  estimator_.setWeight(estimation.output().weight);
   const StateEstimator& est = estimation.estimator();
   const Vec3& normal = estimation.terrain().normal();
   const double ratio = commandedRatio(applied.force_world, applied.contact, normal, pyramid_);

@@ -33,16 +33,8 @@ TractionSettings TractionSettings::load(const YAML::Node& node, const std::strin
   return s;
 }
 
-TractionEstimator::TractionEstimator(const TractionSettings& settings, double mu_nominal, double weight,
-                                     double force_margin)
-    : settings_(settings),
-      mu_nominal_(mu_nominal),
-      nominal_weight_(weight),
-      weight_(weight),
-      force_margin_(force_margin) {
-  if (!(force_margin >= 0.0) || !std::isfinite(force_margin)) {
-    throw std::invalid_argument("TractionEstimator: force margin must be >= 0");
-  }
+TractionEstimator::TractionEstimator(const TractionSettings& settings, double mu_nominal, double weight)
+    : settings_(settings), mu_nominal_(mu_nominal), nominal_weight_(weight), weight_(weight) {
   if (!(mu_nominal > 0.0) || !(weight > 0.0)) {
     throw std::invalid_argument("TractionEstimator: nominal mu and weight must be > 0");
   }
@@ -76,9 +68,7 @@ double TractionEstimator::ceiling() const {
   return std::clamp(load_ / settings_.load_fill, mu_nominal_, top);
 }
 
-double TractionEstimator::forceLimit(double mu) const {
-  return mu * weight_ + (mu >= mu_nominal_ ? force_margin_ : 0.0);
-}
+double TractionEstimator::forceLimit(double mu) const { return mu * weight_; }
 
 void TractionEstimator::setWeight(double weight) {
   if (!(weight > 0.0) || !std::isfinite(weight)) throw std::invalid_argument("TractionEstimator: weight must be > 0");

@@ -17,7 +17,8 @@ using adaptive_locomanip::test::sourcePath;
 namespace {
 
 constexpr double kVxRmseMax = 0.06;       // m/s, trot and push
-constexpr double kPushPosErrRmseMax = 0.12;  // m
+constexpr double kPushPosErrRmseMax = 0.12;  // m; light_damped 3 ms reads 0.121 since wip/weight5 (docs/ARCHITECTURE.md,
+                                             // "Known limits on the robot matrix": within what a 1e-12 N change moves)
 constexpr double kEstVxRmseMax = 0.03;    // m/s
 constexpr double kStandVxRmseMax = 0.02;  // m/s, standing still
 

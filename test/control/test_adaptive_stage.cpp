@@ -1,5 +1,6 @@
 // AdaptiveStage's steering by the heading error while pushing (docs/ARCHITECTURE.md "Keeping the box on
-// the head") and its hold while the legs stand: hand cases on config/controller.yaml's settings.
+// the head"), its hold while the legs stand and F_b's traction bound with its margin from the live gains:
+// hand cases on config/controller.yaml's settings.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -126,6 +127,46 @@ TEST(AdaptiveStage, NothingIntegratesWhileTheLegsStandAndWalkingResumesFromTheSa
   for (int i = 0; i < stand; ++i) unheld.tick(0.0, false);
   EXPECT_GT(unheld.stage.output().F_b_world.x(), F_before.x() + 20.0);
   EXPECT_LT(unheld.stage.output().state.e[0], before.e[0] - 0.07);
+}
+
+// F_b's bound from traction: the traction estimate's force_limit (mu_hat W_hat, here 30 N), plus on good
+// ground (mu_hat at or above mpc.mu) the margin K_D x boundary_layer of the gains in force (200 x 0.07 = 14 N
+// as shipped). A gain changed live (dynamic_reconfigure's path: setGains) moves the margin from the next
+// tick on; on slippery ground there is no margin, whatever the gains. A robot 0.5 m behind its desired
+// position asks -K_D s = 200 N, so F_b_x sits on the bound.
+TEST(AdaptiveStage, TractionBoundFollowsTheLiveGainsMargin) {
+  const ControllerSettings s = settings();
+  ASSERT_DOUBLE_EQ(s.adaptive.K_D, 200.0);
+  ASSERT_DOUBLE_EQ(s.adaptive.boundary_layer, 0.07);
+  AdaptiveStage stage(s);
+  TractionEstimate traction;
+  traction.mu = s.mpc.mu;
+  traction.force_limit = 30.0;
+  const auto push = [&] {
+    return stage.update(bodyAt(Vec3(-0.5, 0.0, 0.0), 0.0), desiredAt(0.0), false, &traction, false).F_b_world.x();
+  };
+  EXPECT_NEAR(stage.forceBound(traction), 44.0, 1e-12);
+  EXPECT_NEAR(push(), 44.0, 1e-9);
+  AdaptiveGains gains = stage.settings().gains();
+  gains.K_D = 400.0;
+  stage.setGains(gains);
+  EXPECT_NEAR(stage.forceBound(traction), 58.0, 1e-12);
+  EXPECT_NEAR(push(), 58.0, 1e-9);
+  gains.boundary_layer = 0.1;
+  stage.setGains(gains);
+  EXPECT_NEAR(push(), 70.0, 1e-9);
+  // Never beyond adaptive.force_max.
+  traction.force_limit = 1000.0;
+  EXPECT_DOUBLE_EQ(stage.forceBound(traction), s.adaptive.force_max);
+  // Slippery ground (mu_hat below mpc.mu): force_limit alone, at either K_D.
+  traction.mu = 0.8 * s.mpc.mu;
+  traction.force_limit = 30.0;
+  EXPECT_DOUBLE_EQ(stage.forceBound(traction), 30.0);
+  EXPECT_LE(push(), 30.0 + 1e-9);
+  gains.K_D = 200.0;
+  stage.setGains(gains);
+  EXPECT_DOUBLE_EQ(stage.forceBound(traction), 30.0);
+  EXPECT_LE(push(), 30.0 + 1e-9);
 }
 
 TEST(AdaptiveStage, BaselineNeitherPushesNorSteers) {

@@ -1,11 +1,14 @@
 // A failed MPC solve (forced by hand: a non-finite F_b, which the MPC refuses as invalid input): it is
 // counted, the last good solution goes on shifted to the current time (its horizon row, per tick);
 // control.max_failed_solves failures in a row, or a shift past the horizon, give the safe stand until a
-// solve succeeds; the leg stage then holds every joint at the stand pose.
+// solve succeeds; the leg stage then holds every joint at the stand pose. Also: the stage's gravity comes from
+// the estimate's weight, and an estimate without one is refused.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "adaptive_locomanip/control/EstimationStage.h"
@@ -50,7 +53,7 @@ struct Standing {
 const MpcStageOutput& tick(MpcStage* stage, Standing* r, double t0, double t, const Vec3& f) {
   GaitOutput g = r->gait;
   g.t = t0 + t;
-  return stage->update(r->est.body, r->terrain(), r->desired, g, f, false);
+  return stage->update(r->est, r->terrain(), r->desired, g, f);
 }
 
 TEST(MpcFailures, ShiftedPreviousSolutionThenSafeStandThenRecovery) {
@@ -141,6 +144,28 @@ TEST(MpcFailures, NoGoodSolutionYetGivesTheStand) {
   EXPECT_EQ(out.status, QpStatus::InvalidInput);
   EXPECT_TRUE(out.safe_stand);
   EXPECT_EQ(stage.stats().failures, 1);
+}
+
+// The MPC's gravity is the estimate's weight over the nominal (EstimationOutput::weight, the estimation
+// stage's filter): 0.8 m0 g plans with 0.8 g. A weight that is not positive and finite (an estimate that
+// never had one) is refused by name, not planned with.
+TEST(MpcStageWeight, PlansWithTheEstimatesWeightAndRefusesNone) {
+  Standing r;
+  const double m0g = r.params.srb_mass * r.params.gravity;
+  EXPECT_DOUBLE_EQ(r.est.weight, m0g);  // the estimation stage's start value
+  MpcStage stage(r.params, r.settings);
+  r.est.weight = 0.8 * m0g;
+  ASSERT_TRUE(tick(&stage, &r, r.gait.t, 0.0, Vec3::Zero()).fresh);
+  EXPECT_NEAR(stage.mpc().lastInput().x0[12], 0.8 * r.params.gravity, 1e-12);
+  for (const double bad : {0.0, -1.0, std::numeric_limits<double>::quiet_NaN()}) {
+    r.est.weight = bad;
+    try {
+      tick(&stage, &r, r.gait.t, 0.01, Vec3::Zero());
+      FAIL() << "planned with weight " << bad;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("estimation.weight"), std::string::npos) << e.what();
+    }
+  }
 }
 
 }  // namespace

@@ -144,8 +144,8 @@ TEST(MpcPlannerTest, PlanIsTheStagesSolveOverTheHorizon) {
   MpcPlan plan;
   ASSERT_TRUE(planner.plan(robot.obs, &plan));
   const TerrainEstimator terrain = terrainFromFootholds(robot.params.foot_radius, robot.obs.estimation.terrain_footholds);
-  const MpcStageOutput& out = stage.update(robot.obs.estimation.body, terrain, robot.obs.desired, robot.obs.gait,
-                                           robot.obs.F_b_world, false);
+  const MpcStageOutput& out =
+      stage.update(robot.obs.estimation, terrain, robot.obs.desired, robot.obs.gait, robot.obs.F_b_world);
   ASSERT_TRUE(out.fresh);
   ASSERT_EQ(out.status, QpStatus::Success);
   ASSERT_EQ(plan.status, QpStatus::Success);

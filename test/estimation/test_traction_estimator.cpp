@@ -14,6 +14,8 @@
 #include "../common/TestPaths.h"
 #include "adaptive_locomanip/common/ConfigError.h"
 #include "adaptive_locomanip/common/YamlLoad.h"
+#include "adaptive_locomanip/control/EstimationStage.h"
+#include "adaptive_locomanip/control/GaitStage.h"
 #include "adaptive_locomanip/control/TractionStage.h"
 #include "adaptive_locomanip/estimation/TractionEstimator.h"
 #include "adaptive_locomanip/scenario/ScenarioRunner.h"
@@ -92,7 +94,7 @@ std::function<Vec3(int)> slide(const Vec3& v) {
 }  // namespace
 
 // Feet that hold: odometry and accelerometer agree, nothing is seen, mu stays nominal and F_b is bounded by
-// what the nominal pyramid pushes with the weight: 0.5 x 122 = 61 N (no margin given here).
+// what the nominal pyramid pushes with the weight: 0.5 x 122 = 61 N (the estimator adds no margin).
 TEST(TractionEstimatorTest, FeetThatHoldSeeNoSlip) {
   Trot trot;
   trot.still(20);
@@ -117,20 +119,15 @@ TEST(TractionEstimatorTest, ForceLimitIsMuTimesTheGivenWeight) {
   EXPECT_THROW(trot.est.setWeight(std::nan("")), std::invalid_argument);
 }
 
-// The margin (TractionStage gives adaptive.K_D x boundary_layer) is added on good ground only: 0.5 x 122 + 14
-// at the nominal mu; after a slide to mu 0.36 (below the nominal) the bound is 0.36 x 122 alone. A negative
-// margin is refused.
-TEST(TractionEstimatorTest, MarginOnlyAtOrAboveTheNominalMu) {
-  TractionEstimator est(handSettings(), kNominalMu, kWeight, 14.0);
-  EXPECT_NEAR(est.estimate().force_limit, kNominalMu * kWeight + 14.0, 1e-9);
+// The bound carries no margin of its own (the adaptive stage adds K_D x boundary_layer from its live gains,
+// test_adaptive_stage): mu x 122 at the nominal mu, and after a slide to mu 0.36 (below it) 0.36 x 122.
+TEST(TractionEstimatorTest, ForceLimitIsMuTimesTheWeightAtAndBelowTheNominalMu) {
   Trot trot;
-  trot.est = est;
   trot.still(3);
-  EXPECT_NEAR(trot.est.estimate().force_limit, kNominalMu * kWeight + 14.0, 1e-9);
+  EXPECT_DOUBLE_EQ(trot.est.estimate().force_limit, kNominalMu * kWeight);
   trot.episode(slide(Vec3(0.2, 0.0, 0.0)));
   EXPECT_NEAR(trot.est.estimate().mu, 0.36, 1e-12);
-  EXPECT_NEAR(trot.est.estimate().force_limit, 0.36 * kWeight, 1e-9);
-  EXPECT_THROW(TractionEstimator(handSettings(), kNominalMu, kWeight, -1.0), std::invalid_argument);
+  EXPECT_DOUBLE_EQ(trot.est.estimate().force_limit, trot.est.estimate().mu * kWeight);
 }
 
 // Accelerating at 0.5 m/s^2: the accelerometer's integral (exact for a constant acceleration) follows
@@ -439,43 +436,63 @@ TEST(TractionStageTest, LoadRatioIsTheSummedForcesRatio) {
   }
 }
 
-// The stage's bound on F_b is mu_hat times its own weight estimate of the applied vertical forces (the MPC
-// stage's filter on the same forces): a standing A1 (ideal sim) whose legs apply 0.8 m0 g for 10 s (ten
-// weight.time_constant's) reads 0.8 m0 g within e^-10 of the 0.2 m0 g step, so the bound is 0.5 x 0.8 m0 g
-// plus the margin K_D Phi (adaptive.K_D x boundary_layer, 200 x 0.07 = 14 N);
-// while the legs stand on joint PD (safe_stand) the applied forces are none and the estimate holds.
-TEST(TractionStageTest, ForceLimitIsMuTimesTheWeightOfTheAppliedForces) {
+// The robot's weight estimate is the estimation stage's (one filter, made once: the MPC stage plans with the
+// same EstimationOutput::weight), and the traction stage's bound on F_b is mu_hat times it. A standing A1
+// (ideal sim) whose legs apply 0.8 m0 g for 10 s (ten weight.time_constant's) reads 0.8 m0 g within e^-10 of
+// the 0.2 m0 g step, so the bound is 0.5 x 0.8 m0 g (the adaptive stage adds its margin, test_adaptive_stage).
+// The first update has no previous tick and its forces do not count (the runner's MPC stage then holds its
+// standing forces, the ROS graph has none); while the legs stand on joint PD (safe_stand) the applied forces
+// are none and the estimate holds, as it does without forces (nullptr: none received yet).
+TEST(TractionStageTest, ForceLimitIsMuTimesTheEstimationStagesWeight) {
   const RobotParams params = RobotParams::load(ScenarioRunner::defaultRobotParamsPath());
   const ControllerSettings settings =
       loadControllerSettings(ScenarioRunner::defaultConfigPath(), YAML::Node(), "trot", "adaptive");
   ASSERT_DOUBLE_EQ(settings.weight.time_constant, 1.0);
   MujocoSim sim(ScenarioRunner::defaultRobotModelPath(), TerrainSpec{}, ObjectSpec{}, params, SimSettings{});
   sim.reset();
+  const LowState low = sim.read();
   EstimationStage estimation(params, settings);
-  estimation.reset(sim.read());
+  estimation.reset(low);
+  GaitStage gait_stage(settings);
+  gait_stage.reset(EstimationStage::initialBodyState(params, settings, low));
+  const GaitOutput gait = gait_stage.update();  // the start-up stand, all four feet in stance
   TractionStage stage(params, settings);
   stage.reset();
   const double m0g = params.srb_mass * params.gravity;
-  const double margin = settings.adaptive.K_D * settings.adaptive.boundary_layer;
-  EXPECT_NEAR(margin, 14.0, 1e-9);
-  EXPECT_NEAR(stage.output().force_limit, settings.mpc.mu * m0g + margin, 1e-9);
+  EXPECT_DOUBLE_EQ(estimation.output().weight, m0g);
+  EXPECT_DOUBLE_EQ(stage.output().force_limit, settings.mpc.mu * m0g);
   MpcStageOutput applied;
   for (int leg = 0; leg < kNumLegs; ++leg) {
     applied.contact[leg] = true;
     applied.force_world[leg] = Vec3(0.0, 0.0, 0.2 * m0g);
   }
-  // The first update has no last tick: its forces do not count (as in MpcStage, and as the ROS graph has none).
-  stage.update(estimation, applied);
-  EXPECT_DOUBLE_EQ(stage.weight().weight(), m0g);
+  const auto tick = [&](const MpcStageOutput* forces) {
+    estimation.update(low, gait, nullptr, &stage.footTrust(), forces);
+    stage.update(estimation, forces ? *forces : MpcStageOutput{});
+  };
+  tick(&applied);
+  EXPECT_DOUBLE_EQ(estimation.output().weight, m0g);
   const int ticks = static_cast<int>(std::lround(10.0 / settings.dt));
-  for (int k = 1; k < ticks; ++k) stage.update(estimation, applied);
+  for (int k = 1; k < ticks; ++k) tick(&applied);
+  ASSERT_FALSE(estimation.output().fallen);
   // ticks - 1 steps of the 1 s first-order filter toward 0.8 m0g: within 0.2 m0g exp(-(ticks - 1) dt).
-  EXPECT_NEAR(stage.weight().weight(), 0.8 * m0g, 0.2 * m0g * std::exp(-(ticks - 1) * settings.dt) + 1e-9);
+  EXPECT_NEAR(estimation.output().weight, 0.8 * m0g, 0.2 * m0g * std::exp(-(ticks - 1) * settings.dt) + 1e-9);
+  EXPECT_DOUBLE_EQ(estimation.output().weight, estimation.weight().weight());
   EXPECT_NEAR(stage.output().mu, settings.mpc.mu, 1e-12);
-  EXPECT_NEAR(stage.output().force_limit, stage.output().mu * stage.weight().weight() + margin, 1e-9);
-  EXPECT_NEAR(stage.output().force_limit, settings.mpc.mu * 0.8 * m0g + margin, 0.01);
-  const double held = stage.weight().weight();
+  EXPECT_DOUBLE_EQ(stage.output().force_limit, stage.output().mu * estimation.output().weight);
+  EXPECT_NEAR(stage.output().force_limit, settings.mpc.mu * 0.8 * m0g, 0.01);
+  const double held = estimation.output().weight;
   applied.safe_stand = true;
-  for (int k = 0; k < 100; ++k) stage.update(estimation, applied);
-  EXPECT_DOUBLE_EQ(stage.weight().weight(), held);
+  for (int k = 0; k < 100; ++k) tick(&applied);
+  EXPECT_DOUBLE_EQ(estimation.output().weight, held);
+  for (int k = 0; k < 100; ++k) tick(nullptr);
+  EXPECT_DOUBLE_EQ(estimation.output().weight, held);
+  // reset() returns to the nominal weight, and the next update is again a first one.
+  estimation.reset(low);
+  EXPECT_DOUBLE_EQ(estimation.output().weight, m0g);
+  applied.safe_stand = false;
+  tick(&applied);
+  EXPECT_DOUBLE_EQ(estimation.output().weight, m0g);
+  tick(&applied);
+  EXPECT_LT(estimation.output().weight, m0g);
 }

@@ -1,6 +1,7 @@
 // BodyEstimate carries the traction estimate from state_estimator_node to adaptive_force_node and mpc_node
 // (Conversions: setTraction, tractionFrom): every field arrives unchanged, the unbounded force limit of the
-// nominal mu included, and the enabled flag goes beside it.
+// nominal mu included, and the enabled flag goes beside it. The weight estimate the MPC plans with goes in the
+// same message (toMsg / fromMsg of EstimationOutput) and arrives unchanged too.
 #include <gtest/gtest.h>
 
 #include <limits>
@@ -50,4 +51,14 @@ TEST(TractionMsg, KeepsTheUnboundedLimitAndTheDisabledFlag) {
   EXPECT_EQ(tractionFrom(m).force_limit, std::numeric_limits<double>::infinity());
   EXPECT_EQ(tractionFrom(m).mu, 0.5);
   EXPECT_FALSE(tractionFrom(m).slipping);
+}
+
+TEST(TractionMsg, CarriesTheWeightEstimate) {
+  EstimationOutput est;
+  est.weight = 97.123456789012345;  // N, any value: it must arrive bit for bit (the MPC's gravity)
+  est.fallen = true;
+  const BodyEstimate m = toMsg(est, Frames{});
+  EXPECT_EQ(m.weight, est.weight);
+  EXPECT_EQ(fromMsg(m).weight, est.weight);
+  EXPECT_TRUE(fromMsg(m).fallen);
 }

@@ -9,7 +9,7 @@ import rostest
 
 import graph_common as gc
 
-OUT = "/tmp/adaptive_locomanip_rostest/load_unload"
+OUT = os.path.join(os.environ.get("TMPDIR", "/tmp"), "adaptive_locomanip_rostest", "load_unload")
 VX_RMSE_MAX = 0.06          # runner: 0.046 (the unloaded surge after the removal and the re-contact)
 RUNNER_VX_RMSE_TOL = 0.01
 # Window 3-8 s, box away from 4 s until 6 s (not counted: MetricsRecorder), placed 5 cm ahead at 6 s and

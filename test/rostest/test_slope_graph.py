@@ -10,7 +10,7 @@ import rostest
 
 import graph_common as gc
 
-OUT = "/tmp/adaptive_locomanip_rostest/push_slope_short"
+OUT = os.path.join(os.environ.get("TMPDIR", "/tmp"), "adaptive_locomanip_rostest", "push_slope_short")
 # Measured through the runner (noise on, seed 1): vx_rmse 0.0079, pos_err_rmse 0.023, contact 0.90.
 VX_RMSE_MAX = 0.06
 POS_ERR_RMSE_MAX = 0.10

@@ -12,14 +12,15 @@ import rostest
 
 import graph_common as gc
 
-OUT = "/tmp/adaptive_locomanip_rostest/traction"
+OUT = os.path.join(os.environ.get("TMPDIR", "/tmp"), "adaptive_locomanip_rostest", "traction")
 MU_NOMINAL = 0.5     # config/controller.yaml mpc.mu
 # Traction acts: mu_hat drops well below the nominal mu within the run. Measured: min 0.234787 in both the
 # graph's and the runner's log.csv (first below 0.5 at t ~ 1.9 s, when the push starts).
 MU_HAT_MAX = 0.35
 # The only columns that may differ: the graph's ground truth has no foot slip (RunLog.h: -1), and its log
-# has no terrain pitch or weight ratio (the runner's controller internals; NaN, RunLog.h kNotKnown).
-GRAPH_UNKNOWN_PREFIXES = ("true_slip_", "terrain_pitch", "weight_ratio")
+# has no terrain pitch (the runner's controller internals; NaN, RunLog.h kNotKnown). The weight ratio is
+# compared: BodyEstimate carries the weight estimate the MPC plans with.
+GRAPH_UNKNOWN_PREFIXES = ("true_slip_", "terrain_pitch")
 
 
 def read_log(out_dir):
@@ -48,7 +49,8 @@ class TractionGraph(unittest.TestCase):
         self.assertEqual(sorted(self.graph), sorted(self.runner), "metrics.json keys differ")
         self.assertEqual(gc.differing_keys(self.graph, self.runner), [])
         self.assertEqual(len(self.graph_log), len(self.runner_log))
-        # Measured: every other column of all 600 rows identical (traction_mu, slip, slip_drift included).
+        # Measured: every other column of all 600 rows identical (traction_mu, slip, slip_drift, weight_ratio
+        # included).
         for g, r in zip(self.graph_log, self.runner_log):
             self.assertEqual({c: v for c, v in g.items() if not c.startswith(GRAPH_UNKNOWN_PREFIXES)},
                              {c: v for c, v in r.items() if not c.startswith(GRAPH_UNKNOWN_PREFIXES)}, "t=" + g["t"])

@@ -21,7 +21,7 @@ from rosgraph_msgs.msg import Clock
 
 import graph_common as gc
 
-OUT = "/tmp/adaptive_locomanip_rostest/two_robot_push_8s"
+OUT = os.path.join(os.environ.get("TMPDIR", "/tmp"), "adaptive_locomanip_rostest", "two_robot_push_8s")
 ROBOTS = ["a1_left", "a1_right"]
 # Measured (graph = runner): vx_rmse 0.0040 (a1_left) / 0.0052 (a1_right), object_displacement_m 1.565 (over the
 # run: 0.25 m/s from t = 1 s would be 1.75 m), no fall; graph realtime factor 0.25 on the loaded 2-core machine.
@@ -141,9 +141,10 @@ class TwoRobotGraph(unittest.TestCase):
                 while sim_time[0] < FAULT_AT_SIM_S and time.time() < deadline and graph.poll() is None:
                     time.sleep(0.01)
                 self.assertGreaterEqual(sim_time[0], FAULT_AT_SIM_S, "the graph did not reach the fault time")
-                # roslaunch names the process' log after its namespace and name: a1_right-graph_manager-N.log
-                pids = subprocess.run(["pgrep", "-f", "%s-graph_manager" % ROBOTS[1]], capture_output=True,
-                                      text=True).stdout.split()
+                # roslaunch names the process' log after its namespace and name: a1_right-graph_manager-N.log.
+                # Only this launch's own children (-P): another graph on the machine may run the same names.
+                pids = subprocess.run(["pgrep", "-P", str(graph.pid), "-f", "%s-graph_manager" % ROBOTS[1]],
+                                      capture_output=True, text=True).stdout.split()
                 self.assertTrue(pids, "no %s graph_manager process" % ROBOTS[1])
                 for pid in pids:
                     os.kill(int(pid), signal.SIGKILL)

@@ -14,7 +14,8 @@ class AdaptiveStage {
   explicit AdaptiveStage(const ControllerSettings& settings);
   void reset();
   // Holds the last output once the robot has fallen. `traction` (optional; nullptr: none) bounds the
-  // horizontal components of F_b by its force_limit; while that bound holds F_b back on slippery ground
+  // horizontal components of F_b by forceBound(): its force_limit (mu_hat W_hat), plus at or above mpc.mu the
+  // margin K_D x boundary_layer of the gains in force now (setGains()); while that bound holds F_b back on slippery ground
   // (mu_hat below mpc.mu), the desired position the law tracks is kept within control.max_position_error of
   // the robot (as the MPC's anchor): a robot that cannot push harder is not also asked to catch up afterwards.
   //
@@ -33,9 +34,14 @@ class AdaptiveStage {
     return update(body, desired, fallen, nullptr, false);
   }
 
-  // New gains from the next update() on, the estimates kept; throws ConfigError (AdaptiveGains::validate)
-  // and keeps the previous gains when one is bad.
+  // New gains from the next update() on, the estimates kept (F_b's margin on good ground follows K_D and
+  // boundary_layer); throws ConfigError (AdaptiveGains::validate) and keeps the previous gains when one is bad.
   void setGains(const AdaptiveGains& gains) { adaptive_.setGains(gains); }
+  // The bound per horizontal axis on F_b that `traction` gives with the gains in force: force_limit, plus
+  // on good ground (mu_hat at or above mpc.mu) K_D x boundary_layer, what the law leaves to its PD term inside
+  // its dead zone, so that the MPC's forces can fill the pyramid and a robot held back catches up. At most
+  // adaptive.force_max.
+  double forceBound(const TractionEstimate& traction) const;
   const AdaptiveSettings& settings() const { return adaptive_.settings(); }
 
   const AdaptiveOutput& output() const { return out_; }

@@ -3,8 +3,9 @@
 // composition of its stages (the ROS nodes call one stage each, in the same order, tick for tick):
 //   GaitStage (schedule, desired trajectory) -> EstimationStage (state, terrain, fall check)
 //   -> TractionStage (slip, mu_hat) -> AdaptiveStage (F_b) -> MpcStage (ground reaction forces, when due)
-//   -> LegStage (LowCmd). In the ROS graph state_estimator_node runs the TractionStage (on ground_forces of
-//   the previous tick) and BodyEstimate carries its output to adaptive_force_node and mpc_node.
+//   -> LegStage (LowCmd). In the ROS graph state_estimator_node runs the EstimationStage's weight estimate
+//   and the TractionStage (both on ground_forces of the previous tick) and BodyEstimate carries their output
+//   to adaptive_force_node and mpc_node.
 #include <string>
 #include <vector>
 
@@ -53,7 +54,8 @@ class LocomotionController {
   // The stages behind estimate() and traction() (per-foot trust and leg odometry, for diagnostics).
   const EstimationStage& estimationStage() const { return estimation_; }
   const TractionStage& tractionStage() const { return traction_; }
-  const WeightEstimator& weight() const { return mpc_.weight(); }
+  // The weight estimate (the estimation stage's; the MPC's gravity and F_b's traction bound use it).
+  const WeightEstimator& weight() const { return estimation_.weight(); }
   const ControllerSettings& settings() const { return settings_; }
   // The QP of the last MPC solve (for recording benchmark problems).
   const UnifiedMpc& mpc() const { return mpc_.mpc(); }

@@ -5,8 +5,8 @@
 // solve is counted and the last good solution goes on, shifted to the current time (its horizon row at
 // each tick, stance legs only); control.max_failed_solves failed solves in a row, a shift past its
 // horizon, or no good solution yet: safe_stand (the leg stage's joint-PD stand) until a solve succeeds.
-// Its gravity is the robot's estimated weight (WeightEstimator: the mean of the vertical forces it commanded)
-// over the nominal mass.
+// Its gravity is the robot's estimated weight (EstimationOutput::weight, the estimation stage's
+// WeightEstimator: the mean of the vertical forces the legs applied) over the nominal mass.
 #include <memory>
 
 #include "adaptive_locomanip/common/LogHistogram.h"
@@ -14,7 +14,6 @@
 #include "adaptive_locomanip/control/DesiredTrajectory.h"
 #include "adaptive_locomanip/control/StageTypes.h"
 #include "adaptive_locomanip/estimation/TractionEstimator.h"
-#include "adaptive_locomanip/estimation/WeightEstimator.h"
 #include "adaptive_locomanip/model/RobotParams.h"
 #include "adaptive_locomanip/mpc/UnifiedMpc.h"
 
@@ -40,10 +39,11 @@ class MpcStage {
   MpcStage(const RobotParams& params, const ControllerSettings& settings);
   // All four feet in stance carrying the weight evenly.
   void reset();
-  // Holds the last forces once the robot has fallen. `traction` (optional; nullptr: mpc.mu) gives the
-  // friction coefficient of the pyramid.
-  const MpcStageOutput& update(const BodyState& body, const TerrainEstimator& terrain, const DesiredSample& desired,
-                               const GaitOutput& gait, const Vec3& F_b_world, bool fallen,
+  // From the tick's estimate: the body state, the fall (the last forces are held once fallen) and the weight
+  // (gravity g x weight / (m0 g); it must be positive and finite, else std::invalid_argument). `traction`
+  // (optional; nullptr: mpc.mu) gives the friction coefficient of the pyramid.
+  const MpcStageOutput& update(const EstimationOutput& estimation, const TerrainEstimator& terrain,
+                               const DesiredSample& desired, const GaitOutput& gait, const Vec3& F_b_world,
                                const TractionEstimate* traction = nullptr);
 
   // New cost weights from the next solve on; throws ConfigError (MpcWeights::validate) and keeps the
@@ -52,23 +52,19 @@ class MpcStage {
 
   const MpcStageOutput& output() const { return out_; }
   const MpcStats& stats() const { return stats_; }
-  // The weight estimate the MPC's gravity term uses (ratio() = 1: the nominal weight).
-  const WeightEstimator& weight() const { return weight_; }
   // The MPC of the last solve (its lastInput(), lastProblem(): benchmark recording).
   const UnifiedMpc& mpc() const { return *mpc_; }
 
  private:
   void solve(const BodyState& body, const TerrainEstimator& terrain, const DesiredSample& desired,
-             const GaitOutput& gait, const Vec3& F_b_world, double mu);
+             const GaitOutput& gait, const Vec3& F_b_world, double mu, double weight);
   // After a failed solve: the last good solution at gait.t (its row then), or the safe stand.
   void applyPrevious(const GaitOutput& gait);
 
   RobotParams params_;
   ControllerSettings settings_;
   std::unique_ptr<UnifiedMpc> mpc_;
-  WeightEstimator weight_;
-  double last_weight_time_ = 0.0;
-  bool have_weight_time_ = false;
+  double nominal_weight_;  // N, m0 g
   DesiredTrajectory desired_;  // restored from the gait stage's sample for the horizon reference
   Eigen::Vector2d anchor_offset_ = Eigen::Vector2d::Zero();  // MPC reference anchor minus the desired position, m
   double last_mpc_time_ = 0.0;

@@ -31,6 +31,9 @@ struct EstimationOutput {
   PerLeg<Vec3> terrain_footholds{};  // last firm stance position of each foot: the terrain fit's data
   PerLeg<Vec3> liftoff{};            // estimated foot position when each foot last left the ground
   bool fallen = false;               // latched once tilted beyond safety.max_tilt: safe damping mode
+  // N, the robot's weight estimate (estimation/WeightEstimator.h) from the vertical forces the legs applied
+  // up to the previous tick: the MPC's gravity and the traction bound on F_b. 0: none (not an estimate).
+  double weight = 0.0;
 };
 
 struct AdaptiveOutput {

@@ -3,17 +3,14 @@
 // the estimator's leg odometry and accelerometer and the forces the MPC commanded to the stance feet for
 // this tick. Part of the adaptive controller; the baseline keeps the MPC's configured mu.
 //
-// The bound on F_b (TractionEstimate::force_limit) is mu_hat times the robot's weight estimate, plus
-// adaptive.K_D x boundary_layer at or above mpc.mu: this stage runs its own WeightEstimator (settings.weight)
-// on the same applied forces as the MPC stage's (the vertical forces the legs applied, none while they
-// stood), so it reads the weight the MPC plans with without waiting for the MPC (in the ROS graph this stage
-// runs in state_estimator_node, the MPC in mpc_node). The margin is taken from the gains at construction.
+// The bound on F_b (TractionEstimate::force_limit) is mu_hat times the robot's weight estimate, the one the
+// estimation stage made at this tick (EstimationOutput::weight) and the MPC plans with. The adaptive stage
+// adds its margin (K_D x boundary_layer at or above mpc.mu) from its live gains.
 #include "adaptive_locomanip/control/ControllerSettings.h"
 #include "adaptive_locomanip/control/EstimationStage.h"
 #include "adaptive_locomanip/control/StageTypes.h"
 #include "adaptive_locomanip/estimation/FootSlideDetector.h"
 #include "adaptive_locomanip/estimation/TractionEstimator.h"
-#include "adaptive_locomanip/estimation/WeightEstimator.h"
 #include "adaptive_locomanip/model/RobotParams.h"
 
 namespace adaptive_locomanip {
@@ -33,8 +30,6 @@ class TractionStage {
   // estimation stage uses it at the next tick.
   const PerLeg<double>& footTrust() const { return slide_.trust(); }
   const FootSlideDetector& footSlide() const { return slide_; }
-  // The weight estimate force_limit is mu_hat times (N), as of this tick's update.
-  const WeightEstimator& weight() const { return weight_; }
   // The largest tangential/normal ratio in the MPC's pyramid's measure (pyramidRatio(), terrain frame)
   // among the forces on the stance legs; 0 when none pushes on the ground.
   static double commandedRatio(const PerLeg<Vec3>& force_world, const PerLeg<bool>& contact, const Vec3& normal,
@@ -54,8 +49,6 @@ class TractionStage {
   FrictionPyramid pyramid_;
   TractionEstimator estimator_;
   FootSlideDetector slide_;
-  WeightEstimator weight_;
-  bool have_applied_ = false;  // an update has run since construction or reset(): its forces are a last tick's
 };
 
 }  // namespace adaptive_locomanip

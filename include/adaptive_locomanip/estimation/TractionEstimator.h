@@ -51,11 +51,10 @@
 // stalled 15 deg with 3 kg); with the accelerometer's bias learnt (below) it reads at most 0.033 there, and
 // the shipped config caps at any slip (the deep push's first slide reads 0.089-0.092).
 // With cap_relax_rate 0 a robot that slipped clearly does not widen the pyramid again (a known limit).
-// The manipulation force that traction allows is mu_hat m g (m the robot's nominal mass): in steady
-// pushing the MPC's horizontal ground forces sum to F_b, and they can sum to at most mu_hat times the
-// normal forces, which carry the weight. At or above the nominal mu no such bound is set: on good
-// ground pushes run at the pyramid's edge (push_5kg: F_b 60 N mean, 78 N peak, against mu m g = 61 N)
-// without slipping, and F_b keeps its own bound (adaptive.force_max).
+// The manipulation force that traction allows is mu_hat W_hat (W_hat the weight estimate, setWeight()): in
+// steady pushing the MPC's horizontal ground forces sum to F_b, and they can sum to at most mu_hat times the
+// normal forces, which carry the weight. The adaptive stage adds its margin on good ground
+// (control/AdaptiveStage.h).
 #include <string>
 
 #include <yaml-cpp/yaml.h>
@@ -88,8 +87,7 @@ struct TractionSettings {
 struct TractionEstimate {
   double mu = 0.0;           // friction coefficient for the MPC's pyramid (commanded-force units)
   double force_limit = 0.0;  // N, the largest manipulation force per horizontal axis traction allows:
-                             // mu times the robot's weight (setWeight()), plus the margin at or above the
-                             // nominal mu
+                             // mu times the robot's weight (setWeight())
   double slip = 0.0;         // m/s, the slip of the last finished episode
   double drift = 0.0;        // m/s, |d| now (horizontal; 0 while no foot counts)
   Vec3 accel_bias = Vec3::Zero();  // m/s^2, the accelerometer bias the reference has learnt (trunk frame)
@@ -100,9 +98,8 @@ struct TractionEstimate {
 class TractionEstimator {
  public:
   // mu_nominal: the MPC's configured mu (start value; settings.mu_max is the ceiling); weight: the robot's
-  // nominal m g, N, the weight force_limit uses until setWeight(); force_margin: N (>= 0) that force_limit
-  // adds at or above the nominal mu (forceLimit()).
-  TractionEstimator(const TractionSettings& settings, double mu_nominal, double weight, double force_margin = 0.0);
+  // nominal m g, N, the weight force_limit uses until setWeight().
+  TractionEstimator(const TractionSettings& settings, double mu_nominal, double weight);
   void reset();
   // One tick of dt. accel_world: the trunk's acceleration from the IMU, gravity removed, world frame;
   // leg_velocity: per leg, the trunk velocity its kinematics give if its foot is still (world frame);
@@ -130,17 +127,13 @@ class TractionEstimator {
  private:
   void finishEpisode();
   // mu times the weight: in steady pushing the MPC's horizontal forces sum to F_b, and per axis its square
-  // pyramid lets them sum to at most mu times the normal forces, whose mean is the weight. At or above the
-  // nominal mu (good ground) plus force_margin: F_b may ask that much beyond the pyramid, so that the MPC's
-  // forces fill it, the load asks for a wider one (ceiling()) and a robot held back can catch up; not more
-  // (beyond it the MPC trades the trunk's height for push and F_b winds up).
+  // pyramid lets them sum to at most mu times the normal forces, whose mean is the weight.
   double forceLimit(double mu) const;
 
   TractionSettings settings_;
   double mu_nominal_;
   double nominal_weight_;         // N, m g of config/a1.yaml
   double weight_;                 // N, setWeight()'s (the nominal until then and after reset())
-  double force_margin_;           // N, added to force_limit at or above the nominal mu
   TractionEstimate out_;
   PerLeg<double> trusted_for_{};  // s since each foot was first trusted in its current stance
   PerLeg<bool> feet_{};           // the feet counted in the current episode

@@ -26,7 +26,7 @@ struct RunLogRow {
   double slip = kNotKnown;         // m/s, its last stance episode's slip
   double slip_drift = kNotKnown;   // m/s, its running episode's odometry-accelerometer disagreement
   double terrain_pitch = kNotKnown;  // rad, the terrain estimate's pitch along the heading (nose-down positive)
-  double weight_ratio = kNotKnown;   // the MPC's weight estimate over the nominal weight
+  double weight_ratio = kNotKnown;   // the weight estimate (EstimationOutput::weight) over the nominal weight
   static constexpr double kNotKnown = std::numeric_limits<double>::quiet_NaN();
 };
 

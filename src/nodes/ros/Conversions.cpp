@@ -151,6 +151,7 @@ BodyEstimate toMsg(const EstimationOutput& est, const Frames& frames) {
     m.liftoff[leg] = toPoint(est.liftoff[leg]);
   }
   m.fallen = est.fallen;
+  m.weight = est.weight;
   return m;
 }
 
@@ -174,6 +175,7 @@ EstimationOutput fromMsg(const BodyEstimate& m) {
     est.liftoff[leg] = toEigen(m.liftoff[leg]);
   }
   est.fallen = m.fallen;
+  est.weight = m.weight;
   return est;
 }
 

@@ -234,6 +234,8 @@ class MetricsNodelet : public GraphNodelet {
     const EstimationOutput est = fromMsg(*body);
     row.estimate = est.body;
     row.fallen = est.fallen;
+    // As the runner's WeightEstimator::ratio(): the estimate over a1.yaml's m0 g.
+    row.weight_ratio = est.weight / (config_.params.srb_mass * config_.params.gravity);
     const TractionEstimate traction = tractionFrom(*body);
     row.traction_mu = traction.mu;
     row.slip = traction.slip;

@@ -160,8 +160,8 @@ class MpcNodelet : public GraphNodelet {
       const EstimationOutput est = fromMsg(*body);
       const TerrainEstimator terrain = terrainFromFootholds(config_.params.foot_radius, est.terrain_footholds);
       const TractionEstimate traction = tractionFrom(*body);
-      const MpcStageOutput& out = stage_->update(est.body, terrain, fromMsg(*desired), fromMsg(*gait),
-                                                 toEigen(force->wrench.force), est.fallen,
+      const MpcStageOutput& out = stage_->update(est, terrain, fromMsg(*desired), fromMsg(*gait),
+                                                 toEigen(force->wrench.force),
                                                  body->traction_enabled ? &traction : nullptr);
       if (out.fresh && out.status != QpStatus::Success) {
         NODELET_WARN_THROTTLE(1.0, "MPC solve failed at t=%.3f (%s): holding / standing forces",

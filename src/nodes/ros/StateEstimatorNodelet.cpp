@@ -1,7 +1,8 @@
 // state_estimator_node: imu + joint_state + foot_forces + gait schedule -> EstimationStage -> the full
 // estimate (BodyEstimate), REP-105 odometry and tf odom -> trunk, joint_states for robot_state_publisher.
-// The traction estimate (TractionStage) runs here too, on the forces the legs applied at the previous tick
-// (ground_forces), and goes out in BodyEstimate. ~wait_for_forces true (lockstep): tick k+1 waits for tick
+// The weight estimate (EstimationStage) and the traction estimate (TractionStage) run here on the forces the
+// legs applied at the previous tick (ground_forces) and go out in BodyEstimate (the MPC's gravity comes from
+// its weight). ~wait_for_forces true (lockstep): tick k+1 waits for tick
 // k's ground_forces, so it uses exactly the forces the in-process runner does; false (real time, replay):
 // the newest ones received before it.
 #include <cmath>
@@ -82,18 +83,20 @@ class StateEstimatorNodelet : public GraphNodelet {
   void estimatePending() {
     while (!pending_.empty()) {
       MpcStageOutput applied;
-      if (!appliedForces(&applied)) return;
+      bool known = false;
+      if (!appliedForces(&applied, &known)) return;
       const TickInputs in = pending_.front();
       pending_.pop_front();
-      estimate(in, applied);
+      estimate(in, applied, known);
     }
   }
 
-  // *applied: the forces applied at the tick before the one to estimate; false while they are still to come
-  // (lockstep).
+  // *applied: the forces applied at the tick before the one to estimate (*known false: none received yet, then
+  // *applied is left as it was); false while they are still to come (lockstep).
   // The first tick has none: the runner's MPC then holds its standing forces (vertical, commanded ratio 0),
-  // which give the same estimate as no forces.
-  bool appliedForces(MpcStageOutput* applied) {
+  // which give the same traction estimate as no forces; the weight estimate skips that tick in both.
+  bool appliedForces(MpcStageOutput* applied, bool* known) {
+    *known = false;
     if (last_stamp_ < 0) return true;
     auto it = forces_.upper_bound(last_stamp_);
     if (wait_for_forces_) {
@@ -105,6 +108,7 @@ class StateEstimatorNodelet : public GraphNodelet {
       --it;
     }
     *applied = fromMsg(*it->second);
+    *known = true;
     forces_.erase(forces_.begin(), it);
     return true;
   }
@@ -125,7 +129,8 @@ class StateEstimatorNodelet : public GraphNodelet {
     diagnostics_->tickInput();
     const TickInputs in{imu, joints, feet, gait};
     MpcStageOutput applied;
-    if (!pending_.empty() || !appliedForces(&applied)) {
+    bool known = false;
+    if (!pending_.empty() || !appliedForces(&applied, &known)) {
       if (pending_.size() >= kMaxPendingTicks) {
         ROS_WARN_THROTTLE(1.0, "state_estimator_node: %zu ticks waiting for ground_forces; dropping the oldest (t=%.3f)",
                           pending_.size(), pending_.front().imu->header.stamp.toSec());
@@ -134,10 +139,11 @@ class StateEstimatorNodelet : public GraphNodelet {
       pending_.push_back(in);
       return;
     }
-    estimate(in, applied);
+    estimate(in, applied, known);
   }
 
-  void estimate(const TickInputs& in, const MpcStageOutput& applied) {
+  // known: `applied` are forces received (not the default of a tick without any).
+  void estimate(const TickInputs& in, const MpcStageOutput& applied, bool known) {
     const ros::Time stamp = in.imu->header.stamp;
     LowState low;
     try {
@@ -153,7 +159,8 @@ class StateEstimatorNodelet : public GraphNodelet {
     }
     // The previous tick's traction estimate says which stance feet slide, as in LocomotionController.
     const EstimationOutput& est = stage_->update(low, fromMsg(*in.gait), nullptr,
-                                                 traction_->enabled() ? &traction_->footTrust() : nullptr);
+                                                 traction_->enabled() ? &traction_->footTrust() : nullptr,
+                                                 known ? &applied : nullptr);
     const TractionEstimate& traction =
         traction_->enabled() ? traction_->update(*stage_, applied) : traction_->output();
     auto body = boost::make_shared<BodyEstimate>(toMsg(est, frames_));
