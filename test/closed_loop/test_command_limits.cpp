@@ -4,10 +4,14 @@
 // DISABLED_Sweep is the measurement the limits came from (run it with --gtest_also_run_disabled_tests).
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <functional>
 
 #include "ClosedLoop.h"
 #include "adaptive_locomanip/common/YamlLoad.h"
 #include "adaptive_locomanip/hardware/BridgeCore.h"
+#include "adaptive_locomanip/sim/MujocoSim.h"
 
 using namespace adaptive_locomanip;
 
@@ -46,7 +50,8 @@ Scenario stepScenario(const VelocityCommand& cmd, const ControllerSettings& cs) 
 // Runs the scenario with the BridgeCore between controller and sim: stand-up requested at t = 0 from
 // the sim's standing start (its duration shortened to one tick: the sim starts in the stand pose),
 // Walk on the next tick; from then on every controller command goes through it.
-Metrics runThroughBridge(const Scenario& s, const std::string& controller, LoopStats* stats) {
+Metrics runThroughBridge(const Scenario& s, const std::string& controller, LoopStats* stats,
+                         std::function<void(const MujocoSim&, const LocomotionController&)> on_tick = {}) {
   const RobotParams params = RobotParams::load(test::sourcePath("config/a1.yaml"));
   HardwareSettings hw = HardwareSettings::loadFile(test::sourcePath("config/hardware.yaml"), params);
   hw.stand_up.duration = 0.001;
@@ -55,6 +60,7 @@ Metrics runThroughBridge(const Scenario& s, const std::string& controller, LoopS
   RunOptions options;
   options.controller = controller;
   options.quiet = true;
+  options.on_tick = std::move(on_tick);
   options.command_filter = [&](double t, const LowState& state, const LowCmd& cmd) {
     if (!walking && bridge.mode() == BridgeMode::Passive) {
       bridge.tick(t, state, &cmd, t);
@@ -159,6 +165,68 @@ TEST(CommandLimits, CornersOfTheLimitsAreFollowedWithoutAFallThroughTheBridge) {
     EXPECT_LT(stats.max_power, hw.limits.power_limit);
     EXPECT_GT(stats.min_joint_margin, 0.15);            // the knee clear of its stop
   }
+}
+
+// Diagnostic of the fast corner (0.5, -0.3, 0.8) through the bridge, as the test above runs it, with the
+// pyramid $CORNER_PYRAMID (square | inscribed | octagon; default the config's): every 10th tick to
+// $CORNER_LOG (csv) the true velocity along and across the commanded direction (the metrics' d, at the
+// desired yaw), the yaw error, the adaptive law's state, the MPC's mu and, per foot, the commanded force
+// (world), its ratio in the pyramid's own measure (pyramidRatio: 1 x mu = on the pyramid) and the sim's
+// contact force and slip. Run with --gtest_also_run_disabled_tests.
+TEST(CommandLimits, DISABLED_CornerTrace) {
+  const ControllerSettings cs = controllerSettings();
+  const VelocityCommand cmd{cs.safety.max_abs_vx, -cs.safety.max_abs_vy, cs.safety.max_abs_yaw_rate};
+  Scenario s = stepScenario(cmd, cs);
+  const char* pyramid = std::getenv("CORNER_PYRAMID");
+  if (pyramid) s.controller["mpc"]["friction_pyramid"] = std::string(pyramid);
+  const char* gain = std::getenv("CORNER_STEER_GAIN");
+  if (gain) s.controller["adaptive"]["heading_steer_gain"] = std::stod(gain);
+  const char* path = std::getenv("CORNER_LOG");
+  FILE* log = path ? std::fopen(path, "w") : nullptr;
+  if (log) {
+    std::fprintf(log, "t,v_fwd,v_lat,vh_x,vh_y,est_vh_x,est_vh_y,des_vh_x,des_vh_y,yaw_err,yaw_rate,theta_x,theta_y,Fb_x,Fb_y,s_x,s_y,e_x,e_y,mu,iters");
+    for (const char* leg : {"FR", "FL", "RR", "RL"}) {
+      std::fprintf(log, ",c_%s,fx_%s,fy_%s,fz_%s,ratio_%s,tfz_%s,tft_%s,slip_%s", leg, leg, leg, leg, leg, leg, leg,
+                   leg);
+    }
+    std::fprintf(log, "\n");
+  }
+  const ControllerSettings run_cs = ScenarioRunner::controllerSettings(s, RunOptions{});
+  long tick = 0, last_iters = 0, last_solves = 0;
+  LoopStats stats;
+  const Metrics m = runThroughBridge(s, "adaptive", &stats, [&](const MujocoSim& sim, const LocomotionController& c) {
+    if (!log || tick++ % 10 != 0) return;
+    const GroundTruth truth = sim.groundTruth();
+    const DesiredSample d = c.desired().sample();
+    const Vec3 dir = Eigen::AngleAxisd(d.yaw, Vec3::UnitZ()) * Vec3(cmd.vx, cmd.vy, 0.0).normalized();
+    const Vec3 across = Vec3::UnitZ().cross(dir);
+    const Mat3 R = truth.quat.toRotationMatrix();
+    const double yaw = std::atan2(R(1, 0), R(0, 0));
+    const AdaptiveState& a = c.adaptiveState();
+    const MpcStats& ms = c.mpcStats();
+    const double iters = ms.solves > last_solves ? double(ms.iterations_total - last_iters) / (ms.solves - last_solves) : 0.0;
+    last_iters = ms.iterations_total;
+    last_solves = ms.solves;
+    const Mat3 Rt = Eigen::AngleAxisd(d.yaw, Vec3::UnitZ()).toRotationMatrix().transpose();
+    const Vec3 vh = Rt * truth.vel, est_vh = Rt * c.estimate().vel, des_vh = Rt * d.velocity;
+    std::fprintf(log, "%.3f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.3f,%.3f,%.2f,%.2f,%.4f,%.4f,%.4f,%.4f,%.3f,%.2f",
+                 sim.time(), truth.vel.dot(dir), truth.vel.dot(across), vh.x(), vh.y(), est_vh.x(), est_vh.y(), des_vh.x(),
+                 des_vh.y(), std::remainder(yaw - d.yaw, 2.0 * M_PI),
+                 (R * truth.omega_body).z(), a.theta_hat.x(), a.theta_hat.y(), a.F_b.x(),
+                 a.F_b.y(), a.s.x(), a.s.y(), a.e.x(), a.e.y(), c.mpc().lastInput().mu, iters);
+    const double mu = c.mpc().lastInput().mu > 0.0 ? c.mpc().lastInput().mu : run_cs.mpc.mu;
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      const Vec3 f = c.groundForces()[leg];
+      const Vec3 ft = sim.footContactForces()[leg];
+      const Vec3 sv = sim.footSlipVelocity(leg);
+      std::fprintf(log, ",%d,%.2f,%.2f,%.2f,%.3f,%.2f,%.2f,%.4f", c.contact()[leg] ? 1 : 0, f.x(), f.y(), f.z(),
+                   pyramidRatio(run_cs.mpc.pyramid, f) / mu, ft.z(), std::hypot(ft.x(), ft.y()),
+                   std::hypot(sv.x(), sv.y()));
+    }
+    std::fprintf(log, "\n");
+  });
+  if (log) std::fclose(log);
+  EXPECT_TRUE(m.completed) << m.error;
 }
 
 // The paper's push through the bridge: the safety layer lets the whole run through (no fault, power
