@@ -51,10 +51,12 @@ mpc:
   # 1.41 mu fz on a diagonal; inscribed: |fx| + |fy| <= mu fz, inside the cone of mu in every direction
   # (wip/friction2); octagon: n_k . (fx, fy) <= mu cos(22.5 deg) fz for the eight normals at 22.5 + 45 k deg,
   # its vertices on the cone at 0, 45, ..., 315 deg (wip/pyramid4). Inscribed regresses the trot's roll balance
-  # and heavy pushes; the octagon fixes the soft corner's push (pos_err_rmse 0.147 / 0.149 -> 0.092 / 0.085)
-  # but not the cmd_vel corner (0.5, -0.3, 0.8) (lateral_vel_rmse 0.121 > 0.1, test_command_limits) and costs
-  # ~45 % per QP (docs/ARCHITECTURE.md "The friction pyramid"), so both controllers use Cheetah's; inscribed
-  # and octagon are ablations (config/results.yaml).
+  # and heavy pushes; the octagon fixed the soft corner's push before the load-following traction ceiling and
+  # F_b's mu_hat W_hat bound (0.147 / 0.149 -> 0.092 / 0.085), no longer (0.250 / 0.113 on main b7d4747,
+  # test_robot_matrix); it runs the cmd_vel corner (0.5, -0.3, 0.8) over its bounds (0.619 / lateral 0.104:
+  # the heading steer engaged by the step's lag, docs/ARCHITECTURE.md "Keeping the box") and costs ~45 % per
+  # QP ("The friction pyramid"), so both controllers use Cheetah's; inscribed and octagon are ablations
+  # (config/results.yaml).
   friction_pyramid: square
   fz_min: 5.0               # N
   fz_max: 250.0             # N

@@ -101,7 +101,7 @@ Vec3 AdaptiveForceEstimator::update(const Vec3& x, const Vec3& x_dot, const Vec3
 }
 
 Vec3 AdaptiveForceEstimator::update(const Vec3& x, const Vec3& x_dot, const Vec3& x_d, const Vec3& x_dot_d,
-                                    const Vec3& x_ddot_d, double dt, const Vec3& force_limit, bool learn_force) {
+                                    const Vec3& x_ddot_d, double dt, const Vec3& force_limit) {
   const AdaptiveSettings& p = settings_;
   const Vec3 limit = force_limit.cwiseMax(0.0).cwiseMin(p.force_max);
   const Vec3 active = p.active_axes;
@@ -117,7 +117,7 @@ Vec3 AdaptiveForceEstimator::update(const Vec3& x, const Vec3& x_dot, const Vec3
 
   double dm = -dt * p.Gamma_m * st.Y_m[kPushAxis] * st.s_delta[kPushAxis];
   if (windsUp(st.F_b_unclamped[kPushAxis], st.Y_m[kPushAxis] * dm, limit[kPushAxis])) dm = 0.0;
-  Vec3 dtheta = learn_force ? Vec3(-dt * p.Gamma_f * p.Y_f * active.cwiseProduct(st.s_delta)) : Vec3::Zero();
+  Vec3 dtheta = -dt * p.Gamma_f * p.Y_f * active.cwiseProduct(st.s_delta);
   for (int i = 0; i < 3; ++i) {
     if (windsUp(st.F_b_unclamped[i], p.Y_f * dtheta[i], limit[i])) dtheta[i] = 0.0;
   }

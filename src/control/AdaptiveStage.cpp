@@ -7,11 +7,6 @@
 
 namespace adaptive_locomanip {
 
-namespace {
-// m/s and rad/s: the desired trajectory has reached its command (approach() lands on it up to rounding).
-constexpr double kRampTolerance = 1e-9;
-}  // namespace
-
 AdaptiveStage::AdaptiveStage(const ControllerSettings& settings)
     : enabled_(settings.adaptive_enabled),
       dt_(settings.dt),
@@ -106,17 +101,8 @@ const AdaptiveOutput& AdaptiveStage::update(const BodyState& body, const Desired
     reference_offset_[i] += clamped - x_d[i];
     x_d[i] = clamped;
   }
-  // theta_hat is the law's constant force. While the desired trajectory ramps to a new command, s holds the
-  // MPC's lag of the ramp (its reference holds the current velocity over the horizon), not a force: learnt, it
-  // stays after the ramp (inside the dead zone nothing unlearns it), and at the cmd_vel limits' corner (0.5,
-  // -0.3, 0.8) it reached 21-27 N with no object, engaged the steer below and ran the robot sideways
-  // (test_command_limits, docs/ARCHITECTURE.md "Keeping the box"). m_hat (the acceleration's regressor) and
-  // the PD term act as ever.
-  const bool ramping = std::abs(desired.heading_velocity.x() - desired.command.vx) > kRampTolerance ||
-                       std::abs(desired.heading_velocity.y() - desired.command.vy) > kRampTolerance ||
-                       std::abs(desired.yaw_rate - desired.command.yaw_rate) > kRampTolerance;
   const Vec3 F_heading = adaptive_.update(x, Rt * body.vel, x_d, x_dot_d, Rt * desired.acceleration + accel_offset,
-                                          dt_, limit, !ramping);
+                                          dt_, limit);
   out_.F_b_world = Rz * F_heading;
   out_.state = adaptive_.state();
   return out_;

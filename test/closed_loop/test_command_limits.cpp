@@ -146,6 +146,13 @@ TEST(CommandLimits, DISABLED_Sweep) {
 //   ( 0.5,  0.3,  0.8): speed 0.592 of 0.583, lateral 0.027, yaw 0.025, 0 clamps, 274 W, knee 0.34 clear
 //   (-0.5, -0.3, -0.8): speed 0.591,          lateral 0.009, yaw 0.054, 0 clamps, 247 W, knee 0.35
 //   ( 0.5, -0.3,  0.8): speed 0.606,          lateral 0.006, yaw 0.027, 2 clamps, 382 W, knee 0.41
+// The fast corner sits near its bounds (main b7d4747, DISABLED_CornerTrace, which runs it as this test does:
+// square 0.607 / lateral 0.073, octagon 0.619 / 0.104 > 0.1). Why (docs/ARCHITECTURE.md "Keeping the box"):
+// the step's ramp leaves the MPC behind, the adaptive law learns that lag as a constant force (Y_f theta_hat_x
+// 21 / 27 N, no object; the dead zone keeps it after the ramp), which engages the heading steer
+// (adaptive.steer_min_push_force 20 N) from 1.35 s to 2.1 / 2.5 s, and the steer runs the robot sideways at
+// heading_steer_gain x the turn's yaw lag (-0.03 to -0.1 rad). With the steer off (CORNER_STEER_GAIN=0):
+// 0.597 / 0.008 and 0.597 / 0.009.
 TEST(CommandLimits, CornersOfTheLimitsAreFollowedWithoutAFallThroughTheBridge) {
   const ControllerSettings cs = controllerSettings();
   const SafetySettings& lim = cs.safety;

@@ -194,25 +194,3 @@ TEST(AdaptiveStage, ReleaseAboveTheEngageLevelIsRefusedByName) {
     EXPECT_NE(std::string(e.what()).find("adaptive.steer_release_push_force"), std::string::npos) << e.what();
   }
 }
-
-// theta_hat (the law's constant force) is held while the desired trajectory ramps to a new command: the
-// MPC's lag of a ramp is no force (test_command_limits' fast corner had learnt 21-27 N from it and steered).
-// The PD term acts meanwhile; once the trajectory has reached its command the same error is learnt.
-TEST(AdaptiveStage, TheConstantForceIsNotLearntWhileTheTrajectoryRamps) {
-  AdaptiveStage stage(settings());
-  DesiredSample d;
-  d.command.vx = 0.5;
-  d.command.yaw_rate = 0.8;
-  d.heading_velocity = Vec3(0.2, 0.0, 0.0);  // on its way to the command
-  d.yaw_rate = 0.3;
-  const BodyState behind = bodyAt(Vec3(-0.05, 0.0, 0.0), 0.0);
-  for (int i = 0; i < 300; ++i) stage.update(behind, d, false);
-  EXPECT_EQ(stage.output().state.theta_hat, Vec3::Zero());
-  EXPECT_GT(stage.output().F_b_world.x(), 0.0);  // -K_D s pushes on
-  d.heading_velocity.x() = d.command.vx;  // vx there, the yaw rate still ramping
-  for (int i = 0; i < 300; ++i) stage.update(behind, d, false);
-  EXPECT_EQ(stage.output().state.theta_hat, Vec3::Zero());
-  d.yaw_rate = d.command.yaw_rate;  // the command reached
-  for (int i = 0; i < 300; ++i) stage.update(behind, d, false);
-  EXPECT_GT(stage.output().state.theta_hat[0], 0.0);
-}

@@ -82,9 +82,8 @@ class AdaptiveForceEstimator {
               double dt);
   // The same with a bound per axis on F_b below force_max (what traction allows): F_b is clamped to it and
   // the anti-windup acts against it (components outside [0, force_max] are taken as their nearest bound).
-  // learn_force false holds theta_hat (the constant force's estimate) for this tick; m_hat and F_b as ever.
   Vec3 update(const Vec3& x, const Vec3& x_dot, const Vec3& x_d, const Vec3& x_dot_d, const Vec3& x_ddot_d,
-              double dt, const Vec3& force_limit, bool learn_force = true);
+              double dt, const Vec3& force_limit);
   const AdaptiveState& state() const { return state_; }
   // V = 1/2 (m s_delta's_delta + Gamma_m^-1 m_tilde^2 + Gamma_f^-1 theta_tilde' theta_tilde) on the active
   // axes, for known true values: the robust laws' Lyapunov function (the paper's V when Phi = 0).
