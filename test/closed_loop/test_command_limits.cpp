@@ -175,11 +175,13 @@ TEST(CommandLimits, CornersOfTheLimitsAreFollowedWithoutAFallThroughTheBridge) {
 }
 
 // Diagnostic of the fast corner (0.5, -0.3, 0.8) through the bridge, as the test above runs it, with the
-// pyramid $CORNER_PYRAMID (square | inscribed | octagon; default the config's): every 10th tick to
-// $CORNER_LOG (csv) the true velocity along and across the commanded direction (the metrics' d, at the
-// desired yaw), the yaw error, the adaptive law's state, the MPC's mu and, per foot, the commanded force
-// (world), its ratio in the pyramid's own measure (pyramidRatio: 1 x mu = on the pyramid) and the sim's
-// contact force and slip. Run with --gtest_also_run_disabled_tests.
+// pyramid $CORNER_PYRAMID (square | inscribed | octagon; default the config's) and adaptive.heading_steer_gain
+// $CORNER_STEER_GAIN (default the config's): every 10th tick to $CORNER_LOG (csv) the true velocity along and
+// across the commanded direction (the metrics' d, at the desired yaw), the true, estimated and desired
+// velocity in the desired heading frame, the yaw error, the adaptive law's state, the MPC's mu and mean
+// iterations, and per foot the commanded force (world), its ratio in the pyramid's own measure (pyramidRatio
+// over mu: 1 = on the pyramid; flat ground, so the terrain frame is the world's) and the sim's contact force
+// and slip speed. Run with --gtest_also_run_disabled_tests.
 TEST(CommandLimits, DISABLED_CornerTrace) {
   const ControllerSettings cs = controllerSettings();
   const VelocityCommand cmd{cs.safety.max_abs_vx, -cs.safety.max_abs_vy, cs.safety.max_abs_yaw_rate};
