@@ -193,7 +193,9 @@ TEST(CommandLimits, DISABLED_CornerTrace) {
   const char* path = std::getenv("CORNER_LOG");
   FILE* log = path ? std::fopen(path, "w") : nullptr;
   if (log) {
-    std::fprintf(log, "t,v_fwd,v_lat,vh_x,vh_y,est_vh_x,est_vh_y,des_vh_x,des_vh_y,yaw_err,yaw_rate,theta_x,theta_y,Fb_x,Fb_y,s_x,s_y,e_x,e_y,mu,iters");
+    std::fprintf(log,
+                 "t,v_fwd,v_lat,vh_x,vh_y,est_vh_x,est_vh_y,des_vh_x,des_vh_y,yaw_err,yaw_rate,theta_x,theta_y,"
+                 "Fb_x,Fb_y,s_x,s_y,e_x,e_y,mu,iters");
     for (const char* leg : {"FR", "FL", "RR", "RL"}) {
       std::fprintf(log, ",c_%s,fx_%s,fy_%s,fz_%s,ratio_%s,tfz_%s,tft_%s,slip_%s", leg, leg, leg, leg, leg, leg, leg,
                    leg);
@@ -213,16 +215,19 @@ TEST(CommandLimits, DISABLED_CornerTrace) {
     const double yaw = std::atan2(R(1, 0), R(0, 0));
     const AdaptiveState& a = c.adaptiveState();
     const MpcStats& ms = c.mpcStats();
-    const double iters = ms.solves > last_solves ? double(ms.iterations_total - last_iters) / (ms.solves - last_solves) : 0.0;
+    const double iters =
+        ms.solves > last_solves ? double(ms.iterations_total - last_iters) / (ms.solves - last_solves) : 0.0;
     last_iters = ms.iterations_total;
     last_solves = ms.solves;
     const Mat3 Rt = Eigen::AngleAxisd(d.yaw, Vec3::UnitZ()).toRotationMatrix().transpose();
     const Vec3 vh = Rt * truth.vel, est_vh = Rt * c.estimate().vel, des_vh = Rt * d.velocity;
-    std::fprintf(log, "%.3f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.3f,%.3f,%.2f,%.2f,%.4f,%.4f,%.4f,%.4f,%.3f,%.2f",
-                 sim.time(), truth.vel.dot(dir), truth.vel.dot(across), vh.x(), vh.y(), est_vh.x(), est_vh.y(), des_vh.x(),
-                 des_vh.y(), std::remainder(yaw - d.yaw, 2.0 * M_PI),
-                 (R * truth.omega_body).z(), a.theta_hat.x(), a.theta_hat.y(), a.F_b.x(),
-                 a.F_b.y(), a.s.x(), a.s.y(), a.e.x(), a.e.y(), c.mpc().lastInput().mu, iters);
+    std::fprintf(log,
+                 "%.3f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.3f,%.3f,%.2f,%.2f,%.4f,%.4f,%.4f,%.4f,"
+                 "%.3f,%.2f",
+                 sim.time(), truth.vel.dot(dir), truth.vel.dot(across), vh.x(), vh.y(), est_vh.x(), est_vh.y(),
+                 des_vh.x(), des_vh.y(), std::remainder(yaw - d.yaw, 2.0 * M_PI), (R * truth.omega_body).z(),
+                 a.theta_hat.x(), a.theta_hat.y(), a.F_b.x(), a.F_b.y(), a.s.x(), a.s.y(), a.e.x(), a.e.y(),
+                 c.mpc().lastInput().mu, iters);
     const double mu = c.mpc().lastInput().mu > 0.0 ? c.mpc().lastInput().mu : run_cs.mpc.mu;
     for (int leg = 0; leg < kNumLegs; ++leg) {
       const Vec3 f = c.groundForces()[leg];

@@ -92,11 +92,12 @@ TEST_P(RobotMatrix, PushesFiveKilograms) {
     // detector speeds and a firm-feet creep channel were tried (0.110-0.327, not robust), the inscribed pyramid
     // stops the creep (drift 0.020) but not pushing at mpc.mu. The octagonal pyramid (mpc.friction_pyramid:
     // octagon, vertices on the cone) passed here before the traction ceiling followed the load and F_b was bounded
-    // by mu_hat W_hat (0.0915 / 0.0851, wip/pyramid4); on main b7d4747 it reads 0.250 / 0.113 (this test, wip/octagon5
-    // with mpc.friction_pyramid: octagon): the octagon's measure of the summed load widens mu_hat to 0.58-0.61 (square 0.50),
-    // its vertices then reach the ground's 0.6 and the creep is back (drift +0.19 m at 20 s, runner), and F_b sits
-    // on that bound (71.5 N, theta_hat at its projection) with the robot 0.12-0.15 m behind; with mu_hat held at
-    // mpc.mu (traction.mu_max 0.5) the creep stops (est_vx_rmse 0.005) but the robot stalls (pos_err_rmse 1.39).
+    // by mu_hat W_hat (0.0915 / 0.0851, wip/pyramid4); on main b7d4747 it reads 0.250 / 0.113 (this test,
+    // wip/octagon5 with mpc.friction_pyramid: octagon): the octagon's measure of the summed load widens mu_hat to
+    // 0.58-0.61 (square 0.50), its vertices then reach the ground's 0.6 and the creep is back (drift +0.19 m at
+    // 20 s, runner), and F_b sits on that bound (71.5 N, theta_hat at its projection) with the robot 0.12-0.15 m
+    // behind; with mu_hat held at mpc.mu (traction.mu_max 0.5) the creep stops (est_vx_rmse 0.005) but the robot
+    // stalls (pos_err_rmse 1.39).
     // So it is not shipped. Held at 0.2.
     EXPECT_LE(m.pos_err_rmse, 0.2);
     return;
