@@ -119,22 +119,34 @@ adaptive:                   # paper Sec. IV: lambda = 2, K_D = 200, Gamma_m = Ga
   # desired position moves sideways at heading_steer_gain x (yaw - yaw_d): the box's moment on the head turns
   # the robot towards the side it slides to. Runner, seed 1, contact: push_arc gain 0: 0.22, 2: 1.0, 4: 1.0;
   # push_arc with 3 kg at 0.1 rad/s gain 2: 0.91, 3 and 4: 1.0 (a lighter box turns the robot less per cm of
-  # offset); push_5kg pos_err_rmse 0.010 at 0, 0.017 at 2 and 4. Only while Y_f theta_hat_x >=
-  # steer_min_push_force: about four times what |Y_f theta_hat| reaches without an object (at most 5.2 N,
-  # test_adaptive_long), so a trot without a box is not steered: at 10 N the fast corner of the cmd_vel limits
-  # (vx 0.5, vy -0.3, yaw 0.8, test_command_limits) was steered and ran 5.7 % fast; 20 N keeps every
-  # test_push_arc case (3-7 kg) at contact 1.0.
+  # offset); push_5kg pos_err_rmse 0.010 at 0, 0.017 at 2 and 4.
   heading_steer_gain: 4.0   # m/s per rad
-  steer_min_push_force: 20.0  # N
-  # Once engaged the steer holds until Y_f theta_hat_x falls below steer_release_push_force: a 3.2 kg box
+  # Only while pushing: the push force is the law's F_b (learnt Y_f theta_hat plus the PD share -K_D s, which
+  # inside the dead zone carries up to K_D boundary_layer = 14 N of a light box that theta_hat never learns)
+  # along the commanded direction of travel (a force against the motion is no push), low-passed over
+  # steer_force_time_constant. Measured (runner, noise on, /tmp/probe4 sweep at 3b4f4a1, the largest value of
+  # that 5 s low-pass after 2 s): without an object 2.3 N on the nominal A1 (trot 0.3 and 0.5 m/s, turn,
+  # trot_turn, trot_turns_60s, sidestep), 7.8 N on three random perturbed A1s (scripts/perturb_models.py),
+  # 7.7 / 0.8 / 10.5 N at the cmd_vel limits' corners (0.5, 0.3, 0.8) / (-0.5, -0.3, -0.8) / (0.5, -0.3, 0.8);
+  # with a box 12.0 N and more (2-4 kg, flat at box mu 0.3-0.6 or up 5-15 deg at box friction 0.2). The learnt
+  # force alone read 4-17 N for those boxes and never steered them: 3.7 kg up 5 deg on a perturbed A1 rotated
+  # off the head (contact 0.80), 3.2 kg up 11.3 deg 0.86 (test_scenarios LightBoxOnPerturbedA1: 1.0 now).
+  # The robot-matrix corners heavy_frictionless (17.3 N) and soft (14.5 N) read their own drag as a push and
+  # are steered without a box; steered on every tick their 0.5 m/s trots measured the same (vx_rmse 0.002 ->
+  # 0.003 and 0.004 -> 0.004, lateral_vel_rmse 0.014 -> 0.012 and 0.015 -> 0.012).
+  steer_min_push_force: 12.0  # N: above the 10.5 N without an object, at the lightest box's 12.0 N
+  # Once engaged the steer holds until the push force falls below steer_release_push_force: a 3.2 kg box
   # (18.8 N of friction) turned at -0.18 rad/s had its learnt push force hover about 20 N (15-37 N), the steer
   # switched off mid-turn and the box rotated off the head (contact 0.70, runner, seed 5; 1.0 with the
-  # release). 15 N: three times the 5.2 N the estimate stays within without an object, so a trot after the
-  # box is taken away stops steering. At 10 N the fast corner of the cmd_vel limits (0.5, -0.3, 0.8) without
-  # a box, once a transient had taken Y_f theta_hat_x over 20 N, stayed steered and ran 5.3 % fast (vx_mean
-  # 0.614 of 0.583, test_command_limits through the bridge, full make test at 3788194); at 15 N that corner
-  # and the 3.2 kg arc (contact 1.0) both pass (seed 1 / seed 5).
-  steer_release_push_force: 15.0  # N
+  # release). 10 N: above what the nominal A1 (2.3 N) and the random perturbed A1s (7.8 N) read without an
+  # object, so a trot after the box is taken away stops steering.
+  steer_release_push_force: 10.0  # N
+  # 5 s: a force that turns with the heading at the yaw-rate limit (safety.max_abs_yaw_rate 0.8 rad/s) is
+  # attenuated 4x (omega tau = 4): at the cmd_vel limits' corner (0.5, -0.3, 0.8) F_b along the command swings
+  # -6..25 N with the turn's 7.9 s period without any object; steered by a 1 s low-pass it ran 5.7 % fast
+  # (runner; 0.592 of 0.583, not steered, at 5 s).
+  # A box's steady push is reached in seconds (12 N of an 18 N push 5.5 s after contact).
+  steer_force_time_constant: 5.0  # s
 
 traction:                   # the adaptive controller's on-line traction estimate (estimation/TractionEstimator.h)
   enabled: true             # false: the MPC keeps mpc.mu and F_b only adaptive.force_max (as before)

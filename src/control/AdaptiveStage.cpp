@@ -21,6 +21,7 @@ void AdaptiveStage::reset() {
   velocity_offset_.setZero();
   steer_offset_.setZero();
   steering_ = false;
+  push_force_ = 0.0;
   out_.F_b_world.setZero();
   out_.state = adaptive_.state();
 }
@@ -42,13 +43,20 @@ const AdaptiveOutput& AdaptiveStage::update(const BodyState& body, const Desired
   // head moves back under the box: measured on push_arc, the box's offset and the heading error have the
   // same sign from the first centimetre (docs/ARCHITECTURE.md "Keeping the box").
   const AdaptiveSettings& p = adaptive_.settings();
-  // Engaged at steer_min_push_force, released below steer_release_push_force: a light box's learnt push
-  // force hovers about the engage level (3.2 kg at mu 0.6, 18.8 N of friction: Y_f theta_hat_x 15-37 N on
+  // Engaged at steer_min_push_force, released below steer_release_push_force: a light box's push force
+  // hovers about the engage level (3.2 kg at mu 0.6, 18.8 N of friction: Y_f theta_hat_x 15-37 N on
   // push_arc at -0.18 rad/s), and a steer that switches off mid-turn lets the box's offset run off the head.
-  const double push_force = p.Y_f * last.theta_hat[0];
-  if (push_force >= p.steer_min_push_force) {
+  // The push force is the law's whole F_b along the commanded direction of travel, low-passed: the dead zone
+  // leaves up to K_D boundary_layer (14 N) of a light box's push to -K_D s, so theta_hat alone read 4-10 N
+  // for 2-4 kg boxes up 5-15 deg slopes (box friction 0.2) that F_b pushed with 12-24 N, and never steered.
+  const Vec3 v_command = Rt * desired.velocity;
+  const double speed = v_command.head<2>().norm();
+  const double push_now = speed > 0.0 ? last.F_b.head<2>().dot(v_command.head<2>()) / speed : 0.0;
+  const double tau = p.steer_force_time_constant;
+  push_force_ += (tau > 0.0 ? std::min(1.0, dt_ / tau) : 1.0) * (push_now - push_force_);
+  if (push_force_ >= p.steer_min_push_force) {
     steering_ = true;
-  } else if (push_force < p.steer_release_push_force) {
+  } else if (push_force_ < p.steer_release_push_force) {
     steering_ = false;
   }
   double lateral_rate = 0.0;
@@ -64,7 +72,6 @@ const AdaptiveOutput& AdaptiveStage::update(const BodyState& body, const Desired
     // velocity, through the offsets.
     const Vec3 x_d_command = Rt * (desired.position + steer_offset_);
     const Vec3 v = Rt * body.vel;
-    const Vec3 v_command = Rt * desired.velocity;
     for (int i = 0; i < 3; ++i) {
       if (adaptive_.settings().active_axes[i] == 0.0) continue;
       reference_offset_[i] = x[i] - last.e[i] - x_d_command[i];

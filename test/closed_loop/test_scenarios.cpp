@@ -175,6 +175,32 @@ INSTANTIATE_TEST_SUITE_P(
              }}),
     caseName);
 
+// A light box up a slope on perturbed A1s (scripts/perturb_models.py draws, test/models/random/; the files
+// name their parameters), from the outside checker's sweep /tmp/probe4 (runner, noise on). The box's push
+// (10-12 N: box friction 0.2 plus the slope) sat inside the law's dead zone, carried by -K_D s, and the
+// learnt Y_f theta_hat_x (11-16 N and 5-10 N) never reached the heading steer's 20 N gate: the box slid off
+// to the side of the payload's offset at ~0.5 cm/s and rotated off the head. Measured at 3b4f4a1 (gate on
+// theta_hat): 5 deg 3.7 kg on probe4_m0 seed 12 vx_rmse 0.0075, contact 0.804; 11.3 deg 3.2 kg on probe4_m1
+// seed 3 0.0141 / 0.862. With the gate on the low-passed F_b along the command (c7458cb): 0.0046 / 1.000
+// and 0.0114 / 1.000.
+static void lightBoxOnSlope(Scenario* s, const char* model, double angle_deg, double mass, int seed) {
+  s->robot_model = adaptive_locomanip::test::sourcePath(model);
+  s->terrain.slope.angle = angle_deg * M_PI / 180.0;
+  s->object.mass = mass;
+  s->sim = YAML::Node(YAML::NodeType::Map);
+  s->sim["seed"] = seed;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    LightBoxOnPerturbedA1, Scenarios,
+    ::testing::Values(Case{"slope_5deg_3_7kg_probe4_m0_seed12", "push_slope",
+                           [](Scenario* s) { lightBoxOnSlope(s, "test/models/random/probe4_m0.xml", 5.0, 3.7, 12); }},
+                      Case{"slope_11_3deg_3_2kg_probe4_m1_seed3", "push_slope",
+                           [](Scenario* s) {
+                             lightBoxOnSlope(s, "test/models/random/probe4_m1.xml", 11.3, 3.2, 3);
+                           }}),
+    caseName);
+
 // Known limits, measured (runner, noise on, seed 1) and kept runnable with --gtest_also_run_disabled_tests:
 // - friction_transition as shipped and its 5 kg variations are beyond the robot's traction on the hardwood
 //   at the command (what does hold for them, no fall, the box kept, the dip reported, the creep past the

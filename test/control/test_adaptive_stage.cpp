@@ -18,11 +18,15 @@ ControllerSettings settings() {
   return ControllerSettings::load(yaml::loadFile(test::sourcePath("config/controller.yaml")), "trot");
 }
 
-DesiredSample desiredAt(double yaw) {
+// The desired heading, and the commanded velocity along it (0: standing, nothing commanded).
+DesiredSample desiredAt(double yaw, double speed = 0.0) {
   DesiredSample d;
   d.yaw = yaw;
+  d.velocity = rotationZ(yaw) * Vec3(speed, 0.0, 0.0);
   return d;
 }
+
+constexpr double kPushSpeed = 0.3;  // m/s, push_5kg's command
 
 BodyState bodyAt(const Vec3& pos, double yaw) {
   BodyState b;
@@ -48,19 +52,20 @@ TEST(AdaptiveStage, SteersTowardsTheHeadingErrorWhilePushing) {
   AdaptiveStage stage(s);
   const double yaw_d = 0.5;
   const Mat3 R = rotationZ(yaw_d);
-  // Behind the desired position along the heading: theta_hat_x grows beyond the gate.
+  // Behind the desired position along the heading, the command running on: F_b grows beyond the gate.
   const Vec3 behind = R * Vec3(-0.25, 0.0, 0.0);
   int ticks = 0;
-  while (a.Y_f * stage.output().state.theta_hat[0] < a.steer_min_push_force && ticks < 1000) {
-    stage.update(bodyAt(behind, yaw_d), desiredAt(yaw_d), false);
+  while (!stage.steering() && ticks < 5000) {
+    stage.update(bodyAt(behind, yaw_d), desiredAt(yaw_d, kPushSpeed), false);
     ++ticks;
   }
-  ASSERT_LT(ticks, 1000);
+  ASSERT_LT(ticks, 5000);
+  EXPECT_GE(stage.steerPushForce(), a.steer_min_push_force);
   const Vec3 before = stage.steerOffset();
   // Turned 0.1 rad to the right of the desired heading (as a box on the right turns it): the desired
   // position moves right, in the desired heading frame, at gain x 0.1 m/s.
   const int n = 100;
-  for (int i = 0; i < n; ++i) stage.update(bodyAt(behind, yaw_d - 0.1), desiredAt(yaw_d), false);
+  for (int i = 0; i < n; ++i) stage.update(bodyAt(behind, yaw_d - 0.1), desiredAt(yaw_d, kPushSpeed), false);
   const Vec3 moved = R.transpose() * (stage.steerOffset() - before);
   EXPECT_NEAR(moved.x(), 0.0, 1e-12);
   EXPECT_NEAR(moved.y(), -a.heading_steer_gain * 0.1 * n * s.dt, 1e-9);
@@ -155,20 +160,19 @@ TEST(AdaptiveStage, SteerHoldsUntilThePushForceFallsBelowTheReleaseLevel) {
   const AdaptiveSettings& a = s.adaptive;
   ASSERT_LT(a.steer_release_push_force, a.steer_min_push_force);
   AdaptiveStage stage(s);
-  const auto pushForce = [&] { return a.Y_f * stage.output().state.theta_hat[0]; };
+  const auto pushForce = [&] { return stage.steerPushForce(); };
   int ticks = 0;
-  while (pushForce() < a.steer_min_push_force && ticks < 1000) {
-    stage.update(bodyAt(Vec3(-0.25, 0.0, 0.0), 0.0), desiredAt(0.0), false);
+  while (pushForce() < a.steer_min_push_force && ticks < 5000) {
+    stage.update(bodyAt(Vec3(-0.25, 0.0, 0.0), 0.0), desiredAt(0.0, kPushSpeed), false);
     ++ticks;
   }
-  ASSERT_LT(ticks, 1000);
-  stage.update(bodyAt(Vec3(-0.25, 0.0, 0.0), 0.0), desiredAt(0.0), false);  // the gate reads the last tick's
+  ASSERT_LT(ticks, 5000);
   EXPECT_TRUE(stage.steering());
-  // Ahead of the desired position: theta_hat_x falls through the band, then below the release level.
+  // Ahead of the desired position: F_b falls through the band, then below the release level.
   bool held_in_band = false;
   ticks = 0;
   while (pushForce() >= a.steer_release_push_force && ticks < 5000) {
-    stage.update(bodyAt(Vec3(0.25, 0.0, 0.0), 0.0), desiredAt(0.0), false);
+    stage.update(bodyAt(Vec3(0.25, 0.0, 0.0), 0.0), desiredAt(0.0, kPushSpeed), false);
     if (pushForce() < a.steer_min_push_force && pushForce() >= a.steer_release_push_force) {
       EXPECT_TRUE(stage.steering()) << "released at " << pushForce() << " N";
       held_in_band = true;
@@ -177,11 +181,41 @@ TEST(AdaptiveStage, SteerHoldsUntilThePushForceFallsBelowTheReleaseLevel) {
   }
   ASSERT_LT(ticks, 5000);
   EXPECT_TRUE(held_in_band);
-  // Again one tick for the gate to see it.
-  stage.update(bodyAt(Vec3(0.25, 0.0, 0.0), 0.0), desiredAt(0.0), false);
   EXPECT_FALSE(stage.steering());
   stage.reset();
   EXPECT_FALSE(stage.steering());
+  EXPECT_EQ(stage.steerPushForce(), 0.0);
+}
+
+// A light box's push sits inside the dead zone, carried by the PD share -K_D s, and theta_hat never
+// learns it (2-4 kg up 5-15 deg slopes: Y_f theta_hat_x 4-10 N, F_b 12-24 N; /tmp/probe4 sweep): the gate
+// reads the whole F_b, so the PD share alone steers. Here nothing is learnt (Gamma = 0) and the robot lags
+// 0.1 m behind a reference moving at the command: K_D lambda e = 40 N of pure PD push.
+TEST(AdaptiveStage, ThePdShareOfAPushSteersWithNothingLearnt) {
+  ControllerSettings s = settings();
+  s.adaptive.Gamma_m = s.adaptive.Gamma_f = 0.0;
+  AdaptiveStage stage(s);
+  BodyState b = bodyAt(Vec3(-0.1, 0.0, 0.0), 0.0);
+  DesiredSample d = desiredAt(0.0, kPushSpeed);
+  b.vel = d.velocity;  // at the command's speed, 0.1 m behind
+  for (int i = 0; i < 3000; ++i) stage.update(b, d, false);
+  EXPECT_EQ(stage.output().state.theta_hat.norm(), 0.0);
+  EXPECT_GT(stage.output().F_b_world.x(), s.adaptive.steer_min_push_force);
+  EXPECT_TRUE(stage.steering());
+}
+
+// A force along +x while the command walks backwards (-x) is against the motion, not a push: the cmd_vel
+// limits' corner (-0.5, -0.3, -0.8) learns +16 N along +x without any object.
+TEST(AdaptiveStage, AForceAgainstTheCommandedMotionIsNoPush) {
+  AdaptiveStage stage(settings());
+  BodyState b = bodyAt(Vec3(-0.1, 0.0, 0.0), 0.0);  // behind the reference: F_b along +x
+  const DesiredSample d = desiredAt(0.0, -kPushSpeed);
+  b.vel = d.velocity;
+  for (int i = 0; i < 3000; ++i) stage.update(b, d, false);
+  EXPECT_GT(stage.output().F_b_world.x(), settings().adaptive.steer_min_push_force);
+  EXPECT_LT(stage.steerPushForce(), 0.0);
+  EXPECT_FALSE(stage.steering());
+  EXPECT_EQ(stage.steerOffset().norm(), 0.0);
 }
 
 TEST(AdaptiveStage, ReleaseAboveTheEngageLevelIsRefusedByName) {

@@ -48,13 +48,17 @@ struct AdaptiveSettings {
   double force_max = 150.0;         // N, bound on |F_b| per axis handed to the MPC
   // Steering by the heading error while pushing (AdaptiveStage; docs/ARCHITECTURE.md "Keeping the box"):
   // the law's desired position moves sideways, in the desired heading frame, at
-  // heading_steer_gain x (yaw - yaw_d) once the learnt push force Y_f theta_hat_x has reached
-  // steer_min_push_force, until it falls below steer_release_push_force (hysteresis: a light box's push
-  // force hovers about the engage level). Optional keys; 0 = off (the paper's law); the release level
-  // defaults to the engage level and may not exceed it.
+  // heading_steer_gain x (yaw - yaw_d) once the push force has reached steer_min_push_force, until it falls
+  // below steer_release_push_force (hysteresis: a light box's push force hovers about the engage level).
+  // The push force is the force the law applies, F_b (learnt Y_f theta_hat and the PD share -K_D s: inside
+  // the dead zone the PD share carries up to K_D boundary_layer of a light box's push, which theta_hat never
+  // learns), along the commanded direction of travel (a force against the motion is no push), low-passed
+  // over steer_force_time_constant against the gait's ripple in -K_D s. Optional keys; 0 = off (the paper's
+  // law); the release level defaults to the engage level and may not exceed it.
   double heading_steer_gain = 0.0;  // m/s per rad
   double steer_min_push_force = 0.0;  // N
   double steer_release_push_force = 0.0;  // N
+  double steer_force_time_constant = 0.0;  // s, 0 = unfiltered
   static AdaptiveSettings load(const YAML::Node& node, const std::string& prefix);
   AdaptiveGains gains() const;
   void setGains(const AdaptiveGains& gains);  // no validation: AdaptiveGains::validate
