@@ -68,6 +68,13 @@ AdaptiveSettings AdaptiveSettings::load(const YAML::Node& node, const std::strin
   s.steer_release_push_force =
       yaml::getDouble(node, prefix, "steer_release_push_force", 0.0, yaml::kInf, s.steer_min_push_force);
   s.steer_force_time_constant = yaml::getDouble(node, prefix, "steer_force_time_constant", 0.0, yaml::kInf, 0.0);
+  s.steer_min_learnt_force = yaml::getDouble(node, prefix, "steer_min_learnt_force", 0.0, yaml::kInf, 0.0);
+  s.steer_release_learnt_force =
+      yaml::getDouble(node, prefix, "steer_release_learnt_force", 0.0, yaml::kInf, s.steer_min_learnt_force);
+  if (s.steer_release_learnt_force > s.steer_min_learnt_force) {
+    throw ConfigError(yaml::join(prefix, "steer_release_learnt_force"),
+                      "must be at most steer_min_learnt_force (" + std::to_string(s.steer_min_learnt_force) + ")");
+  }
   if (s.steer_release_push_force > s.steer_min_push_force) {
     throw ConfigError(yaml::join(prefix, "steer_release_push_force"),
                       "must be at most steer_min_push_force (" + std::to_string(s.steer_min_push_force) + ")");

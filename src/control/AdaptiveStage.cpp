@@ -22,6 +22,7 @@ void AdaptiveStage::reset() {
   steer_offset_.setZero();
   steering_ = false;
   push_force_ = 0.0;
+  learnt_force_ = 0.0;
   out_.F_b_world.setZero();
   out_.state = adaptive_.state();
 }
@@ -54,9 +55,18 @@ const AdaptiveOutput& AdaptiveStage::update(const BodyState& body, const Desired
   const double push_now = speed > 0.0 ? last.F_b.head<2>().dot(v_command.head<2>()) / speed : 0.0;
   const double tau = p.steer_force_time_constant;
   push_force_ += (tau > 0.0 ? std::min(1.0, dt_ / tau) : 1.0) * (push_now - push_force_);
-  if (push_force_ >= p.steer_min_push_force) {
+  // The learnt force also gates, unfiltered (theta_hat is an integral, it has no gait ripple): a heavy box's
+  // push is steered from its first contact. Through the low-pass alone the steer of push_5kg engaged 0.9-1.5
+  // s after the contact instead of at it (theta_hat past 2 kg at 2.0 s), and that changed the contact's
+  // transient enough to move the robot matrix's lossy corners past their bound (light_damped 1 / 3 ms
+  // pos_err_rmse 0.1135 / 0.124; both gates 0.082 / 0.109; runner, seed 1).
+  const double learnt = speed > 0.0 ? p.Y_f * last.theta_hat.head<2>().dot(v_command.head<2>()) / speed : 0.0;
+  learnt_force_ = learnt;
+  const bool learnt_gates = p.steer_min_learnt_force > 0.0;
+  if (push_force_ >= p.steer_min_push_force || (learnt_gates && learnt >= p.steer_min_learnt_force)) {
     steering_ = true;
-  } else if (push_force_ < p.steer_release_push_force) {
+  } else if (push_force_ < p.steer_release_push_force &&
+             (!learnt_gates || learnt < p.steer_release_learnt_force)) {
     steering_ = false;
   }
   double lateral_rate = 0.0;

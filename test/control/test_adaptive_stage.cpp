@@ -156,7 +156,8 @@ TEST(AdaptiveStage, NegativeSteerGainIsRefusedByName) {
 // Hysteresis: engaged at steer_min_push_force, the steer holds while the learnt push force is between the
 // two levels and releases below steer_release_push_force.
 TEST(AdaptiveStage, SteerHoldsUntilThePushForceFallsBelowTheReleaseLevel) {
-  const ControllerSettings s = settings();
+  ControllerSettings s = settings();
+  s.adaptive.steer_min_learnt_force = s.adaptive.steer_release_learnt_force = 0.0;  // this gate only
   const AdaptiveSettings& a = s.adaptive;
   ASSERT_LT(a.steer_release_push_force, a.steer_min_push_force);
   AdaptiveStage stage(s);
@@ -216,6 +217,55 @@ TEST(AdaptiveStage, AForceAgainstTheCommandedMotionIsNoPush) {
   EXPECT_LT(stage.steerPushForce(), 0.0);
   EXPECT_FALSE(stage.steering());
   EXPECT_EQ(stage.steerOffset().norm(), 0.0);
+}
+
+// The learnt force (Y_f theta_hat along the command, unfiltered) engages the steer before the low-passed
+// push force has reached its level: a heavy box is steered from its first contact. 0.05 m behind at the
+// command's speed (K_D lambda e = 20 N, outside the dead zone), theta_hat grows at once while the 5 s
+// low-pass of F_b lags. Once engaged, the steer holds while either force is at or above its release level.
+TEST(AdaptiveStage, TheLearntForceEngagesTheSteerBeforeTheLowPass) {
+  const ControllerSettings s = settings();
+  const AdaptiveSettings& a = s.adaptive;
+  ASSERT_GT(a.steer_min_learnt_force, 0.0);
+  ASSERT_GT(a.steer_force_time_constant, 0.0);
+  AdaptiveStage stage(s);
+  const DesiredSample d = desiredAt(0.0, kPushSpeed);
+  BodyState behind = bodyAt(Vec3(-0.05, 0.0, 0.0), 0.0);
+  behind.vel = d.velocity;
+  BodyState ahead = bodyAt(Vec3(0.25, 0.0, 0.0), 0.0);
+  ahead.vel = d.velocity;
+  int ticks = 0;
+  while (!stage.steering() && ticks < 5000) {
+    stage.update(behind, d, false);
+    ++ticks;
+  }
+  ASSERT_LT(ticks, 5000);
+  EXPECT_GE(stage.steerLearntForce(), a.steer_min_learnt_force);
+  EXPECT_LT(stage.steerPushForce(), a.steer_min_push_force);
+  // Ahead of the reference: the steer holds until both have fallen below their release levels.
+  ticks = 0;
+  while (stage.steering() && ticks < 20000) {
+    stage.update(ahead, d, false);
+    if (stage.steerLearntForce() >= a.steer_release_learnt_force ||
+        stage.steerPushForce() >= a.steer_release_push_force) {
+      EXPECT_TRUE(stage.steering()) << "released at " << stage.steerLearntForce() << " / " << stage.steerPushForce();
+    }
+    ++ticks;
+  }
+  ASSERT_LT(ticks, 20000);
+  EXPECT_LT(stage.steerLearntForce(), a.steer_release_learnt_force);
+  EXPECT_LT(stage.steerPushForce(), a.steer_release_push_force);
+}
+
+TEST(AdaptiveStage, LearntReleaseAboveItsEngageLevelIsRefusedByName) {
+  YAML::Node node = yaml::loadFile(test::sourcePath("config/controller.yaml"));
+  node["adaptive"]["steer_release_learnt_force"] = node["adaptive"]["steer_min_learnt_force"].as<double>() + 1.0;
+  try {
+    AdaptiveSettings::load(node["adaptive"], "adaptive");
+    FAIL() << "accepted a learnt release level above its engage level";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("adaptive.steer_release_learnt_force"), std::string::npos) << e.what();
+  }
 }
 
 TEST(AdaptiveStage, ReleaseAboveTheEngageLevelIsRefusedByName) {

@@ -115,6 +115,8 @@ TEST(ParamTree, ControllerTreeGivesTheFileSettings) {
   EXPECT_EQ(tree.adaptive.heading_steer_gain, file.adaptive.heading_steer_gain);
   EXPECT_EQ(tree.adaptive.steer_min_push_force, file.adaptive.steer_min_push_force);
   EXPECT_EQ(tree.adaptive.steer_release_push_force, file.adaptive.steer_release_push_force);
+  EXPECT_EQ(tree.adaptive.steer_min_learnt_force, file.adaptive.steer_min_learnt_force);
+  EXPECT_EQ(tree.adaptive.steer_release_learnt_force, file.adaptive.steer_release_learnt_force);
   EXPECT_EQ(tree.adaptive.steer_force_time_constant, file.adaptive.steer_force_time_constant);
   EXPECT_EQ(tree.traction.bias_time, file.traction.bias_time);
   EXPECT_EQ(tree.adaptive_enabled, file.adaptive_enabled);

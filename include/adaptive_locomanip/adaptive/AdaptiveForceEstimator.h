@@ -53,12 +53,18 @@ struct AdaptiveSettings {
   // The push force is the force the law applies, F_b (learnt Y_f theta_hat and the PD share -K_D s: inside
   // the dead zone the PD share carries up to K_D boundary_layer of a light box's push, which theta_hat never
   // learns), along the commanded direction of travel (a force against the motion is no push), low-passed
-  // over steer_force_time_constant against the gait's ripple in -K_D s. Optional keys; 0 = off (the paper's
-  // law); the release level defaults to the engage level and may not exceed it.
+  // over steer_force_time_constant against the gait's ripple in -K_D s. The learnt force alone (Y_f
+  // theta_hat along the command, an integral: no ripple, no low-pass) also engages it from
+  // steer_min_learnt_force and holds it down to steer_release_learnt_force: a heavy box's push is steered
+  // from its first contact, not one low-pass delay later. Optional keys; 0 = off (the paper's law; a
+  // learnt level 0: only the push force gates); a release level defaults to its engage level and may not
+  // exceed it.
   double heading_steer_gain = 0.0;  // m/s per rad
   double steer_min_push_force = 0.0;  // N
   double steer_release_push_force = 0.0;  // N
   double steer_force_time_constant = 0.0;  // s, 0 = unfiltered
+  double steer_min_learnt_force = 0.0;  // N, 0 = the learnt force does not gate
+  double steer_release_learnt_force = 0.0;  // N
   static AdaptiveSettings load(const YAML::Node& node, const std::string& prefix);
   AdaptiveGains gains() const;
   void setGains(const AdaptiveGains& gains);  // no validation: AdaptiveGains::validate

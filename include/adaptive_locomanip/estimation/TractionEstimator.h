@@ -30,7 +30,9 @@
 // Traction. The friction coefficient mu_hat handed to the MPC's pyramid is in the units of the commanded
 // forces (the MPC's forces, which also carry the joints' losses, not the contact's own friction). After an
 // episode that slipped, mu_hat is lowered to `decrease` times the largest tangential/normal ratio the MPC
-// had commanded to the stance feet in it (that ratio was more than the ground held); after one that did
+// had commanded to the stance feet in it or since its counted feet's touchdown (that ratio was more than
+// the ground held; a foot that slides from its touchdown counts only once it settles, and the MPC may have
+// eased off by then: finishEpisode()); after one that did
 // not, it moves at `rise_rate` towards its ceiling, never below mu_min. It starts at the MPC's nominal mu
 // (a contact-friction assumption), and the ceiling is the nominal unless the load needs more: the
 // commanded forces also carry the joints' losses, so feet that hold at a commanded ratio above the
