@@ -147,7 +147,7 @@ adaptive:                   # paper Sec. IV: lambda = 2, K_D = 200, Gamma_m = Ga
   # (runner; 0.592 of 0.583, not steered, at 5 s).
   # A box's steady push is reached in seconds (12 N of an 18 N push 5.5 s after contact).
   steer_force_time_constant: 5.0  # s
-  # The learnt force alone (Y_f theta_hat along the command; an integral, no gait ripple, so no low-pass) also
+  # The learnt force alone (Y_f theta_hat_x, the push axis, along the command; an integral, no gait ripple, so no low-pass) also
   # engages the steer, at steer_min_learnt_force, and holds it down to steer_release_learnt_force: a heavy
   # box is steered from its first contact (push_5kg: theta_hat past 2 kg at 2.0 s), not one low-pass delay
   # later (2.9-3.5 s). Through the low-pass alone that later steer changed the box contact's transient on the

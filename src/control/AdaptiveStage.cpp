@@ -60,7 +60,11 @@ const AdaptiveOutput& AdaptiveStage::update(const BodyState& body, const Desired
   // s after the contact instead of at it (theta_hat past 2 kg at 2.0 s), and that changed the contact's
   // transient enough to move the robot matrix's lossy corners past their bound (light_damped 1 / 3 ms
   // pos_err_rmse 0.1135 / 0.124; both gates 0.082 / 0.109; runner, seed 1).
-  const double learnt = speed > 0.0 ? p.Y_f * last.theta_hat.head<2>().dot(v_command.head<2>()) / speed : 0.0;
+  // The learnt force on the push axis (the heading's x, as the gate read it before the low-passed one) along
+  // the commanded direction (against the motion it is no push). With the learnt lateral share too, the
+  // cmd_vel limits' corner (0.5, -0.3, 0.8) was steered without a box and ran 6.4 % fast
+  // (test_command_limits; vx_mean 0.620 of 0.583).
+  const double learnt = speed > 0.0 ? p.Y_f * last.theta_hat[0] * v_command.x() / speed : 0.0;
   learnt_force_ = learnt;
   const bool learnt_gates = p.steer_min_learnt_force > 0.0;
   if (push_force_ >= p.steer_min_push_force || (learnt_gates && learnt >= p.steer_min_learnt_force)) {

@@ -219,7 +219,7 @@ TEST(AdaptiveStage, AForceAgainstTheCommandedMotionIsNoPush) {
   EXPECT_EQ(stage.steerOffset().norm(), 0.0);
 }
 
-// The learnt force (Y_f theta_hat along the command, unfiltered) engages the steer before the low-passed
+// The learnt force (Y_f theta_hat_x along the command, unfiltered) engages the steer before the low-passed
 // push force has reached its level: a heavy box is steered from its first contact. 0.05 m behind at the
 // command's speed (K_D lambda e = 20 N, outside the dead zone), theta_hat grows at once while the 5 s
 // low-pass of F_b lags. Once engaged, the steer holds while either force is at or above its release level.

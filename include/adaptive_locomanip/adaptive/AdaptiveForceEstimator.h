@@ -54,7 +54,7 @@ struct AdaptiveSettings {
   // the dead zone the PD share carries up to K_D boundary_layer of a light box's push, which theta_hat never
   // learns), along the commanded direction of travel (a force against the motion is no push), low-passed
   // over steer_force_time_constant against the gait's ripple in -K_D s. The learnt force alone (Y_f
-  // theta_hat along the command, an integral: no ripple, no low-pass) also engages it from
+  // theta_hat_x, the push axis, along the command; an integral: no ripple, no low-pass) also engages it from
   // steer_min_learnt_force and holds it down to steer_release_learnt_force: a heavy box's push is steered
   // from its first contact, not one low-pass delay later. Optional keys; 0 = off (the paper's law; a
   // learnt level 0: only the push force gates); a release level defaults to its engage level and may not

@@ -42,7 +42,7 @@ class AdaptiveStage {
   const Vec3& steerOffset() const { return steer_offset_; }
   bool steering() const { return steering_; }
   double steerPushForce() const { return push_force_; }  // N, the push force the steer's gate reads
-  double steerLearntForce() const { return learnt_force_; }  // N, Y_f theta_hat along the command (the gate's)
+  double steerLearntForce() const { return learnt_force_; }  // N, Y_f theta_hat_x along the command (the gate's)
   bool enabled() const { return enabled_; }
 
  private:
@@ -56,7 +56,7 @@ class AdaptiveStage {
   Vec3 steer_offset_ = Vec3::Zero();      // world: the steering's sideways shift of that position (steer())
   bool steering_ = false;                 // the push force has reached steer_min_push_force, not yet released
   double push_force_ = 0.0;               // N, low-passed F_b along the commanded direction (the gate's input)
-  double learnt_force_ = 0.0;             // N, Y_f theta_hat along the commanded direction (the gate's input)
+  double learnt_force_ = 0.0;             // N, Y_f theta_hat_x along the commanded direction (the gate's input)
   AdaptiveForceEstimator adaptive_;
   AdaptiveOutput out_;
 };

@@ -53,6 +53,7 @@ class LocomotionController {
   // The stages behind estimate() and traction() (per-foot trust and leg odometry, for diagnostics).
   const EstimationStage& estimationStage() const { return estimation_; }
   const TractionStage& tractionStage() const { return traction_; }
+  const AdaptiveStage& adaptiveStage() const { return adaptive_; }
   const WeightEstimator& weight() const { return mpc_.weight(); }
   const ControllerSettings& settings() const { return settings_; }
   // The QP of the last MPC solve (for recording benchmark problems).
