@@ -64,7 +64,6 @@ void TractionEstimator::reset() {
   d_sum_.setZero();
   d_count_ = 0;
   ratio_max_ = 0.0;
-  stance_ratio_max_.fill(0.0);
   load_sum_ = 0.0;
   load_count_ = 0;
   load_ = 0.0;
@@ -92,15 +91,6 @@ void TractionEstimator::finishEpisode() {
     load_count_ = 0;
   }
   episode_void_ = false;
-  // The ratio a slipping episode is judged at is also what its feet were asked to hold since their
-  // touchdown: a foot that slides (or bounces) from its touchdown is not trusted and counts only once it
-  // settles, so the episode that shows its slide may hold only the ticks after the MPC has eased off.
-  // Measured (heavy_frictionless, push_5kg, 3 ms, seed 1): the rear foot slid at 2-3.5 m/s under 98 / 98 /
-  // 196 N (ratio 0.50) at the box's contact, the 10 ms episode that counted it held a ratio of 0.267, and
-  // mu_hat fell to 0.24 (F_b's bound to 31 N for the 5 s of its rise back; pos_err_rmse 0.33).
-  for (int leg = 0; leg < kNumLegs; ++leg) {
-    if (feet_[leg]) ratio_max_ = std::max(ratio_max_, stance_ratio_max_[leg]);
-  }
   if (d_count_ > 0) {
     const double slip = horizontalNorm(d_sum_ / d_count_);
     out_.slip = slip;
@@ -150,13 +140,6 @@ const TractionEstimate& TractionEstimator::update(const Vec3& accel_world, const
   if (feet != feet_) {
     finishEpisode();
     feet_ = feet;
-  }
-  for (int leg = 0; leg < kNumLegs; ++leg) {
-    if (!stance[leg]) {
-      stance_ratio_max_[leg] = 0.0;
-    } else if (std::isfinite(ratio)) {
-      stance_ratio_max_[leg] = std::max(stance_ratio_max_[leg], ratio);
-    }
   }
   if (!forces_applied) episode_void_ = true;
   if (std::isfinite(ratio)) ratio_max_ = std::max(ratio_max_, ratio);

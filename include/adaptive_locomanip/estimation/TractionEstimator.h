@@ -152,10 +152,6 @@ class TractionEstimator {
   Vec3 d_sum_ = Vec3::Zero();     // sum of d over the current episode
   int d_count_ = 0;
   double ratio_max_ = 0.0;        // the largest commanded ratio of the current episode
-  // Per leg, the largest commanded ratio since its scheduled stance began: a foot counts only from
-  // settle_time after it was first trusted, so a foot that slides from its touchdown shows its slide in an
-  // episode that began after the force it slid at (finishEpisode()).
-  PerLeg<double> stance_ratio_max_{};
   double load_sum_ = 0.0;         // sum of the load ratio over the current episode's ticks with a load
   int load_count_ = 0;
   double load_ = 0.0;             // the mean load ratio of the last episode that had one
