@@ -151,8 +151,8 @@ adaptive:                   # paper Sec. IV: lambda = 2, K_D = 200, Gamma_m = Ga
   # engages the steer, at steer_min_learnt_force, and holds it down to steer_release_learnt_force: a heavy
   # box is steered from its first contact (push_5kg: theta_hat past 2 kg at 2.0 s), not one low-pass delay
   # later (2.9-3.5 s). Through the low-pass alone that later steer changed the box contact's transient on the
-  # robot matrix's lossy corners (runner, seed 1, push_5kg pos_err_rmse, bound 0.12): light_damped 1 / 3 ms
-  # 0.1135 / 0.124, with both gates 0.082 / 0.109; heavy_frictionless 3 ms 0.086 / 0.093. The levels are the
+  # robot matrix's lossy corners (test_robot_matrix, seed 1, push_5kg pos_err_rmse, bound 0.12): light_damped
+  # 1 ms 0.1355, heavy_frictionless 3 ms 0.330; with both gates 0.1025 and 0.0896, main's. The levels are the
   # gate's before the low-passed one: about four times what |Y_f theta_hat| reaches without an object (at most
   # 5.2 N, test_adaptive_long); at 10 N the fast corner of the cmd_vel limits (0.5, -0.3, 0.8) was steered and
   # ran 5.7 % fast; 20 N kept every test_push_arc case (3-7 kg) at contact 1.0; the release at 15 N, three

@@ -58,8 +58,8 @@ const AdaptiveOutput& AdaptiveStage::update(const BodyState& body, const Desired
   // The learnt force also gates, unfiltered (theta_hat is an integral, it has no gait ripple): a heavy box's
   // push is steered from its first contact. Through the low-pass alone the steer of push_5kg engaged 0.9-1.5
   // s after the contact instead of at it (theta_hat past 2 kg at 2.0 s), and that changed the contact's
-  // transient enough to move the robot matrix's lossy corners past their bound (light_damped 1 / 3 ms
-  // pos_err_rmse 0.1135 / 0.124; both gates 0.082 / 0.109; runner, seed 1).
+  // transient enough to move the robot matrix's lossy corners past their bound (pos_err_rmse light_damped
+  // 1 ms 0.1355, heavy_frictionless 3 ms 0.330; both gates 0.1025 / 0.0896; test_robot_matrix, seed 1).
   // The learnt force on the push axis (the heading's x, as the gate read it before the low-passed one) along
   // the commanded direction (against the motion it is no push). With the learnt lateral share too, the
   // cmd_vel limits' corner (0.5, -0.3, 0.8) was steered without a box and ran 6.4 % fast

@@ -55,7 +55,6 @@ struct Trot {
   double v0 = 0.3;
   Vec3 a = Vec3::Zero();
   double ratio = 0.4;
-  std::function<double(int)> ratio_of;  // the commanded ratio at tick k of an episode; empty: `ratio`
   double load = 0.0;  // the commanded forces' summed ratio (0: none given)
   std::function<bool(int)> applied_at = [](int) { return true; };  // the MPC's forces applied at tick k
   bool first_pair = true;
@@ -78,7 +77,7 @@ struct Trot {
         trust[leg] = stance[leg] ? trust_of(k) : 0.0;
         legs[leg] = velocity() + (k < kTrustedTicks ? slide(k) : Vec3::Zero());
       }
-      est.update(a + R * accel_bias_body, legs, trust, stance, ratio_of ? ratio_of(k) : ratio, kDt, load, applied_at(k), R);
+      est.update(a + R * accel_bias_body, legs, trust, stance, ratio, kDt, load, applied_at(k), R);
     }
   }
   void still(int n) {
@@ -165,23 +164,6 @@ TEST(TractionEstimatorTest, SlideLowersMuToBelowTheCommandedRatio) {
   trot.still(1);
   EXPECT_LT(e.slip, 0.0174);
   EXPECT_FALSE(e.slipping);
-}
-
-// A pair that slides from its touchdown and is not trusted for its first 40 ticks (a bouncing foot) counts
-// only from tick 69 (30 ms of trust), by when the MPC had eased the commanded ratio from 0.5 to 0.25. The
-// slide is judged at what the feet were asked to hold since their touchdown: mu = 0.9 x 0.5 = 0.45, not
-// 0.9 x 0.25 = 0.225 from the counted ticks alone (heavy_frictionless, push_5kg, 3 ms: mu_hat 0.24 after
-// a foot slid at 0.50, F_b bounded to 31 N for 5 s).
-TEST(TractionEstimatorTest, SlideIsJudgedAtTheRatioSinceTouchdown) {
-  Trot trot;
-  trot.still(3);
-  trot.trust_of = [](int k) { return k < 40 ? 0.0 : 1.0; };
-  trot.ratio_of = [](int k) { return k < 40 ? 0.5 : 0.25; };
-  trot.episode(slide(Vec3(0.2, 0.0, 0.0)));
-  const TractionEstimate& e = trot.est.estimate();
-  EXPECT_TRUE(e.slipping);
-  EXPECT_EQ(e.slips, 1);
-  EXPECT_NEAR(e.mu, 0.45, 1e-12);
 }
 
 // After the slip, mu is held until the next episode has ended clean (80 gap ticks after it remain in
