@@ -86,7 +86,7 @@ void expectBothPushTheBoxTogether(const Scenario& s, const Metrics& m, const Exp
   // 0.58-0.75 for a1_left, 0.42-0.58 with the old gate; vx_rmse 0.009-0.010 with it, and seed 3 no longer
   // stalls, 0.139 before). The steer's known interaction with a second robot (above); kMinPushShare still
   // fails a robot that only walks along (share ~0) or carries the box alone. With the learnt force gating
-  // the steer too (wip/probe5, seed 1): push 17.0 / 25.0 N, shares 0.40 / 0.60, vx_rmse 0.0091 / 0.0096.
+  // the steer too (wip/probe5, seed 1): push 18.8 / 23.9 N, shares 0.44 / 0.56, vx_rmse 0.0095 / 0.0092.
   constexpr double kMinPushShare = 0.25;
   for (const Metrics& r : m.robots) {
     const double push_share = r.object_push_force_n / push_sum;
