@@ -54,6 +54,7 @@ class LocomotionController {
   // The stages behind estimate() and traction() (per-foot trust and leg odometry, for diagnostics).
   const EstimationStage& estimationStage() const { return estimation_; }
   const TractionStage& tractionStage() const { return traction_; }
+  const AdaptiveStage& adaptiveStage() const { return adaptive_; }
   // The weight estimate (the estimation stage's; the MPC's gravity and F_b's traction bound use it).
   const WeightEstimator& weight() const { return estimation_.weight(); }
   const ControllerSettings& settings() const { return settings_; }
