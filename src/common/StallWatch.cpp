@@ -140,6 +140,7 @@ void StallWatch::run() {
       report_(os.str());
     }
     if (p != last) {
+      has_pending_ = false;  // the last sample may have caught the wake-up
       if (stalled) {
         if (ms > worst_ms_.load()) worst_ms_.store(ms);
         report_(describe(ms));
@@ -156,7 +157,9 @@ void StallWatch::run() {
       n_segments_ = segments_dropped_ = 0;
       n_samples_ = 0;
       any_idle_ = any_busy_ = false;
+      has_pending_ = false;
     }
+    commitPending();
     sample(ms);
   }
 }
@@ -164,7 +167,6 @@ void StallWatch::run() {
 // One sample of the watched thread, appended unless it says what the previous one said (then the previous
 // one's time range grows). Fixed buffers only.
 void StallWatch::sample(double stalled_ms) {
-  ++n_samples_;
   const TaskStat self = taskStat(tid_);
   char path[64], sc[256], wchan[64], what[sizeof(Segment::what)];
   std::snprintf(path, sizeof path, "/proc/self/task/%d/syscall", static_cast<int>(tid_));
@@ -175,7 +177,6 @@ void StallWatch::sample(double stalled_ms) {
   unsigned long addr = 0;
   const bool in_syscall = std::sscanf(sc, "%ld %lx", &nr, &addr) >= 1 && nr >= 0;
   const bool idle = in_syscall && nr == SYS_futex && addr >= queue_begin_.load() && addr < queue_end_.load();
-  (idle ? any_idle_ : any_busy_) = true;
   int len = std::snprintf(what, sizeof what, "%s %c", idle ? "waiting for work" : "in its work", self.state);
   if (in_syscall) {
     if (idle) {
@@ -199,19 +200,27 @@ void StallWatch::sample(double stalled_ms) {
   if (wchan[0] != '\0' && std::strcmp(wchan, "0") != 0 && len < static_cast<int>(sizeof what)) {
     std::snprintf(what + len, sizeof what - len, " in %s", wchan);
   }
+  pending_.from_ms = pending_.to_ms = static_cast<int>(stalled_ms);
+  std::snprintf(pending_.what, sizeof pending_.what, "%s", what);
+  pending_idle_ = idle;
+  has_pending_ = true;
+}
+
+void StallWatch::commitPending() {
+  if (!has_pending_) return;
+  has_pending_ = false;
+  ++n_samples_;
+  (pending_idle_ ? any_idle_ : any_busy_) = true;
   // Same as the last entry: only its end time moves; else a new entry while there is room.
-  const int at = static_cast<int>(stalled_ms);
-  if (n_segments_ > 0 && std::strcmp(segments_[n_segments_ - 1].what, what) == 0) {
-    segments_[n_segments_ - 1].to_ms = at;
+  if (n_segments_ > 0 && std::strcmp(segments_[n_segments_ - 1].what, pending_.what) == 0) {
+    segments_[n_segments_ - 1].to_ms = pending_.to_ms;
     return;
   }
   if (n_segments_ == static_cast<int>(segments_.size())) {
     ++segments_dropped_;
     return;
   }
-  Segment& seg = segments_[n_segments_++];
-  seg.from_ms = seg.to_ms = at;
-  std::snprintf(seg.what, sizeof seg.what, "%s", what);
+  segments_[n_segments_++] = pending_;
 }
 
 std::string StallWatch::describe(double stalled_ms) const {
@@ -219,8 +228,9 @@ std::string StallWatch::describe(double stalled_ms) const {
   os.setf(std::ios::fixed);
   os.precision(1);
   os << "thread " << tid_ << " made no progress for " << stalled_ms << " ms ("
-     << (any_busy_ ? (any_idle_ ? "partly in its work, partly waiting for work" : "in its work")
-                   : "waiting for work: no input came")
+     << (n_samples_ == 0 ? "ended before a second look: not sampled"
+         : any_busy_ ? (any_idle_ ? "partly in its work, partly waiting for work" : "in its work")
+                     : "waiting for work: no input came")
      << "); " << n_samples_ << " samples:";
   for (int i = 0; i < n_segments_; ++i) {
     const Segment& seg = segments_[i];

@@ -53,6 +53,7 @@ class StallWatch {
  private:
   void run();
   void sample(double stalled_ms);
+  void commitPending();
   std::string describe(double stalled_ms) const;
 
   const double threshold_ms_, poll_s_;
@@ -74,6 +75,10 @@ class StallWatch {
   int n_segments_ = 0, segments_dropped_ = 0;
   int n_samples_ = 0;
   bool any_idle_ = false, any_busy_ = false;
+  // The newest sample counts only once the next poll still sees no progress: taken as the thread woke, it
+  // would show the wake-up (state R or S outside any wait), not the stall.
+  Segment pending_{};
+  bool pending_idle_ = false, has_pending_ = false;
   std::thread thread_;
 };
 
