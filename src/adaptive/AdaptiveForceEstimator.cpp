@@ -19,6 +19,16 @@ bool windsUp(double F_unclamped, double dF, double limit) {
   return (F_unclamped > limit && dF > 0.0) || (F_unclamped < -limit && dF < 0.0);
 }
 
+// A hysteresis gate's release level: defaults to its engage level (key `engage_key`) and may not exceed it.
+double loadReleaseLevel(const YAML::Node& node, const std::string& prefix, const std::string& key,
+                        const std::string& engage_key, double engage) {
+  const double release = yaml::getDouble(node, prefix, key, 0.0, yaml::kInf, engage);
+  if (release > engage) {
+    throw ConfigError(yaml::join(prefix, key), "must be at most " + engage_key + " (" + std::to_string(engage) + ")");
+  }
+  return release;
+}
+
 }  // namespace
 
 void AdaptiveGains::validate(const std::string& prefix) const {
@@ -66,19 +76,11 @@ AdaptiveSettings AdaptiveSettings::load(const YAML::Node& node, const std::strin
   s.heading_steer_gain = yaml::getDouble(node, prefix, "heading_steer_gain", 0.0, yaml::kInf, 0.0);
   s.steer_min_push_force = yaml::getDouble(node, prefix, "steer_min_push_force", 0.0, yaml::kInf, 0.0);
   s.steer_release_push_force =
-      yaml::getDouble(node, prefix, "steer_release_push_force", 0.0, yaml::kInf, s.steer_min_push_force);
+      loadReleaseLevel(node, prefix, "steer_release_push_force", "steer_min_push_force", s.steer_min_push_force);
   s.steer_force_time_constant = yaml::getDouble(node, prefix, "steer_force_time_constant", 0.0, yaml::kInf, 0.0);
   s.steer_min_learnt_force = yaml::getDouble(node, prefix, "steer_min_learnt_force", 0.0, yaml::kInf, 0.0);
-  s.steer_release_learnt_force =
-      yaml::getDouble(node, prefix, "steer_release_learnt_force", 0.0, yaml::kInf, s.steer_min_learnt_force);
-  if (s.steer_release_learnt_force > s.steer_min_learnt_force) {
-    throw ConfigError(yaml::join(prefix, "steer_release_learnt_force"),
-                      "must be at most steer_min_learnt_force (" + std::to_string(s.steer_min_learnt_force) + ")");
-  }
-  if (s.steer_release_push_force > s.steer_min_push_force) {
-    throw ConfigError(yaml::join(prefix, "steer_release_push_force"),
-                      "must be at most steer_min_push_force (" + std::to_string(s.steer_min_push_force) + ")");
-  }
+  s.steer_release_learnt_force = loadReleaseLevel(node, prefix, "steer_release_learnt_force",
+                                                  "steer_min_learnt_force", s.steer_min_learnt_force);
   // theta is in F / Y_f units (kg for Y_f = g): a bound beyond force_max / Y_f could never be applied and
   // only lets theta_hat wind up; this also rejects a bound written in newtons.
   const double theta_limit = s.force_max / s.Y_f;

@@ -298,24 +298,24 @@ TEST(AdaptiveStage, TheLearntForceEngagesTheSteerBeforeTheLowPass) {
   EXPECT_LT(stage.steerPushForce(), a.steer_release_push_force);
 }
 
-TEST(AdaptiveStage, LearntReleaseAboveItsEngageLevelIsRefusedByName) {
+namespace {
+// A release level above its engage level is refused, naming the release key.
+void expectReleaseAboveEngageRefused(const std::string& release_key, const std::string& engage_key) {
   YAML::Node node = yaml::loadFile(test::sourcePath("config/controller.yaml"));
-  node["adaptive"]["steer_release_learnt_force"] = node["adaptive"]["steer_min_learnt_force"].as<double>() + 1.0;
+  node["adaptive"][release_key] = node["adaptive"][engage_key].as<double>() + 1.0;
   try {
     AdaptiveSettings::load(node["adaptive"], "adaptive");
-    FAIL() << "accepted a learnt release level above its engage level";
+    FAIL() << "accepted " << release_key << " above " << engage_key;
   } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("adaptive.steer_release_learnt_force"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("adaptive." + release_key), std::string::npos) << e.what();
   }
+}
+}  // namespace
+
+TEST(AdaptiveStage, LearntReleaseAboveItsEngageLevelIsRefusedByName) {
+  expectReleaseAboveEngageRefused("steer_release_learnt_force", "steer_min_learnt_force");
 }
 
 TEST(AdaptiveStage, ReleaseAboveTheEngageLevelIsRefusedByName) {
-  YAML::Node node = yaml::loadFile(test::sourcePath("config/controller.yaml"));
-  node["adaptive"]["steer_release_push_force"] = node["adaptive"]["steer_min_push_force"].as<double>() + 1.0;
-  try {
-    AdaptiveSettings::load(node["adaptive"], "adaptive");
-    FAIL() << "accepted a release level above the engage level";
-  } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("adaptive.steer_release_push_force"), std::string::npos) << e.what();
-  }
+  expectReleaseAboveEngageRefused("steer_release_push_force", "steer_min_push_force");
 }
